@@ -1,0 +1,111 @@
+#include "sim/render/offscreen.h"
+
+#include <GL/osmesa.h>
+#include <png.h>
+
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+#include "sim/mujoco_errors.h"
+
+namespace ropras3::sim {
+
+struct OffscreenRenderer::GlContext {
+  OSMesaContext ctx = nullptr;
+  std::vector<unsigned char> buffer;  // OSMesa's window-system framebuffer (unused by mjr)
+};
+
+OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height,
+                                     RenderQuality quality)
+    : gl_(std::make_unique<GlContext>()), width_(width), height_(height), quality_(quality) {
+  if (width <= 0 || height <= 0 || width > 8192 || height > 8192)
+    throw std::invalid_argument("render size must be between 1x1 and 8192x8192, got " +
+                                std::to_string(width) + "x" + std::to_string(height));
+  install_mujoco_handlers();
+  gl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  if (!gl_->ctx) throw std::runtime_error("OSMesa: could not create an off-screen GL context");
+  gl_->buffer.resize(std::size_t(width) * height * 4);
+  if (!OSMesaMakeCurrent(gl_->ctx, gl_->buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
+    OSMesaDestroyContext(gl_->ctx);
+    throw std::runtime_error("OSMesa: could not make the off-screen context current");
+  }
+  // The off-screen framebuffer's size and multisampling come from the model's <visual>;
+  // a private copy lets us size it to the request without touching the shared model.
+  render_model_ = mj_copyModel(nullptr, model);
+  render_model_->vis.global.offwidth = width;
+  render_model_->vis.global.offheight = height;
+  render_model_->vis.quality.offsamples = quality.multisamples;
+
+  mjv_defaultOption(&option_);
+  mjv_defaultScene(&scene_);
+  mjr_defaultContext(&context_);
+  mjv_makeScene(render_model_, &scene_, 20000);
+  mjr_makeContext(render_model_, &context_, mjFONTSCALE_150);
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  if (context_.currentBuffer != mjFB_OFFSCREEN)
+    throw std::runtime_error("MuJoCo: the off-screen framebuffer is not supported by OSMesa");
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  if (gl_->ctx) OSMesaMakeCurrent(gl_->ctx, gl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_);
+  mjr_freeContext(&context_);
+  mjv_freeScene(&scene_);
+  if (render_model_) mj_deleteModel(render_model_);
+  if (gl_->ctx) OSMesaDestroyContext(gl_->ctx);
+}
+
+void OffscreenRenderer::update_scene(const mjModel* model, mjData* data, mjvCamera& camera) {
+  mjv_updateScene(model, data, &option_, nullptr, &camera, mjCAT_ALL, &scene_);
+  scene_.flags[mjRND_SHADOW] = quality_.shadows;
+  scene_.flags[mjRND_REFLECTION] = quality_.reflections;
+  scene_.flags[mjRND_SKYBOX] = quality_.skybox;
+}
+
+void OffscreenRenderer::draw(Image& out, const std::string& overlay_text) {
+  OSMesaMakeCurrent(gl_->ctx, gl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_);
+  const mjrRect viewport{0, 0, width_, height_};
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  mjr_render(viewport, &scene_, &context_);
+  if (!overlay_text.empty())
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay_text.c_str(), nullptr, &context_);
+  flipped_.resize(std::size_t(width_) * height_ * 3);
+  mjr_readPixels(flipped_.data(), nullptr, viewport, &context_);
+  // OpenGL's rows run bottom to top; images run top to bottom.
+  out.width = width_;
+  out.height = height_;
+  out.rgb.resize(flipped_.size());
+  const std::size_t row = std::size_t(width_) * 3;
+  for (int y = 0; y < height_; ++y)
+    std::memcpy(&out.rgb[std::size_t(y) * row], &flipped_[std::size_t(height_ - 1 - y) * row], row);
+}
+
+Image OffscreenRenderer::render(const mjModel* model, mjData* data, mjvCamera& camera) {
+  Image img;
+  update_scene(model, data, camera);
+  draw(img);
+  return img;
+}
+
+void write_png(const Image& image, const std::string& path) {
+  FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw std::runtime_error("cannot write PNG '" + path + "': " + std::strerror(errno));
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(f);
+    throw std::runtime_error("cannot write PNG '" + path + "': libpng failed");
+  }
+  png_init_io(png, f);
+  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < image.height; ++y)
+    png_write_row(png, const_cast<png_bytep>(image.at(0, y)));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  if (std::fclose(f) != 0) throw std::runtime_error("cannot write PNG '" + path + "': close failed");
+}
+
+}  // namespace ropras3::sim

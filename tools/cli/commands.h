@@ -1,0 +1,12 @@
+// The `ropras3` CLI: each subcommand lives in its own file and registers itself on the app.
+// Errors a user can cause are exceptions with a message; main() catches them once.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace ropras3::cli {
+
+// `ropras3 world …`: one registration per verb.
+void add_world_frame(CLI::App& world);
+
+}  // namespace ropras3::cli

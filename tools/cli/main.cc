@@ -1,0 +1,32 @@
+// ropras3: run | bench | report | world | render — the one command-line entry point.
+#include <cstdio>
+#include <exception>
+
+#include "tools/cli/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ropras3: a MuJoCo testbed for long-horizon online POMDP planning (ROP-RaS3)"};
+  app.set_version_flag("--version", std::string("ropras3 ") + ROPRAS3_VERSION);
+  app.require_subcommand(0, 1);
+  // On a bad flag or subcommand, show the usage, not only the one-line error.
+  app.failure_message(CLI::FailureMessage::help);
+
+  CLI::App* world = app.add_subcommand("world", "inspect, generate or snapshot world files");
+  world->require_subcommand(1);
+  ropras3::cli::add_world_frame(*world);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    // Subcommands run inside parse(); anything a user can cause ends here as one message.
+    std::fprintf(stderr, "ropras3: %s\n", e.what());
+    return 1;
+  }
+  if (app.get_subcommands().empty()) {
+    std::fputs(app.help().c_str(), stdout);
+    return 0;
+  }
+  return 0;
+}

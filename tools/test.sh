@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Set up, build and run the whole test suite, as CI does:
+#   1. install packages and build Release with warnings as errors; run every CTest test
+#      (unit, integration and the closed-loop `regression` label);
+#   2. build again with AddressSanitizer + UndefinedBehaviorSanitizer and run the unit and
+#      integration tests under them (the regression gates are skipped there: they measure
+#      success rates, not memory errors, and would take too long instrumented).
+# Any sanitizer report aborts the test that caused it, which fails the run.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+jobs=$(nproc 2>/dev/null || echo 2)
+
+bash "$here/tools/setup.sh" --werror
+ctest --test-dir "$here/build" -j "$jobs" --output-on-failure --timeout 900
+
+bash "$here/tools/setup.sh" --werror --sanitize
+export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:halt_on_error=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+# Mesa's and MuJoCo's own allocations outlive our objects by design; suppress only those.
+export LSAN_OPTIONS="suppressions=$here/tools/lsan.supp:print_suppressions=0"
+ctest --test-dir "$here/build-asan" -j "$jobs" --output-on-failure --timeout 900 -LE regression
+echo "test.sh: all tests passed (Release and ASan/UBSan)"
