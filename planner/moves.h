@@ -1,0 +1,36 @@
+// Primitive moves and macro actions: the discrete action vocabulary shared by the motion
+// core (which fashions macro actions from paths) and the POMDP models (which execute them).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+namespace ropras3::planner {
+
+// One cardinal step of `step_size` along one axis of one robot. Index m moves along axis
+// m / 2, forwards when m is even: 0 +x (east), 1 -x (west), 2 +y (north), 3 -y (south),
+// 4 +z (up), 5 -z (down). A 2-D robot uses moves 0-3, a 3-D robot 0-5.
+using Move = std::uint8_t;
+inline constexpr int kMaxMoves = 6;
+inline constexpr int move_axis(Move m) { return m / 2; }
+inline constexpr int move_sign(Move m) { return (m % 2 == 0) ? 1 : -1; }
+inline constexpr Move make_move(int axis, int sign) { return Move(2 * axis + (sign > 0 ? 0 : 1)); }
+inline Eigen::Vector3d move_delta(Move m, double step) {
+  Eigen::Vector3d d = Eigen::Vector3d::Zero();
+  d[move_axis(m)] = move_sign(m) * step;
+  return d;
+}
+const char* move_name(Move m);  // "E", "W", "N", "S", "U", "D"
+
+// A sequence of joint primitive actions. For a team of `robots` robots each step is
+// `robots` consecutive Moves (robot 0 first), so moves.size() == steps() * robots.
+struct MacroAction {
+  int robots = 1;
+  std::vector<Move> moves;
+  int steps() const { return robots > 0 ? int(moves.size()) / robots : 0; }
+  Move at(int step, int robot = 0) const { return moves[std::size_t(step) * robots + robot]; }
+  bool operator==(const MacroAction&) const = default;
+};
+
+}  // namespace ropras3::planner
