@@ -38,7 +38,8 @@ class Rng {
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   // Uniform integer in [0, n), n > 0 (Lemire's multiply-shift; bias below 2^-32 for n < 2^32).
   std::uint64_t below(std::uint64_t n) {
-    return std::uint64_t((static_cast<unsigned __int128>((*this)()) * n) >> 64);
+    __extension__ using u128 = unsigned __int128;  // GCC/Clang extension, fine under -pedantic
+    return std::uint64_t((u128((*this)()) * n) >> 64);
   }
   bool bernoulli(double p) { return uniform() < p; }
   // Standard normal by the Box–Muller transform (no cached second value: keeps state simple).
