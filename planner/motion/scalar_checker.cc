@@ -1,0 +1,111 @@
+#include "planner/motion/scalar_checker.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "planner/motion/geometry.h"
+
+namespace ropras3::planner::motion {
+
+namespace {
+
+void check_robot(const Robot& robot) {
+  if (robot.shape == RobotShape::Box && !(robot.half.array() >= 0).all())
+    throw std::invalid_argument(
+        fmt::format("scene.robot.half = ({}, {}, {}): box half-extents must be >= 0",
+                    robot.half.x(), robot.half.y(), robot.half.z()));
+  if (robot.shape == RobotShape::Sphere && !(robot.radius >= 0))
+    throw std::invalid_argument(
+        fmt::format("scene.robot.radius = {}: a sphere radius must be >= 0", robot.radius));
+  if (robot.count < 1)
+    throw std::invalid_argument(
+        fmt::format("scene.robot.count = {}: at least one robot is needed", robot.count));
+  if (robot.dims != 2 && robot.dims != 3)
+    throw std::invalid_argument(
+        fmt::format("scene.robot.dims = {}: a robot moves in 2 or 3 dimensions", robot.dims));
+}
+
+}  // namespace
+
+ScalarChecker::ScalarChecker(const Scene& scene)
+    : bounds_(scene.bounds),
+      robot_(scene.robot),
+      boxes_(scene.boxes),
+      spheres_(scene.spheres),
+      capsules_(scene.capsules),
+      cylinders_(scene.cylinders) {
+  check_robot(robot_);
+}
+
+bool ScalarChecker::in_bounds(const Eigen::Vector3d& c) const {
+  const Eigen::Vector3d ext =
+      robot_.shape == RobotShape::Box ? robot_.half : Eigen::Vector3d::Constant(robot_.radius);
+  const int n = robot_.dims == 2 ? 2 : 3;
+  for (int i = 0; i < n; ++i)
+    if (c[i] - ext[i] < bounds_.lo[i] || c[i] + ext[i] > bounds_.hi[i]) return false;
+  return true;
+}
+
+bool ScalarChecker::hits_obstacle(const Eigen::Vector3d& c) const {
+  if (robot_.shape == RobotShape::Box) {
+    const Eigen::Vector3d& h = robot_.half;
+    for (const Box& b : boxes_)
+      if (aabb_overlaps(c, h, b)) return true;
+    for (const Sphere& s : spheres_)
+      if (aabb_overlaps(c, h, s)) return true;
+    for (const Capsule& cap : capsules_)
+      if (aabb_overlaps(c, h, cap)) return true;
+    for (const Cylinder& cyl : cylinders_)
+      if (aabb_overlaps(c, h, cyl)) return true;
+    return false;
+  }
+  const double r = robot_.radius;
+  for (const Box& b : boxes_)
+    if (sphere_overlaps(c, r, b)) return true;
+  for (const Sphere& s : spheres_)
+    if (sphere_overlaps(c, r, s)) return true;
+  for (const Capsule& cap : capsules_)
+    if (sphere_overlaps(c, r, cap)) return true;
+  for (const Cylinder& cyl : cylinders_)
+    if (sphere_overlaps(c, r, cyl)) return true;
+  return false;
+}
+
+bool ScalarChecker::valid(const Eigen::Vector3d& c) const {
+  return in_bounds(c) && !hits_obstacle(c);
+}
+
+bool ScalarChecker::robots_overlap(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  if (robot_.shape == RobotShape::Box)
+    return ((a - b).array().abs() <= 2 * robot_.half.array()).all();
+  const double d = 2 * robot_.radius;
+  return (a - b).squaredNorm() <= d * d;
+}
+
+bool ScalarChecker::valid_team(const std::vector<Eigen::Vector3d>& centres) const {
+  if (int(centres.size()) != robot_.count)
+    throw std::invalid_argument(fmt::format("valid_team: {} centres given, scene.robot.count = {}",
+                                            centres.size(), robot_.count));
+  for (const auto& c : centres)
+    if (!valid(c)) return false;
+  for (std::size_t i = 0; i < centres.size(); ++i)
+    for (std::size_t j = i + 1; j < centres.size(); ++j)
+      if (robots_overlap(centres[i], centres[j])) return false;
+  return true;
+}
+
+bool ScalarChecker::motion_valid(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                 double resolution) const {
+  if (!(resolution > 0))
+    throw std::invalid_argument(
+        fmt::format("motion_valid: resolution = {} must be > 0", resolution));
+  if (!valid(a) || !valid(b)) return false;
+  const int n = int(std::ceil((b - a).norm() / resolution));
+  for (int i = 1; i < n; ++i)
+    if (!valid(a + (b - a) * (double(i) / n))) return false;
+  return true;
+}
+
+}  // namespace ropras3::planner::motion

@@ -1,0 +1,49 @@
+// ScalarChecker: the exact reference validity checks of scene.robot against a planner::Scene,
+// one configuration at a time. The SIMD checker is tested against it, and the worlds tests
+// compare it with MuJoCo's contacts.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "planner/scene.h"
+
+namespace ropras3::planner::motion {
+
+class ScalarChecker {
+ public:
+  // Copies what it needs of the scene (obstacles, bounds, robot); the scene may then go.
+  // Throws std::invalid_argument naming the field when the robot's size or count is unusable.
+  explicit ScalarChecker(const Scene& scene);
+
+  // scene.robot (an axis-aligned box of half-extents robot.half, or a sphere of robot.radius)
+  // centred at c: true when it lies inside scene.bounds (touching the bounds is allowed) and
+  // overlaps no obstacle (touching an obstacle counts as a collision). A 2-D robot
+  // (robot.dims == 2) is bounded in x and y only; callers pass c.z() = robot.fixed_z.
+  bool valid(const Eigen::Vector3d& c) const;
+  // A team of scene.robot.count robots of the same shape: each valid, and no two overlapping
+  // (touching counts). Throws std::invalid_argument when the count does not match.
+  bool valid_team(const std::vector<Eigen::Vector3d>& centres) const;
+  // Straight motion a -> b: both ends and points at most `resolution` apart (ceil(|b - a| /
+  // resolution) equal segments) are valid. Throws std::invalid_argument if resolution <= 0.
+  bool motion_valid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double resolution) const;
+
+  // The parts of valid(), for callers that need to know which failed.
+  bool in_bounds(const Eigen::Vector3d& c) const;
+  bool hits_obstacle(const Eigen::Vector3d& c) const;
+  // Whether two robots of this shape centred at a and b overlap (touching counts).
+  bool robots_overlap(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+
+  const Robot& robot() const { return robot_; }
+  const Bounds& bounds() const { return bounds_; }
+
+ private:
+  Bounds bounds_;
+  Robot robot_;
+  std::vector<Box> boxes_;
+  std::vector<Sphere> spheres_;
+  std::vector<Capsule> capsules_;
+  std::vector<Cylinder> cylinders_;
+};
+
+}  // namespace ropras3::planner::motion
