@@ -5,6 +5,8 @@
 #include <array>
 #include <cmath>
 
+#include "planner/motion/kernels.h"
+
 namespace ropras3::planner::motion {
 namespace {
 
@@ -133,62 +135,57 @@ class Gjk {
   int n_ = 0;
 };
 
+// A cheap exact pre-test for the costly shapes: the box c +- h is clear of [lo, hi] by more
+// than rounding could explain, so it cannot touch anything inside that bounding box.
+bool clear_of_bounding_box(const Vector3d& c, const Vector3d& h, const Vector3d& lo,
+                           const Vector3d& hi) {
+  for (int i = 0; i < 3; ++i)
+    if (c[i] + h[i] < lo[i] - 1e-9 || c[i] - h[i] > hi[i] + 1e-9) return true;
+  return false;
+}
+
 }  // namespace
 
 double sq_dist_point_aabb(const Vector3d& p, const Vector3d& c, const Vector3d& h) {
-  double s = 0;
-  for (int i = 0; i < 3; ++i) {
-    const double g = std::max(0.0, std::abs(p[i] - c[i]) - h[i]);
-    s += g * g;
-  }
-  return s;
+  return kernel::sq_excess(p.x() - c.x(), p.y() - c.y(), p.z() - c.z(), h);
 }
 
 double sq_dist_point_segment(const Vector3d& p, const Vector3d& a, const Vector3d& b) {
-  const Vector3d u = b - a;
-  const double uu = u.squaredNorm();
-  double t = uu > 0 ? (p - a).dot(u) / uu : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return (a + t * u - p).squaredNorm();
+  return kernel::sq_dist_point_segment(kernel::P3<double>{p.x(), p.y(), p.z()}, a, b);
 }
 
-// f(t) = dist²(a + t(b - a), box) is convex and, between the (at most six) parameters where
-// the segment crosses a face plane, a quadratic fixed by which side of each slab it is on.
-// Its minimiser is therefore an end, a crossing, or the stationary point of one of the 26
-// such quadratics: evaluating f at all of them and taking the least value is exact.
 double sq_dist_segment_aabb(const Vector3d& a, const Vector3d& b, const Vector3d& c,
                             const Vector3d& h) {
-  const Vector3d u = b - a;
-  auto f = [&](double t) { return sq_dist_point_aabb(a + t * u, c, h); };
-  double best = std::min(f(0), f(1));
-  for (int i = 0; i < 3; ++i) {
-    if (u[i] == 0) continue;
-    for (int s = -1; s <= 1; s += 2) {
-      const double t = (c[i] + s * h[i] - a[i]) / u[i];
-      if (t > 0 && t < 1) best = std::min(best, f(t));
-    }
-  }
-  for (int code = 0; code < 27; ++code) {
-    double num = 0, den = 0;
-    for (int i = 0, k = code; i < 3; ++i, k /= 3) {
-      const int side = k % 3 - 1;  // -1 below the slab, 0 inside (inactive), +1 above
-      if (side == 0) continue;
-      num += (a[i] - (c[i] + side * h[i])) * u[i];
-      den += u[i] * u[i];
-    }
-    if (den > 0) best = std::min(best, f(std::clamp(-num / den, 0.0, 1.0)));
-  }
-  return best;
+  return kernel::sq_dist_segment_aabb(a, b, kernel::P3<double>{c.x(), c.y(), c.z()}, h);
 }
 
 double sq_dist_point_cylinder(const Vector3d& p, const Cylinder& cyl) {
-  const Vector3d d = p - cyl.center;
-  const double along = d.dot(cyl.axis);
-  const double radial = (d - along * cyl.axis).norm();
-  const double gr = std::max(0.0, radial - cyl.radius);
-  const double ga = std::max(0.0, std::abs(along) - cyl.half_length);
-  return gr * gr + ga * ga;
+  return kernel::sq_dist_point_cylinder(kernel::P3<double>{p.x(), p.y(), p.z()}, cyl.center,
+                                        cyl.axis, cyl.half_length, cyl.radius);
 }
+
+namespace kernel {
+ObbAxes obb_axes(const Vector3d& h, const Vector3d& center, const Eigen::Matrix3d& rot,
+                 const Vector3d& e) {
+  ObbAxes k;
+  k.center = center;
+  k.rot = rot;
+  const Eigen::Matrix3d ar = rot.cwiseAbs().array() + kSatSlack;
+  for (int i = 0; i < 3; ++i)
+    k.face_a[i] = h[i] + (ar(i, 0) * e[0] + ar(i, 1) * e[1] + ar(i, 2) * e[2]);
+  for (int j = 0; j < 3; ++j)
+    k.face_b[j] = (ar(0, j) * h[0] + ar(1, j) * h[1] + ar(2, j) * h[2]) + e[j];
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      k.cross(i, j) =
+          (h[i1] * ar(i2, j) + h[i2] * ar(i1, j)) + (e[j1] * ar(i, j2) + e[j2] * ar(i, j1));
+    }
+  }
+  return k;
+}
+}  // namespace kernel
 
 int cylinder_aligned_axis(const Cylinder& cyl) {
   for (int k = 0; k < 3; ++k) {
@@ -200,28 +197,13 @@ int cylinder_aligned_axis(const Cylinder& cyl) {
 }
 
 bool aabb_overlaps(const Vector3d& c, const Vector3d& h, const Box& box) {
-  const Vector3d t = c - box.center;
-  if (box.axis_aligned) return (t.array().abs() <= (h + box.half).array()).all();
-  // Separating axis test: the robot's axes are the world axes, so R = box.rot directly.
-  const Eigen::Matrix3d& r = box.rot;
-  const Eigen::Matrix3d ar = r.cwiseAbs().array() + kSatSlack;
-  const Vector3d& e = box.half;
-  for (int i = 0; i < 3; ++i)
-    if (std::abs(t[i]) > h[i] + ar.row(i).dot(e)) return false;
-  for (int j = 0; j < 3; ++j)
-    if (std::abs(t.dot(r.col(j))) > ar.col(j).dot(h) + e[j]) return false;
-  for (int i = 0; i < 3; ++i) {
-    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-    for (int j = 0; j < 3; ++j) {
-      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-      // Axis e_i x b_j.
-      const double dist = std::abs(t[i2] * r(i1, j) - t[i1] * r(i2, j));
-      const double ra = h[i1] * ar(i2, j) + h[i2] * ar(i1, j);
-      const double rb = e[j1] * ar(i, j2) + e[j2] * ar(i, j1);
-      if (dist > ra + rb) return false;
-    }
+  if (box.axis_aligned) {
+    const Vector3d t = c - box.center;
+    return std::abs(t.x()) <= h.x() + box.half.x() && std::abs(t.y()) <= h.y() + box.half.y() &&
+           std::abs(t.z()) <= h.z() + box.half.z();
   }
-  return true;
+  return kernel::aabb_obb_overlap(kernel::P3<double>{c.x(), c.y(), c.z()},
+                                  kernel::obb_axes(h, box.center, box.rot, box.half));
 }
 
 bool aabb_overlaps(const Vector3d& c, const Vector3d& h, const Sphere& s) {
@@ -229,21 +211,24 @@ bool aabb_overlaps(const Vector3d& c, const Vector3d& h, const Sphere& s) {
 }
 
 bool aabb_overlaps(const Vector3d& c, const Vector3d& h, const Capsule& cap) {
+  if (clear_of_bounding_box(c, h, cap.p0.cwiseMin(cap.p1) - Vector3d::Constant(cap.radius),
+                            cap.p0.cwiseMax(cap.p1) + Vector3d::Constant(cap.radius)))
+    return false;
   return sq_dist_segment_aabb(cap.p0, cap.p1, c, h) <= cap.radius * cap.radius;
 }
 
 bool aabb_overlaps(const Vector3d& c, const Vector3d& h, const Cylinder& cyl) {
   const int k = cylinder_aligned_axis(cyl);
-  if (k < 0) return Gjk(c, h, cyl).overlap();
-  // An axis-aligned cylinder: its interval along k, and a disc against a rectangle across.
-  if (std::abs(c[k] - cyl.center[k]) > h[k] + cyl.half_length) return false;
-  double s = 0;
-  for (int i = 0; i < 3; ++i) {
-    if (i == k) continue;
-    const double g = std::max(0.0, std::abs(c[i] - cyl.center[i]) - h[i]);
-    s += g * g;
+  if (k < 0) {
+    Vector3d ext;
+    for (int i = 0; i < 3; ++i)
+      ext[i] = std::abs(cyl.axis[i]) * cyl.half_length +
+               cyl.radius * std::sqrt(std::max(0.0, 1 - cyl.axis[i] * cyl.axis[i]));
+    if (clear_of_bounding_box(c, h, cyl.center - ext, cyl.center + ext)) return false;
+    return Gjk(c, h, cyl).overlap();
   }
-  return s <= cyl.radius * cyl.radius;
+  return kernel::aabb_aligned_cylinder_overlap(kernel::P3<double>{c.x(), c.y(), c.z()}, h,
+                                               cyl.center, k, cyl.half_length, cyl.radius);
 }
 
 bool aabb_overlaps_cylinder_gjk(const Vector3d& c, const Vector3d& h, const Cylinder& cyl) {
@@ -251,14 +236,15 @@ bool aabb_overlaps_cylinder_gjk(const Vector3d& c, const Vector3d& h, const Cyli
 }
 
 bool sphere_overlaps(const Vector3d& c, double r, const Box& box) {
-  const Vector3d local = box.axis_aligned ? Vector3d(c - box.center)
-                                          : Vector3d(box.rot.transpose() * (c - box.center));
-  return sq_dist_point_aabb(local, Vector3d::Zero(), box.half) <= r * r;
+  if (box.axis_aligned) return sq_dist_point_aabb(c, box.center, box.half) <= r * r;
+  return kernel::sq_dist_point_obb(kernel::P3<double>{c.x(), c.y(), c.z()}, box.center, box.rot,
+                                   box.half) <= r * r;
 }
 
 bool sphere_overlaps(const Vector3d& c, double r, const Sphere& s) {
   const double rr = r + s.radius;
-  return (c - s.center).squaredNorm() <= rr * rr;
+  const Vector3d d = c - s.center;
+  return d.x() * d.x() + d.y() * d.y() + d.z() * d.z() <= rr * rr;
 }
 
 bool sphere_overlaps(const Vector3d& c, double r, const Capsule& cap) {

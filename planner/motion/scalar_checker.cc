@@ -6,12 +6,11 @@
 #include <stdexcept>
 
 #include "planner/motion/geometry.h"
+#include "planner/motion/kernels.h"
 
 namespace ropras3::planner::motion {
 
-namespace {
-
-void check_robot(const Robot& robot) {
+void validate_robot(const Robot& robot) {
   if (robot.shape == RobotShape::Box && !(robot.half.array() >= 0).all())
     throw std::invalid_argument(
         fmt::format("scene.robot.half = ({}, {}, {}): box half-extents must be >= 0",
@@ -27,6 +26,24 @@ void check_robot(const Robot& robot) {
         fmt::format("scene.robot.dims = {}: a robot moves in 2 or 3 dimensions", robot.dims));
 }
 
+void check_team_size(std::size_t size, int count) {
+  if (size != std::size_t(3 * count))
+    throw std::invalid_argument(
+        fmt::format("team configuration of {} coordinates: scene.robot.count = {} needs {}", size,
+                    count, 3 * count));
+}
+
+double config_distance(std::span<const double> a, std::span<const double> b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += (b[i] - a[i]) * (b[i] - a[i]);
+  return std::sqrt(s);
+}
+
+namespace {
+Eigen::Vector3d lerp3(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t) {
+  return {kernel::lerp(a.x(), b.x(), t), kernel::lerp(a.y(), b.y(), t),
+          kernel::lerp(a.z(), b.z(), t)};
+}
 }  // namespace
 
 ScalarChecker::ScalarChecker(const Scene& scene)
@@ -36,7 +53,7 @@ ScalarChecker::ScalarChecker(const Scene& scene)
       spheres_(scene.spheres),
       capsules_(scene.capsules),
       cylinders_(scene.cylinders) {
-  check_robot(robot_);
+  validate_robot(robot_);
 }
 
 bool ScalarChecker::in_bounds(const Eigen::Vector3d& c) const {
@@ -78,10 +95,12 @@ bool ScalarChecker::valid(const Eigen::Vector3d& c) const {
 }
 
 bool ScalarChecker::robots_overlap(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  const Eigen::Vector3d t = a - b;
   if (robot_.shape == RobotShape::Box)
-    return ((a - b).array().abs() <= 2 * robot_.half.array()).all();
+    return std::abs(t.x()) <= 2 * robot_.half.x() && std::abs(t.y()) <= 2 * robot_.half.y() &&
+           std::abs(t.z()) <= 2 * robot_.half.z();
   const double d = 2 * robot_.radius;
-  return (a - b).squaredNorm() <= d * d;
+  return t.x() * t.x() + t.y() * t.y() + t.z() * t.z() <= d * d;
 }
 
 bool ScalarChecker::valid_team(const std::vector<Eigen::Vector3d>& centres) const {
@@ -96,6 +115,35 @@ bool ScalarChecker::valid_team(const std::vector<Eigen::Vector3d>& centres) cons
   return true;
 }
 
+bool ScalarChecker::valid_team(std::span<const double> q) const {
+  check_team_size(q.size(), robot_.count);
+  for (int r = 0; r < robot_.count; ++r)
+    if (!valid({q[3 * r], q[3 * r + 1], q[3 * r + 2]})) return false;
+  for (int r = 0; r < robot_.count; ++r)
+    for (int s = r + 1; s < robot_.count; ++s)
+      if (robots_overlap({q[3 * r], q[3 * r + 1], q[3 * r + 2]},
+                         {q[3 * s], q[3 * s + 1], q[3 * s + 2]}))
+        return false;
+  return true;
+}
+
+bool ScalarChecker::team_motion_valid(std::span<const double> a, std::span<const double> b,
+                                      double resolution) const {
+  check_team_size(a.size(), robot_.count);
+  check_team_size(b.size(), robot_.count);
+  if (!(resolution > 0))
+    throw std::invalid_argument(
+        fmt::format("team_motion_valid: resolution = {} must be > 0", resolution));
+  if (!valid_team(a) || !valid_team(b)) return false;
+  const int n = int(std::ceil(config_distance(a, b) / resolution));
+  std::vector<double> q(a.size());
+  for (int i = 1; i < n; ++i) {
+    for (std::size_t c = 0; c < q.size(); ++c) q[c] = kernel::lerp(a[c], b[c], double(i) / n);
+    if (!valid_team(q)) return false;
+  }
+  return true;
+}
+
 bool ScalarChecker::motion_valid(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                  double resolution) const {
   if (!(resolution > 0))
@@ -104,7 +152,7 @@ bool ScalarChecker::motion_valid(const Eigen::Vector3d& a, const Eigen::Vector3d
   if (!valid(a) || !valid(b)) return false;
   const int n = int(std::ceil((b - a).norm() / resolution));
   for (int i = 1; i < n; ++i)
-    if (!valid(a + (b - a) * (double(i) / n))) return false;
+    if (!valid(lerp3(a, b, double(i) / n))) return false;
   return true;
 }
 

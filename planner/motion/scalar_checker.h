@@ -4,11 +4,19 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <span>
 #include <vector>
 
 #include "planner/scene.h"
 
 namespace ropras3::planner::motion {
+
+// Throws std::invalid_argument naming the field when a robot's size, count or dims is unusable.
+void validate_robot(const Robot& robot);
+// Throws std::invalid_argument unless a team configuration has 3 coordinates per robot.
+void check_team_size(std::size_t size, int count);
+// Euclidean distance between two configurations of equal length.
+double config_distance(std::span<const double> a, std::span<const double> b);
 
 class ScalarChecker {
  public:
@@ -27,6 +35,13 @@ class ScalarChecker {
   // Straight motion a -> b: both ends and points at most `resolution` apart (ceil(|b - a| /
   // resolution) equal segments) are valid. Throws std::invalid_argument if resolution <= 0.
   bool motion_valid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double resolution) const;
+
+  // The same for a team configuration of 3 * robot.count coordinates (robot 0 first).
+  bool valid_team(std::span<const double> q) const;
+  // Straight team motion a -> b: the configurations a + (b - a) i / n, i = 0..n, n =
+  // ceil(config_distance(a, b) / resolution), are valid teams (a and b used exactly).
+  bool team_motion_valid(std::span<const double> a, std::span<const double> b,
+                         double resolution) const;
 
   // The parts of valid(), for callers that need to know which failed.
   bool in_bounds(const Eigen::Vector3d& c) const;

@@ -1,0 +1,169 @@
+// The SIMD checker makes exactly the scalar checker's decisions: on 10^6 states and 10^5
+// motions in each space (2-D and 3-D box robots, a 3-D sphere, a team of four drones), many
+// of them exactly touching obstacle faces, edges, corners, curved surfaces and the bounds.
+#include "planner/motion/simd_checker.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "planner/motion/scalar_checker.h"
+#include "tests/planner/motion_test_scenes.h"
+
+namespace ropras3::planner::motion {
+namespace {
+
+using Eigen::Vector3d;
+using testing::mixed_scene;
+using testing::tricky_centre;
+
+struct Space {
+  const char* name;
+  RobotShape shape;
+  int dims, count;
+};
+const Space kSpaces[] = {{"2-D box", RobotShape::Box, 2, 1},
+                         {"3-D box", RobotShape::Box, 3, 1},
+                         {"3-D sphere", RobotShape::Sphere, 3, 1},
+                         {"12-D drones", RobotShape::Sphere, 3, 4}};
+
+class SimdAgreement : public ::testing::TestWithParam<Space> {};
+
+std::vector<double> team_state(Rng& rng, const Scene& s) {
+  std::vector<double> q;
+  for (int r = 0; r < s.robot.count; ++r) {
+    // Mostly free-flying drones, so that whole teams are valid often enough.
+    Vector3d c = rng.bernoulli(0.3) ? tricky_centre(rng, s)
+                                    : testing::uniform_in(rng, s.bounds.lo, s.bounds.hi);
+    // Now and then a drone exactly touching (or just clear of) the previous one.
+    if (r > 0 && rng.bernoulli(0.2)) {
+      const Vector3d prev(q[3 * r - 3], q[3 * r - 2], q[3 * r - 1]);
+      c = prev +
+          (2 * s.robot.radius + (rng.bernoulli(0.5) ? 0.0 : 1e-9)) * testing::unit_vector(rng);
+    }
+    q.insert(q.end(), {c.x(), c.y(), c.z()});
+  }
+  return q;
+}
+
+TEST_P(SimdAgreement, MillionStates) {
+  const Space sp = GetParam();
+  Rng rng(1000 + sp.dims * 10 + sp.count + int(sp.shape));
+  const Scene scene = mixed_scene(rng, sp.shape, sp.dims, sp.count);
+  const ScalarChecker scalar(scene);
+  const SimdChecker simd(scene);
+  constexpr int kStates = 1'000'000;
+  int valid_count = 0, mismatches = 0;
+  if (sp.count == 1) {
+    constexpr int kBatch = 1000;
+    std::vector<double> xs(kBatch), ys(kBatch), zs(kBatch);
+    bool out[kBatch];
+    for (int done = 0; done < kStates; done += kBatch) {
+      for (int i = 0; i < kBatch; ++i) {
+        const Vector3d c = tricky_centre(rng, scene);
+        xs[i] = c.x(), ys[i] = c.y(), zs[i] = c.z();
+      }
+      simd.valid_many(xs.data(), ys.data(), zs.data(), kBatch, out);
+      for (int i = 0; i < kBatch; ++i) {
+        const Vector3d c(xs[i], ys[i], zs[i]);
+        const bool ref = scalar.valid(c);
+        valid_count += ref;
+        if (ref != out[i] && ++mismatches <= 5)
+          ADD_FAILURE() << sp.name << ": state (" << c.transpose() << ") scalar " << ref;
+        // The one-state entry point every 16th state.
+        if (i % 16 == 0 && simd.valid(c) != ref && ++mismatches <= 5)
+          ADD_FAILURE() << sp.name << ": valid(" << c.transpose() << ") != scalar " << ref;
+      }
+    }
+  } else {
+    for (int i = 0; i < kStates / sp.count; ++i) {
+      const std::vector<double> q = team_state(rng, scene);
+      const bool ref = scalar.valid_team(q);
+      valid_count += ref;
+      if (simd.team_valid(q) != ref && ++mismatches <= 5)
+        ADD_FAILURE() << sp.name << ": team state " << i << " scalar " << ref;
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  // Both verdicts are common, or the comparison would prove little.
+  const int n = sp.count == 1 ? kStates : kStates / sp.count;
+  EXPECT_GT(valid_count, n / 20) << sp.name;
+  EXPECT_LT(valid_count, n - n / 20) << sp.name;
+}
+
+TEST_P(SimdAgreement, HundredThousandMotions) {
+  const Space sp = GetParam();
+  Rng rng(2000 + sp.dims * 10 + sp.count + int(sp.shape));
+  const Scene scene = mixed_scene(rng, sp.shape, sp.dims, sp.count);
+  const ScalarChecker scalar(scene);
+  const SimdChecker simd(scene);
+  constexpr int kMotions = 100'000;
+  int valid_count = 0, mismatches = 0;
+  for (int i = 0; i < kMotions; ++i) {
+    const double res = rng.uniform(0.05, 0.5);
+    bool ref = false, got = false;
+    if (sp.count == 1) {
+      const Vector3d a = tricky_centre(rng, scene);
+      Vector3d b =
+          rng.bernoulli(0.1) ? a : Vector3d(a + rng.uniform(0, 3) * testing::unit_vector(rng));
+      if (sp.dims == 2) b.z() = a.z();
+      ref = scalar.motion_valid(a, b, res);
+      got = simd.motion_valid(a, b, res);
+    } else {
+      const std::vector<double> a = team_state(rng, scene);
+      std::vector<double> b = a;
+      for (double& v : b) v += rng.uniform(-0.5, 0.5);
+      ref = scalar.team_motion_valid(a, b, res);
+      got = simd.team_motion_valid(a, b, res);
+    }
+    valid_count += ref;
+    if (ref != got && ++mismatches <= 5)
+      ADD_FAILURE() << sp.name << ": motion " << i << " scalar " << ref;
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(valid_count, kMotions / 50) << sp.name;
+  EXPECT_LT(valid_count, kMotions - kMotions / 50) << sp.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Spaces, SimdAgreement, ::testing::ValuesIn(kSpaces),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param.name;
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+
+TEST(SimdChecker, BroadPhaseOverflowStillChecksEveryObstacle) {
+  // More candidates than the list holds: the kind falls back to testing all of them.
+  Scene s;
+  s.bounds = {{0, 0, 0}, {100, 100, 2}};
+  s.robot.half = {0.25, 0.25, 0.25};
+  for (int i = 0; i < 1000; ++i) {
+    Box b;
+    b.center = {5.0 + 0.09 * i, 50, 1};
+    b.half = {0.01, 0.01, 0.01};
+    s.boxes.push_back(b);
+  }
+  const SimdChecker simd(s);
+  const ScalarChecker scalar(s);
+  SimdChecker::Candidates cand;
+  simd.gather({0, 0, 0}, {100, 100, 2}, cand);
+  EXPECT_TRUE(cand.all[0]);
+  EXPECT_FALSE(simd.motion_valid({1, 50, 1}, {99, 50, 1}, 0.1));
+  EXPECT_TRUE(simd.motion_valid({1, 49, 1}, {99, 49, 1}, 0.1));
+  EXPECT_EQ(simd.valid({50, 50, 1}), scalar.valid({50, 50, 1}));
+}
+
+TEST(SimdChecker, CountsStatesAndRejectsBadResolution) {
+  Rng rng(5);
+  const Scene s = mixed_scene(rng, RobotShape::Box, 3, 1, 0);
+  const SimdChecker simd(s);
+  std::uint64_t states = 0;
+  EXPECT_TRUE(simd.motion_valid({1, 1, 1}, {1, 10, 1}, 0.1, &states));
+  EXPECT_GE(states, 91u);  // 90 segments: 91 points, in whole lane batches
+  EXPECT_LT(states, 91u + kLanes);
+  EXPECT_THROW(simd.motion_valid({1, 1, 1}, {2, 1, 1}, -1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ropras3::planner::motion
