@@ -36,6 +36,9 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
   render_model_->vis.global.offwidth = width;
   render_model_->vis.global.offheight = height;
   render_model_->vis.quality.offsamples = quality.multisamples;
+  // Boxes are drawn as numquads² quads per face for spot-light shading; one quad per face
+  // makes a scene of a thousand particle markers about three times faster on llvmpipe.
+  if (!quality.fine_geometry) render_model_->vis.quality.numquads = 1;
 
   mjv_defaultOption(&option_);
   mjv_defaultScene(&scene_);
@@ -101,11 +104,11 @@ void write_png(const Image& image, const std::string& path) {
   png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
-  for (int y = 0; y < image.height; ++y)
-    png_write_row(png, const_cast<png_bytep>(image.at(0, y)));
+  for (int y = 0; y < image.height; ++y) png_write_row(png, const_cast<png_bytep>(image.at(0, y)));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(f) != 0) throw std::runtime_error("cannot write PNG '" + path + "': close failed");
+  if (std::fclose(f) != 0)
+    throw std::runtime_error("cannot write PNG '" + path + "': close failed");
 }
 
 }  // namespace ropras3::sim

@@ -24,7 +24,8 @@ struct RenderQuality {
   bool shadows = false;
   bool reflections = false;
   bool skybox = false;
-  int multisamples = 0;  // 0 = off
+  int multisamples = 0;        // 0 = off
+  bool fine_geometry = false;  // the model's box subdivision (else one quad per face: faster)
 };
 
 // One OSMesa context and one MuJoCo render context for one model. Not thread-safe: an

@@ -1,0 +1,252 @@
+#include "sim/render/camera.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace ropras3::sim {
+namespace {
+
+std::string custom_text(const mjModel* m, const char* name) {
+  const int id = mj_name2id(m, mjOBJ_TEXT, name);
+  if (id < 0) return {};
+  return std::string(m->text_data + m->text_adr[id]);
+}
+
+Eigen::Matrix3d rot_of(const mjtNum* mat) {
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r(i, j) = mat[3 * i + j];
+  return r;
+}
+
+// Half-extents along the world axes of a shape with local half-extents `local`.
+Eigen::Vector3d world_half(const Eigen::Matrix3d& rot, const Eigen::Vector3d& local) {
+  return rot.cwiseAbs() * local;
+}
+
+struct Grow {
+  Extent e{Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()),
+           Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity())};
+  bool any = false;
+  void add(const Eigen::Vector3d& c, const Eigen::Vector3d& half) {
+    e.lo = e.lo.cwiseMin(c - half);
+    e.hi = e.hi.cwiseMax(c + half);
+    any = true;
+  }
+};
+
+int tracked_body(const mjModel* m) {
+  for (const char* name : {"robot", "drone0"}) {
+    const int id = mj_name2id(m, mjOBJ_BODY, name);
+    if (id >= 0) return id;
+  }
+  return -1;
+}
+
+double fovy_rad(const mjModel* m) {
+  return m->vis.global.fovy * M_PI / 180.0;
+}
+
+}  // namespace
+
+WorldKind world_kind(const mjModel* m) {
+  const std::string scenario = custom_text(m, "scenario");
+  const bool drones = mj_name2id(m, mjOBJ_BODY, "drone0") >= 0;
+  if (scenario == "lightdark") return WorldKind::LightDark;
+  if (scenario == "dronetag" || (scenario.empty() && drones)) return WorldKind::DroneTag;
+  if (scenario == "navigation")
+    return mj_name2id(m, mjOBJ_JOINT, "robot_z") >= 0 ? WorldKind::Random3D : WorldKind::Maze2D;
+  return WorldKind::Unknown;
+}
+
+const char* to_string(WorldKind kind) {
+  switch (kind) {
+    case WorldKind::LightDark:
+      return "lightdark";
+    case WorldKind::Maze2D:
+      return "maze2d";
+    case WorldKind::Random3D:
+      return "random3d";
+    case WorldKind::DroneTag:
+      return "dronetag";
+    case WorldKind::Unknown:
+      break;
+  }
+  return "unknown";
+}
+
+CameraPreset parse_camera_preset(const std::string& name) {
+  if (name == "auto") return CameraPreset::Auto;
+  if (name == "top") return CameraPreset::TopDown;
+  if (name == "follow") return CameraPreset::Follow;
+  if (name == "wide") return CameraPreset::Wide;
+  if (name == "free") return CameraPreset::Free;
+  throw std::invalid_argument("unknown camera preset '" + name +
+                              "' (expected auto, top, follow, wide or free)");
+}
+
+const char* to_string(CameraPreset preset) {
+  switch (preset) {
+    case CameraPreset::Auto:
+      return "auto";
+    case CameraPreset::TopDown:
+      return "top";
+    case CameraPreset::Follow:
+      return "follow";
+    case CameraPreset::Wide:
+      return "wide";
+    case CameraPreset::Free:
+      return "free";
+  }
+  return "auto";
+}
+
+CameraPreset auto_preset(WorldKind kind) {
+  switch (kind) {
+    case WorldKind::LightDark:
+    case WorldKind::Maze2D:
+      return CameraPreset::TopDown;
+    case WorldKind::Random3D:
+      return CameraPreset::Follow;
+    case WorldKind::DroneTag:
+      return CameraPreset::Wide;
+    case WorldKind::Unknown:
+      break;
+  }
+  return CameraPreset::Wide;
+}
+
+Extent world_extent(const mjModel* m, const mjData* d) {
+  Grow g;
+  for (int i = 0; i < m->ngeom; ++i) {
+    // Only what never moves frames the view; robots and targets move inside it.
+    if (m->body_weldid[m->geom_bodyid[i]] != 0) continue;
+    const Eigen::Map<const Eigen::Vector3d> c(d->geom_xpos + 3 * i);
+    const Eigen::Matrix3d r = rot_of(d->geom_xmat + 9 * i);
+    const mjtNum* s = m->geom_size + 3 * i;
+    switch (m->geom_type[i]) {
+      case mjGEOM_PLANE:
+        if (s[0] > 0 && s[1] > 0) g.add(c, world_half(r, {s[0], s[1], 0}));
+        break;
+      case mjGEOM_SPHERE:
+        g.add(c, Eigen::Vector3d::Constant(s[0]));
+        break;
+      case mjGEOM_CAPSULE:
+        g.add(c, world_half(r, {0, 0, s[1]}).array() + s[0]);
+        break;
+      case mjGEOM_CYLINDER:
+        g.add(c, world_half(r, {s[0], s[0], s[1]}));
+        break;
+      case mjGEOM_BOX:
+      case mjGEOM_ELLIPSOID:
+        g.add(c, world_half(r, {s[0], s[1], s[2]}));
+        break;
+      default:
+        g.add(c, Eigen::Vector3d::Constant(m->geom_rbound[i]));
+        break;
+    }
+  }
+  for (int i = 0; i < m->nsite; ++i) {
+    const Eigen::Map<const Eigen::Vector3d> c(d->site_xpos + 3 * i);
+    const Eigen::Matrix3d r = rot_of(d->site_xmat + 9 * i);
+    const mjtNum* s = m->site_size + 3 * i;
+    switch (m->site_type[i]) {
+      case mjGEOM_SPHERE:
+        g.add(c, Eigen::Vector3d::Constant(s[0]));
+        break;
+      case mjGEOM_CAPSULE:
+        g.add(c, world_half(r, {0, 0, s[1]}).array() + s[0]);
+        break;
+      case mjGEOM_CYLINDER:
+        g.add(c, world_half(r, {s[0], s[0], s[1]}));
+        break;
+      default:
+        g.add(c, world_half(r, {s[0], s[1], s[2]}));
+        break;
+    }
+  }
+  if (!g.any) {
+    const Eigen::Map<const Eigen::Vector3d> c(m->stat.center);
+    g.add(c, Eigen::Vector3d::Constant(std::max<double>(m->stat.extent, 1.0)));
+  }
+  return g.e;
+}
+
+mjvCamera make_camera(const mjModel* m, const mjData* d, CameraPreset preset, double aspect) {
+  if (preset == CameraPreset::Auto) preset = auto_preset(world_kind(m));
+  mjvCamera cam;
+  mjv_defaultFreeCamera(m, &cam);
+  if (preset == CameraPreset::Free) return cam;
+  const Extent e = world_extent(m, d);
+  const Eigen::Vector3d half = 0.5 * (e.hi - e.lo);
+  const double tan_half = std::tan(0.5 * fovy_rad(m));
+  const int body = tracked_body(m);
+  if (preset == CameraPreset::Follow && body < 0) preset = CameraPreset::Wide;
+
+  switch (preset) {
+    case CameraPreset::TopDown: {
+      // Straight down with +x to the right and +y up the image; far enough that the
+      // whole map fits with a small margin, measured from the top of the tallest thing.
+      cam.type = mjCAMERA_FREE;
+      cam.lookat[0] = e.center().x();
+      cam.lookat[1] = e.center().y();
+      cam.lookat[2] = e.hi.z();
+      cam.azimuth = 90;
+      cam.elevation = -90;
+      const double fit = std::max(half.y(), half.x() / std::max(aspect, 1e-3));
+      cam.distance = 1.04 * fit / tan_half;
+      break;
+    }
+    case CameraPreset::Follow: {
+      cam.type = mjCAMERA_TRACKING;
+      cam.trackbodyid = body;
+      for (int k = 0; k < 3; ++k) cam.lookat[k] = d->xpos[3 * body + k];
+      cam.azimuth = 60;
+      cam.elevation = -45;
+      // About a fifth of the map across, so nearby obstacles and landmarks stay in view.
+      cam.distance = std::clamp(0.45 * std::max(half.x(), half.y()), 4.0, 30.0);
+      break;
+    }
+    case CameraPreset::Wide: {
+      cam.type = mjCAMERA_FREE;
+      cam.lookat[0] = e.center().x();
+      cam.lookat[1] = e.center().y();
+      cam.lookat[2] = e.lo.z();
+      cam.azimuth = 90;
+      cam.elevation = -55;
+      const double radius = std::hypot(half.x(), half.y());
+      cam.distance = 0.95 * radius / tan_half;
+      break;
+    }
+    default:
+      break;
+  }
+  return cam;
+}
+
+std::optional<Eigen::Vector2d> project(const mjvScene& scene, int width, int height,
+                                       const Eigen::Vector3d& point) {
+  // mjr_render draws the average of the two eyes with a frustum whose horizontal half-size
+  // follows the viewport's aspect; this mirrors it.
+  const mjvGLCamera c = mjv_averageCamera(&scene.camera[0], &scene.camera[1]);
+  const Eigen::Vector3d pos(c.pos[0], c.pos[1], c.pos[2]);
+  const Eigen::Vector3d fwd =
+      Eigen::Vector3d(c.forward[0], c.forward[1], c.forward[2]).normalized();
+  const Eigen::Vector3d up = Eigen::Vector3d(c.up[0], c.up[1], c.up[2]).normalized();
+  const Eigen::Vector3d right = fwd.cross(up);
+  const Eigen::Vector3d v = point - pos;
+  const double depth = v.dot(fwd);
+  if (depth <= 1e-9) return std::nullopt;
+  const double near_x = c.frustum_near * v.dot(right) / depth;
+  const double near_y = c.frustum_near * v.dot(up) / depth;
+  const double half_h = 0.5 * (c.frustum_top - c.frustum_bottom);
+  const double half_w = half_h * double(width) / double(height);
+  const double ndc_x = (near_x - c.frustum_center) / half_w;
+  const double ndc_y = (near_y - 0.5 * (c.frustum_top + c.frustum_bottom)) / half_h;
+  return Eigen::Vector2d(0.5 * (ndc_x + 1.0) * width, 0.5 * (1.0 - ndc_y) * height);
+}
+
+}  // namespace ropras3::sim

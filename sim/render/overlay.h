@@ -1,0 +1,64 @@
+// What the agent believed and did, drawn over a rendered world: plain data the episode code
+// fills each step, and the function that appends it to an mjvScene as decor geoms.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ropras3::sim {
+
+// One position reading: the measured position, and (when known) where the sensor was, so
+// a line shows who saw what (a landmark reading at the robot, a drone sensing the target).
+struct Reading {
+  Eigen::Vector3d value = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Vector3d> sensor;
+};
+
+// Everything drawn on top of one frame. Empty fields draw nothing. 2-D worlds give points at
+// the robot's height (the renderer does not guess a z).
+struct OverlayData {
+  // Belief particles and their weights (same length, or weights empty for uniform).
+  std::vector<Eigen::Vector3d> particles;
+  std::vector<double> weights;
+  // The macro action being executed, as the positions it passes through, start first.
+  std::vector<Eigen::Vector3d> plan;
+  // Readings received this step (landmark, light stripe, drone sensing).
+  std::vector<Reading> readings;
+  // Drone Tag: the believed target position and the belief's spread (std. dev., metres).
+  std::optional<Eigen::Vector3d> target_belief;
+  double target_spread = 0;
+  // The status line: primitive step, total reward so far, planner name, outcome
+  // ("running", "goal", "danger", "timeout", "captured", …).
+  int step = -1;  // < 0: no status line
+  double reward = 0;
+  std::string planner;
+  std::string outcome;
+  std::string note;  // free text appended to the status line
+};
+
+// Look of the overlays. Sizes are in metres; `scale` (set from the world's extent by the
+// recorder) multiplies them so a 50 m maze and an 8 m Light-Dark box both read well.
+struct OverlayStyle {
+  double scale = 1.0;
+  double particle_radius = 0.05;
+  double plan_width = 0.05;
+  double reading_radius = 0.08;
+  float particle_alpha = 0.55f;
+  int max_particles = 2000;  // beyond this the heaviest are drawn (uniform: an even subsample)
+};
+
+// Appends the overlay's geoms to `scene` (after mjv_updateScene, before mjr_render); stops
+// quietly when the scene's geom buffer is full. Returns the number of geoms added.
+int add_overlay(mjvScene& scene, const OverlayData& overlay, const OverlayStyle& style = {});
+
+// The status line as drawn: "step 12   reward -1.2   rop   running".
+std::string status_line(const OverlayData& overlay);
+
+// The particle colour for a weight relative to the heaviest (0 → cool blue, 1 → hot red).
+void weight_color(double relative, float rgba[4]);
+
+}  // namespace ropras3::sim

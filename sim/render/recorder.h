@@ -1,0 +1,76 @@
+// Records an episode as it runs: the environment calls on_substep() after every physics
+// sub-step, and a frame (world + overlays + status line) goes to the sink whenever the
+// frame clock says one is due.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <string>
+
+#include "sim/render/camera.h"
+#include "sim/render/frame_clock.h"
+#include "sim/render/offscreen.h"
+#include "sim/render/overlay.h"
+#include "sim/render/video.h"
+
+namespace ropras3::sim {
+
+// Everything a user chooses about a recording (the CLI's --video/--frames/--camera/… flags).
+struct RecordOptions {
+  int width = 640;
+  int height = 480;
+  CameraPreset camera = CameraPreset::Auto;
+  RenderQuality quality;
+  double fps = 30;
+  bool overlays = true;
+  std::string video;       // MP4 to write, or empty
+  std::string frames_dir;  // folder for PNG frames, or empty (takes precedence over video)
+  VideoOptions video_options;
+  OverlayStyle style;  // style.scale <= 0: chosen from the world's size
+};
+
+// The sink `options` asks for: PNGs when frames_dir is set, else the MP4; throws
+// std::invalid_argument when neither is set.
+std::unique_ptr<FrameSink> make_sink(const RecordOptions& options);
+
+// Overlay sizes that read well in this world: 1 for an 8 m box, proportionally more for
+// larger maps.
+double overlay_scale(const mjModel* model, const mjData* data);
+
+// Renders one frame: the world as `camera` sees it, the overlay, and the status line.
+void render_frame(OffscreenRenderer& renderer, const mjModel* model, mjData* data,
+                  mjvCamera& camera, const OverlayData* overlay, const OverlayStyle& style,
+                  Image& out);
+
+class Recorder {
+ public:
+  // `data` frames the camera (the world's extent, the robot's start). start_time is the
+  // simulated time of the first sub-step (frames follow from it at options.fps).
+  Recorder(const mjModel* model, const mjData* data, const RecordOptions& options,
+           std::unique_ptr<FrameSink> sink, double start_time = 0.0);
+  Recorder(const mjModel* model, const mjData* data, const RecordOptions& options);
+
+  // After each physics sub-step: captures a frame when one is due at data->time.
+  bool on_substep(const mjModel* model, mjData* data, const OverlayData& overlay);
+  // Captures a frame now, whatever the clock says (the final state of an episode).
+  void capture(const mjModel* model, mjData* data, const OverlayData& overlay);
+  // Flushes the sink; throws what the sink throws (an ffmpeg failure with its stderr).
+  void finish();
+
+  int frames() const { return sink_->frames(); }
+  const Image& last_frame() const { return frame_; }
+  std::string describe() const { return sink_->describe(); }
+  mjvCamera& camera() { return camera_; }
+  OffscreenRenderer& renderer() { return renderer_; }
+
+ private:
+  RecordOptions options_;
+  OffscreenRenderer renderer_;
+  mjvCamera camera_;
+  FrameClock clock_;
+  std::unique_ptr<FrameSink> sink_;
+  Image frame_;
+};
+
+}  // namespace ropras3::sim

@@ -1,0 +1,133 @@
+// Camera presets frame the world and project() agrees with what mjr_render draws: objects
+// land at the pixels their world positions project to, under every preset.
+#include <gtest/gtest.h>
+
+#include "render_test_util.h"
+#include "sim/render/camera.h"
+
+namespace ropras3::sim {
+namespace {
+
+using testing::chroma_at;
+using testing::DataPtr;
+using testing::load_inline;
+
+std::string scene(const std::string& scenario, bool z_joint) {
+  return R"(
+<mujoco>
+  <custom><text name="scenario" data=")" +
+         scenario + R"("/></custom>
+  <worldbody>
+    <light pos="0 0 10" dir="0 0 -1" directional="true"/>
+    <geom type="plane" pos="5 3 0" size="5 3 0.1" rgba="0.5 0.5 0.5 1"/>
+    <geom type="sphere" pos="1 1 0.4" size="0.4" rgba="0 0 1 1"/>
+    <site name="goal0" type="box" pos="8.5 5 0.05" size="0.5 0.5 0.05" rgba="0 1 0 1"/>
+    <body name="robot" pos="0 0 0.3">
+      <joint name="robot_x" type="slide" axis="1 0 0"/>
+      <joint name="robot_y" type="slide" axis="0 1 0"/>
+      )" +
+         std::string(z_joint ? R"(<joint name="robot_z" type="slide" axis="0 0 1"/>)" : "") + R"(
+      <geom type="box" size="0.3 0.3 0.3" rgba="1 0 0 1"/>
+    </body>
+  </worldbody>
+</mujoco>)";
+}
+
+TEST(WorldKind, ReadsScenarioAndRobotJoints) {
+  EXPECT_EQ(world_kind(load_inline(scene("lightdark", false)).get()), WorldKind::LightDark);
+  EXPECT_EQ(world_kind(load_inline(scene("navigation", false)).get()), WorldKind::Maze2D);
+  EXPECT_EQ(world_kind(load_inline(scene("navigation", true)).get()), WorldKind::Random3D);
+  EXPECT_EQ(world_kind(load_inline(scene("dronetag", false)).get()), WorldKind::DroneTag);
+  EXPECT_EQ(world_kind(load_inline(scene("other", false)).get()), WorldKind::Unknown);
+  EXPECT_EQ(auto_preset(WorldKind::Maze2D), CameraPreset::TopDown);
+  EXPECT_EQ(auto_preset(WorldKind::Random3D), CameraPreset::Follow);
+  EXPECT_EQ(auto_preset(WorldKind::DroneTag), CameraPreset::Wide);
+}
+
+TEST(CameraPreset, ParsesNamesAndRejectsOthers) {
+  for (CameraPreset p : {CameraPreset::Auto, CameraPreset::TopDown, CameraPreset::Follow,
+                         CameraPreset::Wide, CameraPreset::Free})
+    EXPECT_EQ(parse_camera_preset(to_string(p)), p);
+  try {
+    parse_camera_preset("sideways");
+    FAIL() << "expected a throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sideways"), std::string::npos);
+  }
+}
+
+TEST(WorldExtent, CoversFloorAndSitesButNotTheRobot) {
+  auto m = load_inline(scene("navigation", false));
+  DataPtr d(mj_makeData(m.get()));
+  d->qpos[0] = 40;  // a robot far outside must not stretch the view
+  mj_forward(m.get(), d.get());
+  const Extent e = world_extent(m.get(), d.get());
+  EXPECT_NEAR(e.lo.x(), 0, 1e-9);
+  EXPECT_NEAR(e.hi.x(), 10, 1e-9);
+  EXPECT_NEAR(e.lo.y(), 0, 1e-9);
+  EXPECT_NEAR(e.hi.y(), 6, 1e-9);
+  EXPECT_NEAR(e.hi.z(), 0.8, 1e-9);
+}
+
+class EveryPreset : public ::testing::TestWithParam<CameraPreset> {};
+
+TEST_P(EveryPreset, ObjectsAppearWhereTheyProject) {
+  auto m = load_inline(scene("navigation", false));
+  DataPtr d(mj_makeData(m.get()));
+  d->qpos[0] = 6;
+  d->qpos[1] = 2;
+  mj_forward(m.get(), d.get());
+  const int w = 320, h = 240;
+  OffscreenRenderer r(m.get(), w, h);
+  mjvCamera cam = make_camera(m.get(), d.get(), GetParam(), double(w) / h);
+  const Image img = r.render(m.get(), d.get(), cam);
+
+  struct Expect {
+    Eigen::Vector3d at;
+    int channel;  // the dominant colour there
+  };
+  // Top faces of the red robot and blue sphere, and the green goal pad.
+  for (const Expect& e :
+       {Expect{{6, 2, 0.55}, 0}, Expect{{1, 1, 0.75}, 2}, Expect{{8.5, 5, 0.1}, 1}}) {
+    const auto px = project(r.scene(), w, h, e.at);
+    ASSERT_TRUE(px) << "behind the camera: " << e.at.transpose();
+    const int x = int(px->x()), y = int(px->y());
+    const bool in_frame = x >= 0 && x < w && y >= 0 && y < h;
+    // The follow view is close to the robot: only the robot must be in it.
+    if (GetParam() == CameraPreset::Follow && e.channel != 0 && !in_frame) continue;
+    ASSERT_TRUE(x >= 0 && x < w && y >= 0 && y < h)
+        << to_string(GetParam()) << ": " << e.at.transpose() << " projects off-frame to " << x
+        << "," << y;
+    const Eigen::Vector3d c = chroma_at(img, x, y);
+    EXPECT_GT(c[e.channel], 0.5) << to_string(GetParam()) << " at " << x << "," << y << " for "
+                                 << e.at.transpose() << ": chroma " << c.transpose();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Presets, EveryPreset,
+                         ::testing::Values(CameraPreset::TopDown, CameraPreset::Follow,
+                                           CameraPreset::Wide),
+                         [](const auto& p) { return std::string(to_string(p.param)); });
+
+TEST(TopDown, WholeFloorFitsInTheFrame) {
+  auto m = load_inline(scene("lightdark", false));
+  DataPtr d(mj_makeData(m.get()));
+  mj_forward(m.get(), d.get());
+  const int w = 320, h = 240;
+  OffscreenRenderer r(m.get(), w, h);
+  mjvCamera cam = make_camera(m.get(), d.get(), CameraPreset::Auto, double(w) / h);
+  r.update_scene(m.get(), d.get(), cam);
+  const auto lo = project(r.scene(), w, h, {0, 0, 0});
+  const auto hi = project(r.scene(), w, h, {10, 6, 0});
+  ASSERT_TRUE(lo && hi);
+  // +x to the right, +y up the image, and the long axis spans most of the width.
+  EXPECT_GT(lo->x(), 0);
+  EXPECT_LT(hi->x(), w);
+  EXPECT_GT(hi->x() - lo->x(), 0.85 * w);
+  EXPECT_LT(lo->y(), h);
+  EXPECT_GT(hi->y(), 0);
+  EXPECT_GT(lo->y(), hi->y());
+}
+
+}  // namespace
+}  // namespace ropras3::sim

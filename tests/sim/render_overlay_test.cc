@@ -1,0 +1,144 @@
+// Overlays land in the frame where their world positions project, coloured as documented,
+// and leave the rest of the frame alone.
+#include <gtest/gtest.h>
+
+#include "render_test_util.h"
+#include "sim/render/camera.h"
+#include "sim/render/overlay.h"
+#include "sim/render/recorder.h"
+
+namespace ropras3::sim {
+namespace {
+
+using testing::chroma_at;
+using testing::DataPtr;
+using testing::load_inline;
+using testing::window_diff;
+
+constexpr char kWorld[] = R"(
+<mujoco>
+  <custom><text name="scenario" data="lightdark"/></custom>
+  <worldbody>
+    <light pos="4 4 10" dir="0 0 -1" directional="true"/>
+    <geom type="plane" pos="4 4 0" size="4 4 0.1" rgba="0.6 0.6 0.6 1"/>
+    <body name="robot" pos="0 0 0.25">
+      <joint name="robot_x" type="slide" axis="1 0 0"/>
+      <joint name="robot_y" type="slide" axis="0 1 0"/>
+      <geom type="box" size="0.2 0.2 0.2" rgba="1 0.55 0 1"/>
+    </body>
+  </worldbody>
+</mujoco>)";
+
+struct OverlayFrame : ::testing::Test {
+  testing::ModelPtr m = load_inline(kWorld);
+  DataPtr d{mj_makeData(m.get())};
+  static constexpr int w = 320, h = 240;
+  OffscreenRenderer r{m.get(), w, h};
+  mjvCamera cam;
+  OverlayStyle style;
+  void SetUp() override {
+    d->qpos[0] = 6;
+    d->qpos[1] = 6;
+    mj_forward(m.get(), d.get());
+    cam = make_camera(m.get(), d.get(), CameraPreset::TopDown, double(w) / h);
+    style.scale = 3;  // big enough markers to hit with a pixel test at 320x240
+  }
+  Image frame(const OverlayData* o) {
+    Image img;
+    render_frame(r, m.get(), d.get(), cam, o, style, img);
+    return img;
+  }
+  Eigen::Vector2d px(const Eigen::Vector3d& p) { return *project(r.scene(), w, h, p); }
+};
+
+TEST_F(OverlayFrame, ParticlesChangeThePixelsWhereTheyAreAndOnlyThere) {
+  const Image plain = frame(nullptr);
+  OverlayData o;
+  o.particles = {{2, 2, 0.25}, {2, 5, 0.25}};
+  o.weights = {1.0, 0.0};  // heaviest red, lightest blue
+  const Image with = frame(&o);
+  const Eigen::Vector2d heavy = px(o.particles[0]), light = px(o.particles[1]);
+  EXPECT_GT(window_diff(plain, with, int(heavy.x()), int(heavy.y()), 1), 30);
+  EXPECT_GT(window_diff(plain, with, int(light.x()), int(light.y()), 1), 30);
+  const Eigen::Vector3d hot = chroma_at(with, int(heavy.x()), int(heavy.y()));
+  const Eigen::Vector3d cold = chroma_at(with, int(light.x()), int(light.y()));
+  EXPECT_GT(hot[0], hot[2]) << "a heavy particle is red: " << hot.transpose();
+  EXPECT_GT(cold[2], cold[0]) << "a light particle is blue: " << cold.transpose();
+  // Far from both (and from the robot) the floor is as it was.
+  const Eigen::Vector2d empty = px({6, 2, 0});
+  EXPECT_LT(window_diff(plain, with, int(empty.x()), int(empty.y()), 3), 1.0);
+}
+
+TEST_F(OverlayFrame, PlanReadingAndTargetBeliefAreDrawn) {
+  const Image plain = frame(nullptr);
+  OverlayData o;
+  o.plan = {{1, 1, 0.3}, {1, 4, 0.3}, {4, 4, 0.3}};
+  o.readings.push_back({{3, 1.5, 0.3}, Eigen::Vector3d(6, 6, 0.3)});
+  o.target_belief = Eigen::Vector3d(5, 3, 0.3);
+  o.target_spread = 0.5;
+  const Image with = frame(&o);
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(1, 2.5, 0.3), Eigen::Vector3d(2.5, 4, 0.3),
+                                   Eigen::Vector3d(3, 1.5, 0.3), Eigen::Vector3d(5, 3, 0.3)}) {
+    const Eigen::Vector2d q = px(p);
+    EXPECT_GT(window_diff(plain, with, int(q.x()), int(q.y()), 0), 30) << p.transpose();
+  }
+  const Eigen::Vector2d seg = px({1, 2.5, 0.3});
+  const Eigen::Vector3d c = chroma_at(with, int(seg.x()), int(seg.y()));
+  EXPECT_LT(c[0], 0.2) << "the plan is cyan: " << c.transpose();
+}
+
+TEST_F(OverlayFrame, StatusLineIsDrawnAtTheTopLeft) {
+  OverlayData empty;
+  const Image plain = frame(&empty);
+  OverlayData o;
+  o.step = 7;
+  o.reward = -0.7;
+  o.planner = "rop";
+  o.outcome = "running";
+  EXPECT_EQ(status_line(o), "step 7   reward -0.7   rop   running");
+  const Image with = frame(&o);
+  double changed = 0;
+  for (int x = 0; x < 100; x += 2) changed += window_diff(plain, with, x, 10, 0);
+  EXPECT_GT(changed, 100);
+}
+
+TEST(Overlay, StopsWhenTheSceneIsFull) {
+  auto m = load_inline(kWorld);
+  mjvScene scn;
+  mjv_defaultScene(&scn);
+  mjv_makeScene(m.get(), &scn, 10);
+  OverlayData o;
+  o.particles.assign(50, Eigen::Vector3d::Zero());
+  EXPECT_EQ(add_overlay(scn, o), 10);
+  EXPECT_EQ(scn.ngeom, 10);
+  mjv_freeScene(&scn);
+}
+
+TEST(Overlay, DrawsTheHeaviestParticlesWhenCapped) {
+  auto m = load_inline(kWorld);
+  mjvScene scn;
+  mjv_defaultScene(&scn);
+  mjv_makeScene(m.get(), &scn, 100);
+  OverlayData o;
+  for (int i = 0; i < 10; ++i) {
+    o.particles.emplace_back(i, 0, 0);
+    o.weights.push_back(i == 3 || i == 8 ? 5.0 : 1.0);
+  }
+  OverlayStyle style;
+  style.max_particles = 2;
+  ASSERT_EQ(add_overlay(scn, o, style), 2);
+  EXPECT_FLOAT_EQ(scn.geoms[0].pos[0], 3);
+  EXPECT_FLOAT_EQ(scn.geoms[1].pos[0], 8);
+  mjv_freeScene(&scn);
+}
+
+TEST(Overlay, WeightColourRunsFromBlueToRed) {
+  float lo[4], hi[4];
+  weight_color(0, lo);
+  weight_color(1, hi);
+  EXPECT_GT(lo[2], lo[0]);
+  EXPECT_GT(hi[0], hi[2]);
+}
+
+}  // namespace
+}  // namespace ropras3::sim
