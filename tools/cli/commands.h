@@ -9,4 +9,7 @@ namespace ropras3::cli {
 // `ropras3 world …`: one registration per verb.
 void add_world_frame(CLI::App& world);
 
+// Top-level verbs.
+void add_report(CLI::App& app);
+
 }  // namespace ropras3::cli
