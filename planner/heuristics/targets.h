@@ -1,0 +1,64 @@
+// Sampling heuristics (the paper's SamplingHeuristic): where SampleMacroActionSBMP sends the
+// robot from a sampled particle. One target per robot; the SBMP then plans towards it.
+//
+//  uniform  - a goal with probability goal_prob, else an informative region chosen uniformly;
+//  distance - a goal with probability goal_prob, else an informative region with probability
+//             inversely proportional to its distance from the robot (1 / (d + step));
+//  entropy  - a goal with probability 1 - H (H: the node's normalised belief entropy), else an
+//             informative region as `distance` does;
+//  drone    - Drone Tag: the drone nearest the particle's target heads for it, the others
+//             for uniformly sampled free positions.
+// Any of them with epsilon > 0: with probability epsilon every target is a uniformly sampled
+// free configuration instead (the paper's epsilon-exploration ablation).
+// Goal and informative targets are uniform points of the region that are free (rejection;
+// the region's centre when none is found). Informative regions are landmarks and lights.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner/pomdp/model.h"
+#include "planner/random.h"
+
+namespace ropras3::planner::heuristics {
+
+struct TargetOptions {
+  double goal_prob = 0.5;
+  double epsilon = 0;
+};
+
+class TargetSampler {
+ public:
+  // Throws std::invalid_argument when the scene has no goal (or, for drone, is not Drone Tag).
+  TargetSampler(const pomdp::Model& model, pomdp::FreeSpace free, std::string kind,
+                TargetOptions options);
+
+  const std::string& kind() const { return kind_; }
+  bool uses_entropy() const { return kind_ == "entropy"; }
+  // Writes model.robots() targets for the robots of state s (entropy: of the history node).
+  void sample(const pomdp::State& s, double entropy, Rng& rng,
+              std::vector<Eigen::Vector3d>& targets) const;
+
+  // Building blocks, public for tests and B-VAMP.
+  Eigen::Vector3d point_in(const Region& r, Rng& rng) const;
+  Eigen::Vector3d free_point(Rng& rng) const;
+  const std::vector<const Region*>& goals() const { return goals_; }
+  const std::vector<const Region*>& informative() const { return informative_; }
+
+  static const std::vector<std::string>& kinds();
+
+ private:
+  const Region& informative_by_distance(const Eigen::Vector3d& p, Rng& rng) const;
+  Eigen::Vector3d goal_or_informative(const Eigen::Vector3d& p, double goal_prob, bool by_dist,
+                                      Rng& rng) const;
+  const pomdp::Model& model_;
+  pomdp::FreeSpace free_;
+  std::string kind_;
+  TargetOptions options_;
+  bool planar_;
+  std::vector<const Region*> goals_, informative_;
+};
+
+}  // namespace ropras3::planner::heuristics

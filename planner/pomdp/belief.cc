@@ -1,0 +1,153 @@
+#include "planner/pomdp/belief.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace ropras3::planner::pomdp {
+
+ParticleBelief::ParticleBelief(std::vector<State> particles) : particles_(std::move(particles)) {
+  if (particles_.empty()) throw std::invalid_argument("ParticleBelief: no particles");
+  weights_.assign(particles_.size(), 1.0 / double(particles_.size()));
+  rebuild_cdf();
+}
+
+ParticleBelief ParticleBelief::initial(const Model& model, std::size_t n, Rng& rng) {
+  if (n == 0) throw std::invalid_argument("ParticleBelief::initial: particle count must be > 0");
+  std::vector<State> ps;
+  ps.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) ps.push_back(model.sample_initial(rng));
+  return ParticleBelief(std::move(ps));
+}
+
+void ParticleBelief::rebuild_cdf() {
+  cdf_.resize(weights_.size());
+  double acc = 0;
+  for (std::size_t i = 0; i < weights_.size(); ++i) cdf_[i] = (acc += weights_[i]);
+  if (!cdf_.empty()) cdf_.back() = 1.0;
+}
+
+const State& ParticleBelief::sample(Rng& rng) const {
+  const double u = rng.uniform();
+  const auto it = std::upper_bound(cdf_.begin(), cdf_.end(), u);
+  const std::size_t i = std::min<std::size_t>(std::size_t(it - cdf_.begin()), size() - 1);
+  return particles_[i];
+}
+
+void ParticleBelief::set_log_weights(std::span<const double> logw) {
+  const double m = *std::max_element(logw.begin(), logw.end());
+  double total = 0;
+  for (std::size_t i = 0; i < logw.size(); ++i) total += (weights_[i] = std::exp(logw[i] - m));
+  for (double& w : weights_) w /= total;
+  rebuild_cdf();
+}
+
+UpdateReport ParticleBelief::update(const Model& model, std::span<const Move> joint,
+                                    const Observation& o, Rng& rng) {
+  UpdateReport report;
+  const std::size_t n = size();
+  std::vector<double> logw(n);
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    State& s = particles_[i];
+    if (!s.terminal) s = model.transition(s, joint, rng);
+    model.condition(s, o);
+    const double ll = model.log_likelihood(o, s);
+    best = std::max(best, ll);
+    logw[i] = std::log(std::max(weights_[i], 1e-300)) + ll;
+  }
+  report.max_log_likelihood = best;
+  set_log_weights(logw);
+
+  if (o.reading && best <= Model::kImpossibleLogLikelihood + 1e-9) {
+    // No particle explains the reading: re-seed a share of them around it. A particle is
+    // copied, conditioned, and its uncertain position moved to the reading plus noise.
+    resample(rng);
+    const std::size_t k = std::size_t(reinvigorate_fraction * double(n));
+    for (std::size_t j = 0; j < k; ++j) {
+      State candidate = particles_[rng.below(n)];
+      model.reseed(candidate, o, rng);
+      if (model.log_likelihood(o, candidate) > Model::kImpossibleLogLikelihood)
+        particles_[rng.below(n)] = candidate;
+    }
+    report.reinvigorated = true;
+    report.resampled = true;
+    return report;
+  }
+  if (effective_sample_size() < resample_ess * double(n)) {
+    resample(rng);
+    report.resampled = true;
+  }
+  return report;
+}
+
+void ParticleBelief::resample(Rng& rng) {
+  const std::size_t n = size();
+  std::vector<State> out;
+  out.reserve(n);
+  const double step = 1.0 / double(n);
+  double u = rng.uniform() * step;
+  std::size_t i = 0;
+  for (std::size_t j = 0; j < n; ++j, u += step) {
+    while (i + 1 < n && cdf_[i] < u) ++i;
+    out.push_back(particles_[i]);
+  }
+  particles_.swap(out);
+  weights_.assign(n, step);
+  rebuild_cdf();
+}
+
+double ParticleBelief::effective_sample_size() const {
+  double s2 = 0;
+  for (double w : weights_) s2 += w * w;
+  return s2 > 0 ? 1.0 / s2 : 0.0;
+}
+
+double normalized_entropy(const Model& model, std::span<const State> particles,
+                          std::span<const double> weights, double cell) {
+  const std::size_t n = particles.size();
+  if (n < 2) return 0;
+  if (!(cell > 0)) cell = model.params().step_size;
+  std::unordered_map<std::uint64_t, double> hist;
+  hist.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d p = model.uncertain_position(particles[i]);
+    std::uint64_t h = 0;
+    for (int a = 0; a < 3; ++a)
+      h = mix_key(h, std::uint64_t(std::llround(std::floor(p[a] / cell))));
+    hist[h] += weights.empty() ? 1.0 / double(n) : weights[i];
+  }
+  const Eigen::Vector3d extent = model.scene().bounds.hi - model.scene().bounds.lo;
+  double cells = 1;
+  for (int a = 0; a < (model.robot_dims() == 2 && model.robots() == 1 ? 2 : 3); ++a)
+    cells *= std::max(1.0, std::ceil(extent[a] / cell));
+  const double hmax = std::log(std::min(double(n), cells));
+  if (hmax <= 0) return 0;
+  double h = 0;
+  for (const auto& [key, w] : hist)
+    if (w > 0) h -= w * std::log(w);
+  return std::clamp(h / hmax, 0.0, 1.0);
+}
+
+double ParticleBelief::normalized_entropy(const Model& model, double cell) const {
+  return pomdp::normalized_entropy(model, particles_, weights_, cell);
+}
+
+BeliefSummary ParticleBelief::summary(const Model& model) const {
+  BeliefSummary s;
+  Eigen::Vector3d m2 = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < size(); ++i) {
+    const Eigen::Vector3d p = model.uncertain_position(particles_[i]);
+    s.mean += weights_[i] * p;
+    m2 += weights_[i] * p.cwiseProduct(p);
+    if (particles_[i].terminal) s.terminal_mass += weights_[i];
+  }
+  s.spread = (m2 - s.mean.cwiseProduct(s.mean)).cwiseMax(0.0).cwiseSqrt();
+  s.entropy = normalized_entropy(model);
+  s.ess = effective_sample_size();
+  return s;
+}
+
+}  // namespace ropras3::planner::pomdp

@@ -1,0 +1,87 @@
+// ParticleBelief: the agent's belief as weighted particles (a flat array of States), with the
+// Bayes update the episode loop calls after every executed primitive action.
+//
+// Depletion remedy. An observation no particle explains (MuJoCo's contacts are not the
+// model's lattice, so this happens) must not leave an empty or NaN belief:
+//  1. likelihoods are floored at Model::kImpossibleLogLikelihood (e^-30), so "impossible"
+//     only down-weights, and the posterior keeps the least inconsistent particles;
+//  2. weights live in log space and are normalised by their maximum (no underflow);
+//  3. when the best particle's log-likelihood is at that floor and the observation carries a
+//     reading, a share `reinvigorate_fraction` of the particles is replaced by states centred
+//     on the reading (the model's condition() plus reading noise, kept only where free);
+//  4. systematic resampling whenever the effective sample size drops below `resample_ess`
+//     of the particle count.
+#pragma once
+
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+#include "planner/moves.h"
+#include "planner/pomdp/model.h"
+#include "planner/pomdp/state.h"
+#include "planner/random.h"
+
+namespace ropras3::planner::pomdp {
+
+struct BeliefSummary {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();    // of Model::uncertain_position
+  Eigen::Vector3d spread = Eigen::Vector3d::Zero();  // per-axis standard deviation
+  double entropy = 0;                                // normalised, in [0, 1]
+  double ess = 0;                                    // effective sample size
+  double terminal_mass = 0;                          // weight of terminal particles
+};
+
+struct UpdateReport {
+  double max_log_likelihood = 0;
+  bool reinvigorated = false;
+  bool resampled = false;
+};
+
+class ParticleBelief {
+ public:
+  ParticleBelief() = default;
+  // Equal weights. Throws std::invalid_argument when empty.
+  explicit ParticleBelief(std::vector<State> particles);
+  // n draws from model.sample_initial.
+  static ParticleBelief initial(const Model& model, std::size_t n, Rng& rng);
+
+  std::size_t size() const { return particles_.size(); }
+  const State& particle(std::size_t i) const { return particles_[i]; }
+  double weight(std::size_t i) const { return weights_[i]; }  // normalised
+  std::span<const State> particles() const { return particles_; }
+  std::span<const double> weights() const { return weights_; }
+  // A particle drawn in proportion to its weight (O(log n)).
+  const State& sample(Rng& rng) const;
+
+  // Bayes update for the executed joint primitive action and the observation then received:
+  // propagate each particle through the model's transition, condition() it on the fully
+  // observed part, weight by the likelihood, then apply the depletion remedy (above).
+  UpdateReport update(const Model& model, std::span<const Move> joint, const Observation& o,
+                      Rng& rng);
+  // Systematic resampling to the same size, equal weights.
+  void resample(Rng& rng);
+  double effective_sample_size() const;
+  // Entropy of the histogram of uncertain_position over cells of `cell` (default: the step
+  // size), divided by its largest possible value log(min(n, cells)): 0 when the belief sits
+  // in one cell, 1 when every particle has a cell of its own.
+  double normalized_entropy(const Model& model, double cell = 0) const;
+  BeliefSummary summary(const Model& model) const;
+
+  double resample_ess = 0.5;
+  double reinvigorate_fraction = 0.5;
+
+ private:
+  void set_log_weights(std::span<const double> logw);
+  void rebuild_cdf();
+  std::vector<State> particles_;
+  std::vector<double> weights_;
+  std::vector<double> cdf_;
+};
+
+// The normalised entropy of a particle set with the given weights (empty weights: equal),
+// as ParticleBelief::normalized_entropy; used for the particles of tree nodes too.
+double normalized_entropy(const Model& model, std::span<const State> particles,
+                          std::span<const double> weights, double cell);
+
+}  // namespace ropras3::planner::pomdp

@@ -1,0 +1,65 @@
+#include "planner/pomdp/lightdark_model.h"
+
+#include <stdexcept>
+
+namespace ropras3::planner::pomdp {
+
+LightDarkModel::LightDarkModel(const Scene& scene)
+    : Model(scene), episode_(rules::lightdark_episode_of(scene)) {
+  lights_ = scene_.regions_of(RegionKind::Light);
+  goals_ = scene_.regions_of(RegionKind::Goal);
+  if (lights_.empty()) throw std::invalid_argument("lightdark: the scene has no light* region");
+  if (goals_.empty()) throw std::invalid_argument("lightdark: the scene has no goal* region");
+  if (const auto it = scene_.params.extra.find("horizon_reward"); it != scene_.params.extra.end())
+    horizon_reward_ = it->second;
+}
+
+Eigen::Vector3d LightDarkModel::robot_position(const State& s, int) const {
+  return {s.x[0], s.x[1], scene_.robot.fixed_z};
+}
+
+Step LightDarkModel::step(const State& s, std::span<const Move> joint, Rng& rng) const {
+  Step st;
+  st.next = s;
+  const Eigen::Vector3d to = robot_position(s, 0) + move_delta(joint[0], scene_.params.step_size);
+  const auto& b = scene_.bounds;
+  if (to.x() >= b.lo.x() && to.x() <= b.hi.x() && to.y() >= b.lo.y() && to.y() <= b.hi.y()) {
+    st.next.x[0] = to.x();
+    st.next.x[1] = to.y();
+  }
+  st.next.t = s.t + 1;
+  const auto out = rules::navigation_outcome(goals_, {}, robot_position(st.next, 0), true,
+                                             scene_.params, st.next.t, horizon_reward_);
+  st.reward = out.reward;
+  st.next.terminal = out.terminal;
+  st.obs.terminal = out.terminal;
+  const Eigen::Vector3d p = robot_position(st.next, 0);
+  if (lit(p)) {
+    const Eigen::Vector3d r = rules::noisy_reading(p, 2, scene_.params.obs_noise, rng);
+    st.obs.reading = true;
+    st.obs.n = 2;
+    st.obs.v[0] = r.x();
+    st.obs.v[1] = r.y();
+  }
+  return st;
+}
+
+double LightDarkModel::log_likelihood(const Observation& o, const State& next) const {
+  if (o.terminal != next.terminal) return kImpossibleLogLikelihood;
+  const Eigen::Vector3d p = robot_position(next, 0);
+  const bool in_light = lit(p);
+  if (!o.reading) return in_light ? kImpossibleLogLikelihood : 0.0;
+  if (!in_light) return kImpossibleLogLikelihood;
+  return std::max(kImpossibleLogLikelihood, rules::reading_log_density({o.v[0], o.v[1], p.z()}, p,
+                                                                       2, scene_.params.obs_noise));
+}
+
+State LightDarkModel::sample_initial(Rng& rng) const {
+  const Eigen::Vector3d p = rules::draw_lightdark_start(scene_, episode_.start_mean, rng);
+  State s;
+  s.x[0] = p.x();
+  s.x[1] = p.y();
+  return s;
+}
+
+}  // namespace ropras3::planner::pomdp

@@ -1,0 +1,118 @@
+// Model: the generative model G(s, a) of one scenario family, and what a particle filter
+// needs from it (transition, observation likelihood).
+//
+// Built once per episode from a planner::Scene and read-only afterwards: every method is
+// const and draws randomness only from the Rng passed in, so one model may be shared by
+// solver threads. Free space comes from a FreeSpace (the motion core's checks, or a test's).
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+
+#include "planner/moves.h"
+#include "planner/pomdp/state.h"
+#include "planner/random.h"
+#include "planner/scene.h"
+
+namespace ropras3::planner::pomdp {
+
+// Free-space queries for one robot of the scene's shape (the motion core's MotionPlanner
+// provides both; tests pass lambdas). Must be safe to call from several threads at once.
+struct FreeSpace {
+  std::function<bool(const Eigen::Vector3d& q)> valid;
+  // One primitive move from -> to (both ends and the segment between them free).
+  std::function<bool(const Eigen::Vector3d& from, const Eigen::Vector3d& to)> step_valid;
+};
+
+// One primitive step of the generative model.
+struct Step {
+  State next;
+  Observation obs;
+  double reward = 0;
+};
+
+// A macro action run through the model: its discounted reward sum_k gamma^k r_k, the steps
+// actually made (fewer than the macro's when a terminal state is reached) and the macro
+// observation's key (see Model::macro_key).
+struct MacroStep {
+  State next;
+  double reward = 0;
+  int steps = 0;
+  ObsKey key = 0;
+  Observation last_reading;  // the last step's observation that carried a reading, if any
+};
+
+class Model {
+ public:
+  // Reads obs_resolution from params.extra (default: the step size).
+  explicit Model(const Scene& scene);
+  virtual ~Model() = default;
+  Model(const Model&) = delete;
+  Model& operator=(const Model&) = delete;
+
+  virtual std::string name() const = 0;
+  int robots() const { return scene_.robot.count; }
+  int robot_dims() const { return scene_.robot.dims; }
+  int moves_per_robot() const { return 2 * robot_dims(); }
+  // Used entries of State::x.
+  virtual int state_dims() const = 0;
+
+  // Robot r's configuration (z = robot.fixed_z for 2-D robots).
+  virtual Eigen::Vector3d robot_position(const State& s, int r) const = 0;
+  // The part of the state the agent is unsure of, for entropy and summaries: the robot's
+  // position, or the target's for Drone Tag.
+  virtual Eigen::Vector3d uncertain_position(const State& s) const = 0;
+
+  // One joint primitive action (robots() moves, robot 0 first) from a non-terminal state.
+  virtual Step step(const State& s, std::span<const Move> joint, Rng& rng) const = 0;
+  // The transition alone (what a belief update propagates particles with).
+  virtual State transition(const State& s, std::span<const Move> joint, Rng& rng) const {
+    return step(s, joint, rng).next;
+  }
+  // log p(o | s'), for an observation received on arriving in s'. Never NaN; an observation
+  // impossible under s' scores kImpossibleLogLikelihood rather than -infinity (see belief.h).
+  virtual double log_likelihood(const Observation& o, const State& next) const = 0;
+  // Overwrites the fully observed parts of s with o (the drones' own positions); the default
+  // does nothing.
+  virtual void condition(State& /*s*/, const Observation& /*o*/) const {}
+  // Moves s's uncertain position onto the reading o carries, plus reading noise (the belief's
+  // depletion remedy). The default treats v[0 .. n) as a reading of x[0 .. n).
+  virtual void reseed(State& s, const Observation& o, Rng& rng) const;
+  // A draw from the initial belief (also the environment's true start where it has none).
+  virtual State sample_initial(Rng& rng) const = 0;
+  // The tree's label for one observation: equal for observations the planner treats as the
+  // same (readings are rounded to obs_resolution()).
+  virtual ObsKey key(const Observation& o) const;
+  double obs_resolution() const { return obs_resolution_; }
+
+  // Runs a macro action until its end or a terminal state. The macro observation is the
+  // last reading received (rounded) and whether the run ended terminal: a long macro action
+  // passing a landmark is summarised by its freshest reading, which keeps the tree's
+  // branching finite while separating the histories that localised from those that did not.
+  MacroStep step_macro(const State& s, const MacroAction& a, Rng& rng) const;
+
+  double discount() const { return scene_.params.discount; }
+  const Scene& scene() const { return scene_; }
+  const TaskParams& params() const { return scene_.params; }
+
+  static constexpr double kImpossibleLogLikelihood = -30.0;
+
+ protected:
+  Scene scene_;  // a copy: the model owns what it reads
+  double obs_resolution_ = 1.0;
+};
+
+// The model for scene.params.scenario ("lightdark", "navigation", "dronetag"). Throws
+// std::invalid_argument naming the scenario when it is unknown or the scene does not fit it.
+std::unique_ptr<Model> make_model(const Scene& scene, const FreeSpace& free);
+
+// Hash mixing for observation keys.
+inline ObsKey mix_key(ObsKey h, std::uint64_t v) {
+  h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  return h;
+}
+
+}  // namespace ropras3::planner::pomdp

@@ -1,0 +1,238 @@
+#include "planner/pomdp/rules.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace ropras3::planner::pomdp::rules {
+namespace {
+
+Eigen::Vector3d planar_point(const Region& r, const Eigen::Vector3d& p, bool planar) {
+  Eigen::Vector3d q = p;
+  if (planar) q.z() = r.center.z();
+  return q;
+}
+
+double extra_or(const TaskParams& params, const char* name, double fallback) {
+  const auto it = params.extra.find(name);
+  return it == params.extra.end() ? fallback : it->second;
+}
+
+}  // namespace
+
+bool in_any(const std::vector<const Region*>& regions, const Eigen::Vector3d& p, bool planar) {
+  for (const Region* r : regions)
+    if (r->contains(planar_point(*r, p, planar))) return true;
+  return false;
+}
+
+double distance_to(const Region& region, const Eigen::Vector3d& p, bool planar) {
+  const Eigen::Vector3d local =
+      region.rot.transpose() * (planar_point(region, p, planar) - region.center);
+  switch (region.shape) {
+    case RegionShape::Box:
+      return (local.array().abs() - region.half.array()).max(0.0).matrix().norm();
+    case RegionShape::Sphere:
+      return std::max(0.0, local.norm() - region.half.x());
+    case RegionShape::Cylinder: {
+      const double radial = std::max(0.0, local.head<2>().norm() - region.half.x());
+      const double axial = std::max(0.0, std::abs(local.z()) - region.half.z());
+      return std::hypot(radial, axial);
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+Move draw_slip(Move intended, int dims, double slip_prob, Rng& rng) {
+  if (!rng.bernoulli(slip_prob)) return intended;
+  if (dims == 2) {
+    // The two orthogonal moves: the other axis of the plane, either sign.
+    const int axis = 1 - move_axis(intended);
+    return make_move(axis, rng.bernoulli(0.5) ? 1 : -1);
+  }
+  // One of the other five: draw from 0..4 and skip the intended one.
+  Move m = Move(rng.below(5));
+  if (m >= intended) ++m;
+  return m;
+}
+
+double slip_probability(Move actual, Move intended, int dims, double slip_prob) {
+  if (actual == intended) return 1 - slip_prob;
+  if (dims == 2) return move_axis(actual) != move_axis(intended) ? slip_prob / 2 : 0.0;
+  return slip_prob / 5;
+}
+
+Eigen::Vector3d noisy_reading(const Eigen::Vector3d& p, int dims, double sd, Rng& rng) {
+  Eigen::Vector3d r = p;
+  for (int a = 0; a < dims; ++a) r[a] += rng.normal(0, sd);
+  return r;
+}
+
+double reading_log_density(const Eigen::Vector3d& reading, const Eigen::Vector3d& p, int dims,
+                           double sd) {
+  constexpr double kLogSqrt2Pi = 0.91893853320467274178;
+  double lp = 0;
+  for (int a = 0; a < dims; ++a) {
+    const double z = (reading[a] - p[a]) / sd;
+    lp += -0.5 * z * z - std::log(sd) - kLogSqrt2Pi;
+  }
+  return lp;
+}
+
+Outcome navigation_outcome(const std::vector<const Region*>& goals,
+                           const std::vector<const Region*>& dangers, const Eigen::Vector3d& p,
+                           bool planar, const TaskParams& params, int steps_after,
+                           double horizon_reward) {
+  Outcome out;
+  out.reward = params.step_reward;
+  // Danger is checked first: a point in both is a loss (the conservative reading).
+  if (in_any(dangers, p, planar)) {
+    out.reward += params.danger_reward;
+    out.terminal = out.danger = true;
+  } else if (in_any(goals, p, planar)) {
+    out.reward += params.goal_reward;
+    out.terminal = out.goal = true;
+  } else if (steps_after >= params.max_steps) {
+    out.reward += horizon_reward;
+    out.terminal = true;
+  }
+  return out;
+}
+
+LightDarkEpisode draw_lightdark_episode(const Bounds& bounds, Rng& rng) {
+  const Eigen::Vector2d lo = bounds.lo.head<2>(), hi = bounds.hi.head<2>();
+  auto uniform_point = [&] {
+    return Eigen::Vector2d(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()));
+  };
+  for (int attempt = 0; attempt < 100000; ++attempt) {
+    LightDarkEpisode e;
+    e.start_mean = uniform_point();
+    e.goal = uniform_point();
+    e.light_x = rng.uniform(lo.x(), hi.x());
+    if ((e.start_mean - e.goal).norm() >= 4 && std::abs(e.start_mean.x() - e.light_x) >= 4 &&
+        std::abs(e.goal.x() - e.light_x) >= 4)
+      return e;
+  }
+  throw std::invalid_argument(fmt::format(
+      "Light-Dark: bounds x [{}, {}] y [{}, {}] are too small to place start, goal and light 4 "
+      "apart",
+      lo.x(), hi.x(), lo.y(), hi.y()));
+}
+
+void apply_lightdark_episode(Scene& scene, const LightDarkEpisode& episode) {
+  std::erase_if(scene.regions, [](const Region& r) {
+    return r.kind == RegionKind::Light || r.kind == RegionKind::Goal;
+  });
+  const double z = scene.robot.fixed_z;
+  Region light;
+  light.kind = RegionKind::Light;
+  light.shape = RegionShape::Box;
+  light.center = {episode.light_x, 0.5 * (scene.bounds.lo.y() + scene.bounds.hi.y()), z};
+  light.half = {kLightHalfWidth, 0.5 * (scene.bounds.hi.y() - scene.bounds.lo.y()), 0.5};
+  light.name = "light";
+  Region goal;
+  goal.kind = RegionKind::Goal;
+  goal.shape = RegionShape::Sphere;
+  goal.center = {episode.goal.x(), episode.goal.y(), z};
+  goal.half = {kLightDarkGoalRadius, 0, 0};
+  goal.name = "goal";
+  scene.regions.push_back(light);
+  scene.regions.push_back(goal);
+  auto& extra = scene.params.extra;
+  extra["start_x"] = episode.start_mean.x();
+  extra["start_y"] = episode.start_mean.y();
+  extra["goal_x"] = episode.goal.x();
+  extra["goal_y"] = episode.goal.y();
+  extra["light_x"] = episode.light_x;
+}
+
+LightDarkEpisode lightdark_episode_of(const Scene& scene) {
+  auto get = [&](const char* name) {
+    const auto it = scene.params.extra.find(name);
+    if (it == scene.params.extra.end())
+      throw std::invalid_argument(
+          fmt::format("Light-Dark scene has no params.extra[\"{}\"]: draw the episode with "
+                      "apply_lightdark_episode first",
+                      name));
+    return it->second;
+  };
+  LightDarkEpisode e;
+  e.start_mean = {get("start_x"), get("start_y")};
+  e.goal = {get("goal_x"), get("goal_y")};
+  e.light_x = get("light_x");
+  return e;
+}
+
+Eigen::Vector3d draw_lightdark_start(const Scene& scene, const Eigen::Vector2d& mean, Rng& rng) {
+  Eigen::Vector3d p(mean.x(), mean.y(), scene.robot.fixed_z);
+  for (int a = 0; a < 2; ++a) {
+    const double lo = scene.bounds.lo[a], hi = scene.bounds.hi[a];
+    double v = rng.normal(mean[a], kLightDarkStartSd);
+    for (int attempt = 0; attempt < 1000 && (v < lo || v > hi); ++attempt)
+      v = rng.normal(mean[a], kLightDarkStartSd);
+    p[a] = std::clamp(v, lo, hi);
+  }
+  return p;
+}
+
+DroneTagRules DroneTagRules::from_scene(const Scene& scene) {
+  DroneTagRules r;
+  r.bounds = scene.bounds;
+  r.step = scene.params.step_size;
+  r.reading_sd = scene.params.obs_noise;
+  r.capture_reward = scene.params.goal_reward;
+  r.target_detect = extra_or(scene.params, "target_detect", r.target_detect);
+  r.sense_radius = extra_or(scene.params, "sense_radius", r.sense_radius);
+  r.capture_radius = extra_or(scene.params, "capture_radius", r.capture_radius);
+  return r;
+}
+
+std::pair<int, double> closest_drone(std::span<const Eigen::Vector3d> drones,
+                                     const Eigen::Vector3d& target) {
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < drones.size(); ++i) {
+    const double d = (drones[i] - target).norm();
+    if (d < best_d) {
+      best_d = d;
+      best = int(i);
+    }
+  }
+  return {best, best_d};
+}
+
+Eigen::Vector3d target_step(const DroneTagRules& rules, const Eigen::Vector3d& target,
+                            std::span<const Eigen::Vector3d> drones, Rng& rng,
+                            const std::function<bool(const Eigen::Vector3d&)>& free) {
+  Eigen::Vector3d next = target;
+  const auto [closest, dist] = closest_drone(drones, target);
+  if (closest >= 0 && dist <= rules.target_detect && dist > 0) {
+    next += rules.step * (target - drones[closest]) / dist;
+  } else {
+    next += move_delta(Move(rng.below(kMaxMoves)), rules.step);
+  }
+  for (int a = 0; a < 2; ++a) {
+    const double lo = rules.bounds.lo[a], hi = rules.bounds.hi[a], span = hi - lo;
+    if (next[a] > hi) next[a] = lo + std::fmod(next[a] - hi, span);
+    if (next[a] < lo) next[a] = hi - std::fmod(lo - next[a], span);
+  }
+  next.z() = std::clamp(next.z(), rules.bounds.lo.z(), rules.bounds.hi.z());
+  if (free && !free(next)) return target;
+  return next;
+}
+
+bool target_captured(const DroneTagRules& rules, std::span<const Eigen::Vector3d> drones,
+                     const Eigen::Vector3d& target) {
+  return closest_drone(drones, target).second <= rules.capture_radius;
+}
+
+bool target_sensed(const DroneTagRules& rules, std::span<const Eigen::Vector3d> drones,
+                   const Eigen::Vector3d& target) {
+  return closest_drone(drones, target).second <= rules.sense_radius;
+}
+
+}  // namespace ropras3::planner::pomdp::rules

@@ -1,0 +1,35 @@
+#include "planner/solvers/bvamp.h"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace ropras3::planner::solvers {
+namespace {
+
+const SolverContext& checked(const SolverContext& c) {
+  if (!c.model || !c.sbmp || !c.targets)
+    throw std::invalid_argument("bvamp: the context needs a model, an SBMP and a heuristic");
+  return c;
+}
+
+}  // namespace
+
+BvampSolver::BvampSolver(const SolverContext& context, const SolverOptions& options)
+    : context_(checked(context)),
+      sampler_(*context.model, *context.targets, context.sbmp, options.max_macro_steps) {}
+
+Plan BvampSolver::plan(const pomdp::ParticleBelief& belief, const Budget&, std::uint64_t seed) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Rng rng(seed);
+  Plan out;
+  const double entropy =
+      context_.targets->uses_entropy() ? belief.normalized_entropy(*context_.model) : 0.0;
+  out.action = sampler_.sample(belief.sample(rng), entropy, rng, out.stats);
+  out.stats.simulations = 0;
+  out.stats.root_actions = 1;
+  out.stats.total_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace ropras3::planner::solvers

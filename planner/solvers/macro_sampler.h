@@ -1,0 +1,34 @@
+// MacroSampler: SampleMacroActionSBMP of Algorithm 2. From a sampled particle it asks the
+// sampling heuristic for one target per robot, plans each robot's path with the SBMP and
+// fashions the joint macro action from the paths.
+//
+// A team's macro action is as long as its longest robot path (capped at max_steps); a robot
+// whose path is shorter then moves back and forth by its last move's axis around its target
+// (the vocabulary has no "stay"). An SBMP failure, or a path of no moves, gives that robot one
+// random primitive move instead, so every call returns a usable macro action.
+#pragma once
+
+#include <vector>
+
+#include "planner/heuristics/targets.h"
+#include "planner/pomdp/model.h"
+#include "planner/solvers/solver.h"
+
+namespace ropras3::planner::solvers {
+
+class MacroSampler {
+ public:
+  MacroSampler(const pomdp::Model& model, const heuristics::TargetSampler& targets, PlanFn sbmp,
+               int max_steps);
+  MacroAction sample(const pomdp::State& s, double entropy, Rng& rng, PlanStats& stats) const;
+  // A joint action of one random primitive move per robot.
+  MacroAction random_primitive(Rng& rng) const;
+
+ private:
+  const pomdp::Model& model_;
+  const heuristics::TargetSampler& targets_;
+  PlanFn sbmp_;
+  int max_steps_;
+};
+
+}  // namespace ropras3::planner::solvers

@@ -1,0 +1,90 @@
+#include "planner/solvers/ref_tree.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ropras3::planner::solvers {
+
+void RefTree::clear() {
+  histories_.clear();
+  actions_.clear();
+}
+
+int RefTree::add_history(int depth, double entropy) {
+  RefHistoryNode h;
+  h.depth = depth;
+  h.entropy = entropy;
+  histories_.push_back(std::move(h));
+  return int(histories_.size()) - 1;
+}
+
+int RefTree::add_action(int h, MacroAction a, double discount_k) {
+  RefActionNode n;
+  n.action = std::move(a);
+  n.discount_k = discount_k;
+  actions_.push_back(std::move(n));
+  const int id = int(actions_.size()) - 1;
+  history(h).actions.push_back(id);
+  return id;
+}
+
+int RefTree::find_action(int h, const MacroAction& a) const {
+  for (int id : history(h).actions)
+    if (action(id).action == a) return id;
+  return -1;
+}
+
+int RefTree::child(int a, pomdp::ObsKey k, int depth, double entropy) {
+  for (const auto& [key, id] : action(a).children)
+    if (key == k) return id;
+  const int id = add_history(depth, entropy);
+  action(a).children.emplace_back(k, id);
+  return id;
+}
+
+RefTree::Pending RefTree::begin_update(int a, int hao, double r) {
+  Pending p{history(hao).n, history(hao).V};
+  RefActionNode& an = action(a);
+  an.n += 1;
+  an.R += (r - an.R) / double(an.n);
+  return p;
+}
+
+double RefTree::finish_update(int h, int a, int hao, const Pending& p, double v_hao) {
+  RefActionNode& an = action(a);
+  // D(ha) = sum_o N(hao) V(hao) / N(ha): remove hao's old share, add its new one.
+  const double n_hao = double(history(hao).n);
+  an.D = (double(an.n - 1) * an.D - double(p.n_old) * p.v_old + n_hao * v_hao) / double(an.n);
+  RefHistoryNode& hn = history(h);
+  hn.n += 1;
+  hn.log_w = log_w_from_children(h);
+  hn.V = hn.log_w / eta_;
+  return hn.V;
+}
+
+double RefTree::record_leaf(int h, double v) {
+  RefHistoryNode& hn = history(h);
+  hn.n += 1;
+  hn.V += (v - hn.V) / double(hn.n);
+  hn.log_w = eta_ * hn.V;
+  return hn.V;
+}
+
+double RefTree::log_policy_weight(int a) const {
+  const RefActionNode& an = action(a);
+  if (an.n == 0) return -std::numeric_limits<double>::infinity();
+  return std::log(double(an.n)) + eta_ * q(a);
+}
+
+double RefTree::log_w_from_children(int h) const {
+  const RefHistoryNode& hn = history(h);
+  double m = -std::numeric_limits<double>::infinity();
+  for (int a : hn.actions) m = std::max(m, log_policy_weight(a));
+  if (!std::isfinite(m) || hn.n == 0) return -std::numeric_limits<double>::infinity();
+  double s = 0;
+  for (int a : hn.actions)
+    if (action(a).n > 0) s += std::exp(log_policy_weight(a) - m);
+  return m + std::log(s) - std::log(double(hn.n));
+}
+
+}  // namespace ropras3::planner::solvers

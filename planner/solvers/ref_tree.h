@@ -1,0 +1,92 @@
+// RefTree: the belief tree of the reference-based solvers (ROP-RaS3, Ref-Basic) and the
+// MaintainExpectation backup of Algorithm 2.
+//
+// History nodes h hold particles, N(h), W(h) and V(h) = log W(h) / eta; action nodes ha hold
+// their macro action, N(ha), the running means R(ha) (discounted macro reward) and D(ha)
+// (the visit-weighted mean of V over the history children hao), and the reference weight
+// (how often the reference policy proposed this macro action; widening draws by it).
+//
+// Numerical stability. Algorithm 2 keeps W(h) = sum_a N(ha)/N(h) exp(eta [R(ha) + gamma^|a|
+// D(ha)]) by subtracting one action's old term and adding its new one. With eta * Q up to
+// +-160 that subtraction cancels catastrophically (a term of e^160 leaves nothing of an e^0
+// neighbour), so we hold the same sum in log space, log W(h) = logsumexp_a(log N(ha) + eta
+// Q(ha)) - log N(h), evaluated max-shifted over the action children: progressive widening
+// bounds them (about ten), so this is as cheap as the incremental form and exact. R and D are
+// plain running means (no exponentials) and are updated incrementally as in the algorithm.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "planner/moves.h"
+#include "planner/pomdp/state.h"
+
+namespace ropras3::planner::solvers {
+
+struct RefActionNode {
+  MacroAction action;
+  double discount_k = 1;  // gamma^|a|
+  std::int64_t n = 0;
+  double R = 0, D = 0;
+  double ref_weight = 0;
+  std::vector<std::pair<pomdp::ObsKey, int>> children;  // observation key -> history node
+};
+
+struct RefHistoryNode {
+  int depth = 0;
+  std::int64_t n = 0;
+  double log_w = -std::numeric_limits<double>::infinity();
+  double V = 0;
+  std::vector<int> actions;
+  std::vector<pomdp::State> particles;
+  double entropy = 0;  // inherited from the parent until the node has particles of its own
+};
+
+class RefTree {
+ public:
+  explicit RefTree(double eta) : eta_(eta) {}
+  void clear();
+
+  int add_history(int depth, double entropy = 0);
+  int add_action(int h, MacroAction a, double discount_k);
+  // The history child of action node a for observation key k, created at `depth` (with the
+  // inherited entropy) if new.
+  int child(int a, pomdp::ObsKey k, int depth, double entropy = 0);
+  int find_action(int h, const MacroAction& a) const;
+
+  RefHistoryNode& history(int h) { return histories_[std::size_t(h)]; }
+  const RefHistoryNode& history(int h) const { return histories_[std::size_t(h)]; }
+  RefActionNode& action(int a) { return actions_[std::size_t(a)]; }
+  const RefActionNode& action(int a) const { return actions_[std::size_t(a)]; }
+  std::size_t history_count() const { return histories_.size(); }
+  std::size_t action_count() const { return actions_.size(); }
+
+  // MaintainExpectation(h, a, o, r) around the recursive Simulate(hao):
+  // begin_update does lines 1-4 (remembers N(hao), V(hao); N(ha) += 1; R(ha) running mean),
+  // finish_update lines 5-7 given Simulate's return value, and returns V(h).
+  struct Pending {
+    std::int64_t n_old = 0;
+    double v_old = 0;
+  };
+  Pending begin_update(int a, int hao, double r);
+  double finish_update(int h, int a, int hao, const Pending& p, double v_hao);
+  // A leaf or terminal history node's visit: N += 1 and V becomes the running mean of v.
+  double record_leaf(int h, double v);
+
+  // eta * Q(ha) + log N(ha): the log of an action's share in W(h) and in the root policy
+  // pi*(a | b) ∝ pi_ref(a | b) exp(eta Q(ha)), pi_ref estimated by N(ha) / N(h).
+  double log_policy_weight(int a) const;
+  double q(int a) const { return action(a).R + action(a).discount_k * action(a).D; }
+  // log W(h) from its children, from scratch.
+  double log_w_from_children(int h) const;
+  double eta() const { return eta_; }
+
+ private:
+  double eta_;
+  std::vector<RefHistoryNode> histories_;
+  std::vector<RefActionNode> actions_;
+};
+
+}  // namespace ropras3::planner::solvers

@@ -1,0 +1,156 @@
+#include "planner/solvers/rop.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace ropras3::planner::solvers {
+namespace {
+
+// Nodes with fewer particles than this take their parent's entropy: a handful of particles
+// says little about the spread of the belief they sample.
+constexpr std::size_t kEntropyParticles = 16;
+
+MacroAction random_primitive(const pomdp::Model& model, Rng& rng) {
+  MacroAction a;
+  a.robots = model.robots();
+  for (int i = 0; i < a.robots; ++i)
+    a.moves.push_back(Move(rng.below(std::uint64_t(model.moves_per_robot()))));
+  return a;
+}
+
+}  // namespace
+
+RefSolver::RefSolver(const SolverContext& context, const SolverOptions& options,
+                     Reference reference)
+    : context_(context),
+      options_(options),
+      reference_(reference),
+      tree_(options.eta),
+      depth_(reference == Reference::Sbmp ? options.depth : options.primitive_depth) {
+  if (!context_.model || !context_.value)
+    throw std::invalid_argument("solver: the context needs a model and a value heuristic");
+  if (reference_ == Reference::Sbmp) {
+    if (!context_.sbmp || !context_.targets)
+      throw std::invalid_argument("rop: the context needs an SBMP and a sampling heuristic");
+    sampler_.emplace(*context_.model, *context_.targets, context_.sbmp, options_.max_macro_steps);
+  }
+  if (!(options_.eta > 0)) throw std::invalid_argument("solver: eta must be positive");
+}
+
+double RefSolver::node_entropy(int h) {
+  if (h == 0) return root_entropy_;
+  RefHistoryNode& n = tree_.history(h);
+  if (n.particles.size() >= kEntropyParticles)
+    n.entropy = pomdp::normalized_entropy(*context_.model, n.particles, {}, 0);
+  return n.entropy;
+}
+
+int RefSolver::select_action(int h, const pomdp::State& s) {
+  const pomdp::Model& model = *context_.model;
+  const std::int64_t n = tree_.history(h).n;
+  const std::size_t children = tree_.history(h).actions.size();
+  const double cap = std::ceil(options_.pw_beta *
+                               std::pow(double(std::max<std::int64_t>(n, 1)), options_.pw_alpha));
+  // Ref-Basic's reference is a finite uniform distribution: sample it every time (an equal
+  // proposal reuses its child, so the children are the distinct primitive actions drawn).
+  if (reference_ == Reference::UniformPrimitive || double(children) < cap) {
+    MacroAction a;
+    if (reference_ == Reference::Sbmp) {
+      const double entropy = context_.targets->uses_entropy() ? node_entropy(h) : 0.0;
+      a = sampler_->sample(s, entropy, rng_, stats_);
+    } else {
+      a = random_primitive(model, rng_);
+    }
+    if (const int existing = tree_.find_action(h, a); existing >= 0) {
+      tree_.action(existing).ref_weight += 1;
+      return existing;
+    }
+    const double gk = std::pow(model.discount(), double(a.steps()));
+    const int id = tree_.add_action(h, std::move(a), gk);
+    tree_.action(id).ref_weight = 1;
+    return id;
+  }
+  // At the widening cap: an existing macro action, in proportion to its reference weight.
+  double total = 0;
+  for (int a : tree_.history(h).actions) total += tree_.action(a).ref_weight;
+  double u = rng_.uniform() * total;
+  for (int a : tree_.history(h).actions)
+    if ((u -= tree_.action(a).ref_weight) <= 0) return a;
+  return tree_.history(h).actions.back();
+}
+
+double RefSolver::simulate(int h) {
+  const pomdp::Model& model = *context_.model;
+  pomdp::State s;
+  if (h == 0) {
+    s = belief_->sample(rng_);
+  } else {
+    const auto& ps = tree_.history(h).particles;
+    s = ps[rng_.below(ps.size())];
+  }
+  const int depth = tree_.history(h).depth;
+  stats_.depth_reached = std::max(stats_.depth_reached, depth);
+  if (s.terminal) return tree_.record_leaf(h, 0.0);
+  if (depth > depth_) return tree_.record_leaf(h, context_.value->value(s, rng_));
+
+  const int a = select_action(h, s);
+  const pomdp::MacroStep ms = model.step_macro(s, tree_.action(a).action, rng_);
+  const double inherited = h == 0 ? root_entropy_ : tree_.history(h).entropy;
+  const int hao = tree_.child(a, ms.key, depth + 1, inherited);
+  tree_.history(hao).particles.push_back(ms.next);
+  const RefTree::Pending pending = tree_.begin_update(a, hao, ms.reward);
+  const double v = simulate(hao);
+  return tree_.finish_update(h, a, hao, pending, v);
+}
+
+Plan RefSolver::plan(const pomdp::ParticleBelief& belief, const Budget& budget,
+                     std::uint64_t seed) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  if (belief.size() == 0) throw std::invalid_argument("solver: the belief has no particles");
+  if (budget.seconds <= 0 && budget.simulations <= 0)
+    throw std::invalid_argument("solver: the budget needs seconds > 0 or simulations > 0");
+  rng_ = Rng(seed);
+  stats_ = {};
+  belief_ = &belief;
+  tree_.clear();
+  const pomdp::Model& model = *context_.model;
+  root_entropy_ = reference_ == Reference::Sbmp && context_.targets->uses_entropy()
+                      ? belief.normalized_entropy(model)
+                      : 0.0;
+  tree_.add_history(0, root_entropy_);
+  auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
+  while (true) {
+    if (budget.simulations > 0 && stats_.simulations >= budget.simulations) break;
+    if (budget.seconds > 0 && elapsed() >= budget.seconds) break;
+    simulate(0);
+    ++stats_.simulations;
+  }
+  Plan out;
+  const auto& root = tree_.history(0);
+  int best = -1;
+  double best_w = -std::numeric_limits<double>::infinity();
+  for (int a : root.actions) {
+    const double w = tree_.log_policy_weight(a);
+    if (best < 0 || w > best_w) best = a, best_w = w;
+  }
+  if (best >= 0) {
+    out.action = tree_.action(best).action;
+  } else {
+    // No simulation finished inside the budget: act on the reference policy alone.
+    out.action = reference_ == Reference::Sbmp
+                     ? sampler_->sample(belief.sample(rng_), root_entropy_, rng_, stats_)
+                     : random_primitive(model, rng_);
+  }
+  stats_.tree_nodes = std::int64_t(tree_.history_count() + tree_.action_count());
+  stats_.root_actions = int(root.actions.size());
+  stats_.root_value = root.V;
+  stats_.total_seconds = elapsed();
+  out.stats = stats_;
+  belief_ = nullptr;
+  return out;
+}
+
+}  // namespace ropras3::planner::solvers

@@ -1,0 +1,52 @@
+// RefSolver: ROP-RaS3 (Algorithm 2) and, with a uniform primitive reference policy instead of
+// the SBMP, Ref-Basic (the reference-based planner of kkk23 without VAMP).
+//
+// Each simulation samples a particle at the root, descends by Simulate to depth D (history
+// nodes deeper than D are leaves valued by the ValueHeuristic) and backs up with
+// MaintainExpectation (ref_tree.h). At a node visited N times at most ceil(beta N^alpha)
+// macro actions are kept (action progressive widening); below the cap the reference policy is
+// sampled afresh (SampleMacroActionSBMP: a new SBMP call) and a proposal equal to an existing
+// child reuses it, at the cap an existing child is drawn in proportion to its reference weight.
+// The executed macro action maximises pi*(a | b) ∝ N(ha) exp(eta Q(ha)) at the root.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "planner/solvers/macro_sampler.h"
+#include "planner/solvers/ref_tree.h"
+#include "planner/solvers/solver.h"
+
+namespace ropras3::planner::solvers {
+
+class RefSolver final : public Solver {
+ public:
+  enum class Reference { Sbmp, UniformPrimitive };
+  RefSolver(const SolverContext& context, const SolverOptions& options, Reference reference);
+
+  std::string name() const override { return reference_ == Reference::Sbmp ? "rop" : "refbasic"; }
+  Plan plan(const pomdp::ParticleBelief& belief, const Budget& budget, std::uint64_t seed) override;
+
+  // The tree of the last plan() call (tests read its root estimates).
+  const RefTree& tree() const { return tree_; }
+  int depth_limit() const { return depth_; }
+
+ private:
+  double simulate(int h);
+  int select_action(int h, const pomdp::State& s);
+  double node_entropy(int h);
+
+  SolverContext context_;
+  SolverOptions options_;
+  Reference reference_;
+  std::optional<MacroSampler> sampler_;
+  RefTree tree_;
+  int depth_;
+  // Per plan() call:
+  const pomdp::ParticleBelief* belief_ = nullptr;
+  Rng rng_;
+  PlanStats stats_;
+  double root_entropy_ = 0;
+};
+
+}  // namespace ropras3::planner::solvers

@@ -1,0 +1,92 @@
+// The one solver interface: plan(belief, budget, seed) -> macro action + statistics, and the
+// registry make_solver(name, ...). Same seed and simulation budget give the same macro action.
+//
+// A solver instance is used by one thread at a time (one per episode thread); everything it
+// reads through SolverContext (model, SBMP, heuristics) is shared read-only.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner/heuristics/targets.h"
+#include "planner/heuristics/value.h"
+#include "planner/moves.h"
+#include "planner/pomdp/belief.h"
+#include "planner/pomdp/model.h"
+#include "planner/random.h"
+
+namespace ropras3::planner::solvers {
+
+// Stop after `seconds` of wall time or after `simulations` simulations, whichever is set (if
+// both are, the first reached). Only a simulation budget is reproducible.
+struct Budget {
+  double seconds = 0;
+  std::int64_t simulations = 0;
+  static Budget time(double s) { return {s, 0}; }
+  static Budget sims(std::int64_t n) { return {0, n}; }
+};
+
+struct PlanStats {
+  std::int64_t simulations = 0;
+  std::int64_t tree_nodes = 0;  // history + action nodes
+  int depth_reached = 0;        // deepest history node, in macro levels below the root
+  int root_actions = 0;         // distinct macro actions at the root
+  std::int64_t sbmp_calls = 0;
+  std::int64_t sbmp_failures = 0;
+  double sbmp_seconds = 0;
+  double total_seconds = 0;
+  double root_value = 0;  // the solver's value estimate of the belief
+};
+
+struct Plan {
+  MacroAction action;
+  PlanStats stats;
+};
+
+// One SBMP query for one robot: a path from start towards goal, fashioned into at most
+// max_steps cardinal moves. `solved` false when no path was found.
+struct SbmpResult {
+  bool solved = false;
+  MacroAction action;
+};
+using PlanFn = std::function<SbmpResult(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                                        Rng& rng, int max_steps)>;
+
+struct SolverOptions {
+  double eta = 0.2;          // temperature (ROP-RaS3, Ref-Basic)
+  int depth = 8;             // D: history nodes deeper than D are leaves (macro levels)
+  int max_macro_steps = 10;  // cap on a macro action's primitive steps
+  double pw_beta = 6;        // action progressive widening: at most
+  double pw_alpha = 0.05;    //   ceil(beta * N^alpha) macro actions at a node visited N times
+  double ucb_c = 0;          // POMCP exploration constant; 0: |goal reward| / 4
+  int rpomcp_actions = 6;    // R-POMCP: macro actions fixed per node
+  int primitive_depth = 40;  // POMCP / Ref-Basic depth, in primitive steps
+};
+
+// What a solver plans with: all shared, read-only, and outliving the solver.
+struct SolverContext {
+  const pomdp::Model* model = nullptr;
+  PlanFn sbmp;
+  std::shared_ptr<const heuristics::ValueHeuristic> value;
+  std::shared_ptr<const heuristics::TargetSampler> targets;
+};
+
+class Solver {
+ public:
+  virtual ~Solver() = default;
+  virtual std::string name() const = 0;
+  virtual Plan plan(const pomdp::ParticleBelief& belief, const Budget& budget,
+                    std::uint64_t seed) = 0;
+};
+
+// "rop" (ROP-RaS3), "bvamp", "refbasic", "pomcp", "rpomcp". Throws std::invalid_argument
+// listing the valid names when `name` is not one, or when the context is incomplete.
+std::unique_ptr<Solver> make_solver(const std::string& name, const SolverContext& context,
+                                    const SolverOptions& options = {});
+const std::vector<std::string>& solver_names();
+
+}  // namespace ropras3::planner::solvers

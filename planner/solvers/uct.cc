@@ -1,0 +1,155 @@
+#include "planner/solvers/uct.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace ropras3::planner::solvers {
+
+UctSolver::UctSolver(const SolverContext& context, const SolverOptions& options, Actions actions)
+    : context_(context), options_(options), actions_(actions) {
+  if (!context_.model || !context_.value)
+    throw std::invalid_argument("solver: the context needs a model and a value heuristic");
+  const pomdp::Model& model = *context_.model;
+  if (actions_ == Actions::SbmpMacro) {
+    if (!context_.sbmp || !context_.targets)
+      throw std::invalid_argument("rpomcp: the context needs an SBMP and a sampling heuristic");
+    sampler_.emplace(model, *context_.targets, context_.sbmp, options_.max_macro_steps);
+    depth_ = options_.depth;
+  } else {
+    depth_ = options_.primitive_depth;
+    // Every joint primitive action (moves_per_robot ^ robots of them).
+    const int per = model.moves_per_robot(), robots = model.robots();
+    int total = 1;
+    for (int i = 0; i < robots; ++i) total *= per;
+    for (int code = 0; code < total; ++code) {
+      MacroAction a;
+      a.robots = robots;
+      for (int i = 0, c = code; i < robots; ++i, c /= per) a.moves.push_back(Move(c % per));
+      primitive_.push_back(std::move(a));
+    }
+  }
+  c_ = options_.ucb_c > 0 ? options_.ucb_c : std::abs(model.params().goal_reward) / 4;
+}
+
+void UctSolver::expand(int h, const pomdp::State& s) {
+  histories_[h].expanded = true;
+  auto add = [&](MacroAction a) {
+    for (int id : histories_[h].actions)
+      if (action_nodes_[id].action == a) return;
+    ActionNode an;
+    an.action = std::move(a);
+    action_nodes_.push_back(std::move(an));
+    histories_[h].actions.push_back(int(action_nodes_.size()) - 1);
+  };
+  if (actions_ == Actions::Primitive) {
+    histories_[h].first_untried = rng_.below(primitive_.size());
+    return;
+  }
+  const double entropy =
+      context_.targets->uses_entropy() && histories_[h].particles.size() >= 16
+          ? pomdp::normalized_entropy(*context_.model, histories_[h].particles, {}, 0)
+          : 0.5;
+  for (int i = 0; i < options_.rpomcp_actions; ++i) {
+    const auto& ps = histories_[h].particles;
+    const pomdp::State& from = (i == 0 || ps.empty()) ? s : ps[rng_.below(ps.size())];
+    add(sampler_->sample(from, entropy, rng_, stats_));
+  }
+}
+
+int UctSolver::ucb(int h) {
+  if (actions_ == Actions::Primitive && histories_[h].actions.size() < primitive_.size()) {
+    HistoryNode& hn = histories_[h];
+    ActionNode an;
+    an.action = primitive_[(hn.first_untried + hn.actions.size()) % primitive_.size()];
+    action_nodes_.push_back(std::move(an));
+    hn.actions.push_back(int(action_nodes_.size()) - 1);
+    return hn.actions.back();
+  }
+  const HistoryNode& hn = histories_[h];
+  int best = hn.actions.front();
+  double best_score = -std::numeric_limits<double>::infinity();
+  const double logn = std::log(double(std::max<std::int64_t>(hn.n, 1)));
+  for (int id : hn.actions) {
+    const ActionNode& an = action_nodes_[id];
+    const double score = an.n == 0 ? std::numeric_limits<double>::infinity()
+                                   : an.q + c_ * std::sqrt(logn / double(an.n));
+    if (score > best_score) best_score = score, best = id;
+  }
+  return best;
+}
+
+double UctSolver::simulate(int h, const pomdp::State& s) {
+  const pomdp::Model& model = *context_.model;
+  const int depth = histories_[h].depth;
+  stats_.depth_reached = std::max(stats_.depth_reached, depth);
+  if (s.terminal) return 0;
+  if (depth > depth_) return context_.value->value(s, rng_);
+  if (!histories_[h].expanded) {
+    expand(h, s);
+    if (h != 0) {
+      // A new node: its value estimate stands in for the rollout.
+      histories_[h].n += 1;
+      return context_.value->value(s, rng_);
+    }
+  }
+  const int a = ucb(h);
+  const pomdp::MacroStep ms = model.step_macro(s, action_nodes_[a].action, rng_);
+  int child = -1;
+  for (const auto& [k, id] : action_nodes_[a].children)
+    if (k == ms.key) child = id;
+  if (child < 0) {
+    HistoryNode hn;
+    hn.depth = depth + 1;
+    histories_.push_back(std::move(hn));
+    child = int(histories_.size()) - 1;
+    action_nodes_[a].children.emplace_back(ms.key, child);
+  }
+  histories_[child].particles.push_back(ms.next);
+  const double g = std::pow(model.discount(), double(ms.steps));
+  const double ret = ms.reward + g * simulate(child, ms.next);
+  histories_[h].n += 1;
+  ActionNode& an = action_nodes_[a];
+  an.n += 1;
+  an.q += (ret - an.q) / double(an.n);
+  return ret;
+}
+
+Plan UctSolver::plan(const pomdp::ParticleBelief& belief, const Budget& budget,
+                     std::uint64_t seed) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  if (budget.seconds <= 0 && budget.simulations <= 0)
+    throw std::invalid_argument("solver: the budget needs seconds > 0 or simulations > 0");
+  rng_ = Rng(seed);
+  stats_ = {};
+  histories_.assign(1, HistoryNode{});
+  action_nodes_.clear();
+  auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
+  while (true) {
+    if (budget.simulations > 0 && stats_.simulations >= budget.simulations) break;
+    if (budget.seconds > 0 && elapsed() >= budget.seconds) break;
+    simulate(0, belief.sample(rng_));
+    ++stats_.simulations;
+  }
+  if (!histories_[0].expanded) expand(0, belief.sample(rng_));
+  if (histories_[0].actions.empty()) ucb(0);
+  Plan out;
+  int best = -1;
+  for (int id : histories_[0].actions) {
+    const ActionNode& an = action_nodes_[id];
+    if (an.n == 0) continue;
+    if (best < 0 || an.q > action_nodes_[best].q) best = id;
+  }
+  if (best < 0) best = histories_[0].actions.front();
+  out.action = action_nodes_[best].action;
+  stats_.tree_nodes = std::int64_t(histories_.size() + action_nodes_.size());
+  stats_.root_actions = int(histories_[0].actions.size());
+  stats_.root_value = action_nodes_[best].q;
+  stats_.total_seconds = elapsed();
+  out.stats = stats_;
+  return out;
+}
+
+}  // namespace ropras3::planner::solvers

@@ -1,0 +1,56 @@
+// UctSolver: the POMCP baselines. "pomcp": POMCP over primitive joint actions (every action
+// tried once, in turn from a random one, then UCB1; a node's action nodes are created as they
+// are first tried, so Drone Tag's 6^4 joint actions cost nothing until used), the value heuristic
+// standing in for the random rollout at new nodes and at the depth limit. "rpomcp": R-POMCP, the
+// same search over a fixed set of rpomcp_actions SBMP macro actions sampled (from the node's
+// particles, by the sampling heuristic) when a history node is first expanded.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "planner/solvers/macro_sampler.h"
+#include "planner/solvers/solver.h"
+
+namespace ropras3::planner::solvers {
+
+class UctSolver final : public Solver {
+ public:
+  enum class Actions { Primitive, SbmpMacro };
+  UctSolver(const SolverContext& context, const SolverOptions& options, Actions actions);
+  std::string name() const override { return actions_ == Actions::Primitive ? "pomcp" : "rpomcp"; }
+  Plan plan(const pomdp::ParticleBelief& belief, const Budget& budget, std::uint64_t seed) override;
+
+ private:
+  struct ActionNode {
+    MacroAction action;
+    std::int64_t n = 0;
+    double q = 0;
+    std::vector<std::pair<pomdp::ObsKey, int>> children;
+  };
+  struct HistoryNode {
+    int depth = 0;
+    std::int64_t n = 0;
+    bool expanded = false;
+    std::uint64_t first_untried = 0;  // POMCP: primitive actions are added from here, in turn
+    std::vector<int> actions;
+    std::vector<pomdp::State> particles;
+  };
+  double simulate(int h, const pomdp::State& s);
+  void expand(int h, const pomdp::State& s);
+  int ucb(int h);
+
+  SolverContext context_;
+  SolverOptions options_;
+  Actions actions_;
+  std::optional<MacroSampler> sampler_;
+  int depth_;
+  double c_;
+  std::vector<HistoryNode> histories_;
+  std::vector<ActionNode> action_nodes_;
+  std::vector<MacroAction> primitive_;
+  Rng rng_;
+  PlanStats stats_;
+};
+
+}  // namespace ropras3::planner::solvers

@@ -1,0 +1,134 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "planner/pomdp/belief.h"
+#include "planner/pomdp/lightdark_model.h"
+#include "planner/pomdp/navigation_model.h"
+#include "pomdp_scenes.h"
+
+namespace ropras3::planner::pomdp {
+namespace {
+
+State at(double x, double y) {
+  State s;
+  s.x[0] = x;
+  s.x[1] = y;
+  return s;
+}
+
+// A discretised Light-Dark: the prior is a distribution over a grid of cells around the
+// light's edge; after one east move and a reading, the particle posterior must match the
+// exact Bayes filter p(s' | o) ∝ p(o | s') sum_s T(s' | s, E) b(s) on the same grid.
+TEST(ParticleBelief, MatchesExactBayesFilterOnDiscretisedLightDark) {
+  const Scene scene = testing::lightdark(5);
+  const LightDarkModel m(scene);
+  const double lx = m.episode().light_x;
+  // Grid: x in {lx - 1, lx - 0.5, lx}, y in {3, 3.5, 4}; the east move takes x to the right.
+  std::vector<std::pair<State, double>> prior;
+  double total = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double w = 1 + i + 2 * j;
+      prior.push_back({at(lx - 1 + 0.5 * i, 3 + 0.5 * j), w});
+      total += w;
+    }
+  for (auto& [s, w] : prior) w /= total;
+  // Particles drawn from the prior.
+  Rng rng(1);
+  const std::size_t n = 30000;
+  std::vector<State> ps;
+  for (std::size_t k = 0; k < n; ++k) {
+    double u = rng.uniform();
+    std::size_t c = 0;
+    while (c + 1 < prior.size() && (u -= prior[c].second) > 0) ++c;
+    ps.push_back(prior[c].first);
+  }
+  ParticleBelief b(std::move(ps));
+  b.resample_ess = 0;  // compare weights, not a resampled set
+  // The robot was at (lx - 0.5, 3.5) and moved east into the light: a reading near (lx, 3.5).
+  Observation o;
+  o.reading = true;
+  o.n = 2;
+  o.v[0] = lx + 0.05;
+  o.v[1] = 3.45;
+  const Move east = 0;
+  b.update(m, std::span<const Move>(&east, 1), o, rng);
+
+  // Exact filter.
+  std::map<std::pair<long, long>, double> exact, approx;
+  auto cell = [](const State& s) {
+    return std::make_pair(std::lround(s.x[0] * 2), std::lround(s.x[1] * 2));
+  };
+  double z = 0;
+  for (const auto& [s, w] : prior) {
+    const Step st = m.step(s, std::span<const Move>(&east, 1), rng);
+    const double p = w * std::exp(m.log_likelihood(o, st.next));
+    exact[cell(st.next)] += p;
+    z += p;
+  }
+  for (auto& [k, p] : exact) p /= z;
+  for (std::size_t i = 0; i < b.size(); ++i) approx[cell(b.particle(i))] += b.weight(i);
+  for (const auto& [k, p] : exact) EXPECT_NEAR(approx[k], p, 0.01) << k.first << "," << k.second;
+}
+
+TEST(ParticleBelief, NullObservationRulesOutTheLitCells) {
+  const Scene scene = testing::lightdark(5);
+  const LightDarkModel m(scene);
+  const double lx = m.episode().light_x;
+  ParticleBelief b({at(lx - 0.5, 3), at(lx - 1.5, 3)});
+  b.resample_ess = 0;
+  Rng rng(2);
+  const Move east = 0;
+  b.update(m, std::span<const Move>(&east, 1), Observation{}, rng);
+  // The first particle moved into the light and would have had a reading.
+  EXPECT_LT(b.weight(0), 1e-12);
+  EXPECT_NEAR(b.weight(1), 1.0, 1e-12);
+}
+
+TEST(ParticleBelief, ReinvigoratesWhenNoParticleExplainsTheReading) {
+  const Scene scene = testing::small_maze();
+  const NavigationModel m(scene, testing::box_free_space(scene));
+  Rng rng(3);
+  ParticleBelief b = ParticleBelief::initial(m, 500, rng);
+  Observation o;  // a landmark reading far from both spawns
+  o.reading = true;
+  o.n = 2;
+  o.v[0] = 8;
+  o.v[1] = 15;
+  const Move north = 2;
+  const UpdateReport r = b.update(m, std::span<const Move>(&north, 1), o, rng);
+  EXPECT_TRUE(r.reinvigorated);
+  const BeliefSummary s = b.summary(m);
+  EXPECT_TRUE(std::isfinite(s.mean.x()));
+  int near = 0;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    near += std::hypot(b.particle(i).x[0] - 8, b.particle(i).x[1] - 15) < 1;
+  EXPECT_GT(near, 100);
+}
+
+TEST(ParticleBelief, EntropyAndSummary) {
+  const Scene scene = testing::small_maze();
+  const NavigationModel m(scene, testing::box_free_space(scene));
+  std::vector<State> one(100, at(3, 3));
+  EXPECT_DOUBLE_EQ(ParticleBelief(one).normalized_entropy(m), 0.0);
+  std::vector<State> spread;
+  for (int i = 0; i < 100; ++i) spread.push_back(at(i % 10 + 0.5, i / 10 + 0.5));
+  EXPECT_NEAR(ParticleBelief(spread).normalized_entropy(m), 1.0, 1e-12);
+  std::vector<State> two(50, at(3, 3));
+  two.insert(two.end(), 50, at(3, 12));
+  const ParticleBelief b(two);
+  const BeliefSummary s = b.summary(m);
+  EXPECT_NEAR(s.mean.y(), 7.5, 1e-12);
+  EXPECT_NEAR(s.spread.y(), 4.5, 1e-9);
+  EXPECT_NEAR(s.entropy, std::log(2.0) / std::log(100.0), 1e-12);
+  // Systematic resampling keeps a balanced belief balanced.
+  ParticleBelief c(two);
+  Rng rng(4);
+  c.resample(rng);
+  EXPECT_NEAR(c.summary(m).mean.y(), 7.5, 0.1);
+}
+
+}  // namespace
+}  // namespace ropras3::planner::pomdp

@@ -1,0 +1,111 @@
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+
+#include "planner/pomdp/rules.h"
+#include "pomdp_scenes.h"
+
+namespace ropras3::planner::pomdp {
+namespace {
+
+TEST(Rules, SlipIn2DGoesOrthogonalOnly) {
+  Rng rng(1);
+  std::array<int, 4> counts{};
+  const int n = 40000;
+  for (int i = 0; i < n; ++i) ++counts[rules::draw_slip(Move(0), 2, 0.2, rng)];
+  EXPECT_NEAR(counts[0] / double(n), 0.8, 0.01);
+  EXPECT_EQ(counts[1], 0);  // never the opposite move
+  EXPECT_NEAR(counts[2] / double(n), 0.1, 0.01);
+  EXPECT_NEAR(counts[3] / double(n), 0.1, 0.01);
+  EXPECT_DOUBLE_EQ(rules::slip_probability(Move(1), Move(0), 2, 0.2), 0.0);
+  EXPECT_DOUBLE_EQ(rules::slip_probability(Move(3), Move(0), 2, 0.2), 0.1);
+}
+
+TEST(Rules, SlipIn3DSpreadsOverTheOtherFive) {
+  Rng rng(2);
+  std::array<int, 6> counts{};
+  const int n = 60000;
+  for (int i = 0; i < n; ++i) ++counts[rules::draw_slip(Move(4), 3, 0.2, rng)];
+  for (int m = 0; m < 6; ++m)
+    EXPECT_NEAR(counts[m] / double(n), rules::slip_probability(Move(m), Move(4), 3, 0.2), 0.01)
+        << "move " << m;
+}
+
+TEST(Rules, LightDarkEpisodeKeepsItsDistances) {
+  Rng rng(3);
+  Bounds b;
+  b.hi = {8, 8, 1};
+  for (int i = 0; i < 200; ++i) {
+    const auto e = rules::draw_lightdark_episode(b, rng);
+    EXPECT_GE((e.start_mean - e.goal).norm(), 4);
+    EXPECT_GE(std::abs(e.start_mean.x() - e.light_x), 4);
+    EXPECT_GE(std::abs(e.goal.x() - e.light_x), 4);
+    EXPECT_TRUE((e.goal.array() >= 0).all() && (e.goal.array() <= 8).all());
+  }
+}
+
+TEST(Rules, LightDarkEpisodeRoundTripsThroughTheScene) {
+  const Scene s = testing::lightdark(11);
+  const auto e = rules::lightdark_episode_of(s);
+  ASSERT_EQ(s.regions_of(RegionKind::Light).size(), 1u);
+  const Region& light = *s.regions_of(RegionKind::Light).front();
+  EXPECT_TRUE(light.contains({e.light_x + 0.29, 3, 0.5}));
+  EXPECT_FALSE(light.contains({e.light_x + 0.31, 3, 0.5}));
+  const Region& goal = *s.regions_of(RegionKind::Goal).front();
+  EXPECT_TRUE(goal.contains({e.goal.x() + 0.49, e.goal.y(), 0.5}));
+  Scene empty = s;
+  empty.params.extra.erase("light_x");
+  EXPECT_THROW(rules::lightdark_episode_of(empty), std::invalid_argument);
+}
+
+TEST(Rules, TargetFleesTheClosestDrone) {
+  rules::DroneTagRules r;
+  r.bounds.hi = {30, 30, 4};
+  Rng rng(4);
+  const std::array<Eigen::Vector3d, 2> drones{Eigen::Vector3d(10, 10, 2),
+                                              Eigen::Vector3d(20, 20, 2)};
+  const Eigen::Vector3d next = rules::target_step(r, {13, 10, 2}, drones, rng);
+  EXPECT_TRUE(next.isApprox(Eigen::Vector3d(13.5, 10, 2)));
+}
+
+TEST(Rules, TargetTeleportsAcrossTheBoundary) {
+  rules::DroneTagRules r;
+  r.bounds.hi = {30, 30, 4};
+  Rng rng(5);
+  const std::array<Eigen::Vector3d, 1> drones{Eigen::Vector3d(27, 15, 2)};
+  // Fleeing east from x = 29.8 leaves the box: it reappears at the west side.
+  const Eigen::Vector3d next = rules::target_step(r, {29.8, 15, 2}, drones, rng);
+  EXPECT_NEAR(next.x(), 0.3, 1e-9);
+  EXPECT_NEAR(next.y(), 15, 1e-9);
+}
+
+TEST(Rules, TargetWandersByCardinalStepsWhenAlone) {
+  rules::DroneTagRules r;
+  r.bounds.hi = {30, 30, 4};
+  Rng rng(6);
+  const std::array<Eigen::Vector3d, 1> drones{Eigen::Vector3d(2, 2, 2)};
+  for (int i = 0; i < 50; ++i) {
+    const Eigen::Vector3d next = rules::target_step(r, {15, 15, 2}, drones, rng);
+    EXPECT_NEAR((next - Eigen::Vector3d(15, 15, 2)).norm(), 0.5, 1e-9);
+  }
+  EXPECT_TRUE(rules::target_sensed(r, drones, {5, 5, 2}));
+  EXPECT_FALSE(rules::target_sensed(r, drones, {6, 6, 2}));
+  EXPECT_TRUE(rules::target_captured(r, drones, {3, 3, 2}));
+}
+
+TEST(Rules, NavigationOutcomePrefersDangerAndEndsAtTheHorizon) {
+  const Scene s = testing::small_maze();
+  const auto goals = s.regions_of(RegionKind::Goal), dangers = s.regions_of(RegionKind::Danger);
+  auto out = rules::navigation_outcome(goals, dangers, {18, 18, 0}, true, s.params, 5, 0);
+  EXPECT_TRUE(out.goal && out.terminal);
+  EXPECT_DOUBLE_EQ(out.reward, s.params.step_reward + s.params.goal_reward);
+  out = rules::navigation_outcome(goals, dangers, {13, 8, 0.5}, true, s.params, 5, 0);
+  EXPECT_TRUE(out.danger && out.terminal);
+  out = rules::navigation_outcome(goals, dangers, {1, 1, 0.5}, true, s.params, 200, -100);
+  EXPECT_TRUE(out.terminal && !out.goal && !out.danger);
+  EXPECT_DOUBLE_EQ(out.reward, s.params.step_reward - 100);
+}
+
+}  // namespace
+}  // namespace ropras3::planner::pomdp
