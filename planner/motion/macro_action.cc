@@ -1,0 +1,171 @@
+#include "planner/motion/macro_action.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "planner/motion/geometry.h"
+
+namespace ropras3::planner::motion {
+
+namespace {
+
+using Eigen::Vector3d;
+
+// One robot walking a polyline of waypoints on the move lattice.
+struct Walker {
+  Vector3d pos, from;  // where it is, and the start of the segment it follows
+  int next = 1;        // the waypoint it heads for
+  int last_move = -1;
+  bool done = false;
+};
+
+Vector3d waypoint(std::span<const double> path, int stride, int offset, int i, int dims,
+                  double fixed_z) {
+  const double* w = path.data() + std::size_t(i) * stride + offset;
+  return {w[0], w[1], dims == 2 ? fixed_z : w[2]};
+}
+
+// The moves that bring the walker closer to its waypoint along an axis, best first (nearest
+// the segment it follows); advances past waypoints already reached. Returns how many.
+int progress_moves(Walker& w, std::span<const double> path, int stride, int offset, int count,
+                   int dims, double fixed_z, double step, std::array<Move, kMaxMoves>& out) {
+  while (!w.done) {
+    const Vector3d target = waypoint(path, stride, offset, w.next, dims, fixed_z);
+    const Vector3d diff = target - w.pos;
+    int n = 0;
+    std::array<double, kMaxMoves> score{};
+    for (int axis = 0; axis < dims; ++axis) {
+      if (std::abs(diff[axis]) <= 0.5 * step) continue;
+      const Move m = make_move(axis, diff[axis] > 0 ? 1 : -1);
+      score[n] = sq_dist_point_segment(w.pos + move_delta(m, step), w.from, target);
+      out[n++] = m;
+    }
+    if (n > 0) {
+      for (int i = 1; i < n; ++i)  // insertion sort of at most three moves
+        for (int j = i; j > 0 && score[j] < score[j - 1]; --j) {
+          std::swap(score[j], score[j - 1]);
+          std::swap(out[j], out[j - 1]);
+        }
+      return n;
+    }
+    w.from = target;
+    if (++w.next == count) w.done = true;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Fashioned fashion_macro(const SimdChecker& checker, std::span<const double> path, int dims,
+                        const MacroOptions& o) {
+  Fashioned f;
+  f.action.robots = 1;
+  const int count = int(path.size()) / dims;
+  if (count == 0) return f;
+  const double z = checker.robot().fixed_z;
+  Walker w;
+  w.pos = w.from = waypoint(path, dims, 0, 0, dims, z);
+  w.done = count == 1;
+  std::array<Move, kMaxMoves> moves;
+  while (int(f.action.moves.size()) < o.max_steps) {
+    const int n = progress_moves(w, path, dims, 0, count, dims, z, o.step_size, moves);
+    if (n == 0) break;
+    bool moved = false;
+    for (int i = 0; i < n && !moved; ++i) {
+      const Vector3d to = w.pos + move_delta(moves[i], o.step_size);
+      if (checker.motion_valid(w.pos, to, o.resolution)) {
+        w.pos = to;
+        f.action.moves.push_back(moves[i]);
+        moved = true;
+      }
+    }
+    if (!moved) break;
+  }
+  progress_moves(w, path, dims, 0, count, dims, z, o.step_size, moves);
+  f.reached = w.done;
+  return f;
+}
+
+Fashioned fashion_team_macro(const SimdChecker& checker, std::span<const double> path,
+                             const MacroOptions& o) {
+  Fashioned f;
+  const int robots = checker.robot().count;
+  const int stride = 3 * robots;
+  f.action.robots = robots;
+  const int count = int(path.size()) / stride;
+  if (count == 0) return f;
+  constexpr int kMaxTeam = 8;
+  if (robots > kMaxTeam) return f;
+  std::array<Walker, kMaxTeam> w;
+  std::array<double, 3 * kMaxTeam> here{}, there{};
+  for (int r = 0; r < robots; ++r) {
+    w[r].pos = w[r].from = waypoint(path, stride, 3 * r, 0, 3, 0);
+    w[r].done = count == 1;
+  }
+  std::array<Move, kMaxMoves> moves;
+  std::array<Move, kMaxTeam> joint{};
+  const double step = o.step_size;
+  for (int s = 0; s < o.max_steps; ++s) {
+    bool all_done = true;
+    bool stuck = false;
+    std::array<Vector3d, kMaxTeam> next;
+    for (int r = 0; r < robots && !stuck; ++r) {
+      int n = progress_moves(w[r], path, stride, 3 * r, count, 3, 0, step, moves);
+      all_done = all_done && w[r].done;
+      if (n == 0) {
+        // At its end: back along the last move's axis, else any free move.
+        n = 0;
+        if (w[r].last_move >= 0) {
+          moves[n++] = Move(w[r].last_move ^ 1);
+          moves[n++] = Move(w[r].last_move);
+        }
+        for (int m = 0; m < kMaxMoves; ++m)
+          if (m != w[r].last_move && (w[r].last_move < 0 || m != (w[r].last_move ^ 1)))
+            moves[n++] = Move(m);
+      }
+      bool chosen = false;
+      for (int i = 0; i < n && !chosen; ++i) {
+        const Vector3d to = w[r].pos + move_delta(moves[i], step);
+        if (!checker.motion_valid(w[r].pos, to, o.resolution)) continue;
+        bool apart = true;
+        for (int q = 0; q < robots && apart; ++q) {
+          if (q == r) continue;
+          const Vector3d other = q < r ? next[q] : w[q].pos;
+          const Vector3d d = to - other;
+          apart = checker.robot().shape == RobotShape::Box
+                      ? (d.array().abs() > 2 * checker.robot().half.array()).any()
+                      : d.squaredNorm() > 4 * checker.robot().radius * checker.robot().radius;
+        }
+        if (!apart) continue;
+        next[r] = to;
+        joint[r] = moves[i];
+        chosen = true;
+      }
+      stuck = !chosen;
+    }
+    if (all_done || stuck) break;
+    for (int r = 0; r < robots; ++r)
+      for (int k = 0; k < 3; ++k) {
+        here[3 * r + k] = w[r].pos[k];
+        there[3 * r + k] = next[r][k];
+      }
+    if (!checker.team_motion_valid(std::span<const double>(here.data(), stride),
+                                   std::span<const double>(there.data(), stride), o.resolution))
+      break;
+    for (int r = 0; r < robots; ++r) {
+      w[r].pos = next[r];
+      w[r].last_move = joint[r];
+      f.action.moves.push_back(joint[r]);
+    }
+  }
+  bool done = true;
+  for (int r = 0; r < robots; ++r) {
+    progress_moves(w[r], path, stride, 3 * r, count, 3, 0, step, moves);
+    done = done && w[r].done;
+  }
+  f.reached = done;
+  return f;
+}
+
+}  // namespace ropras3::planner::motion

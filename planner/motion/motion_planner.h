@@ -1,0 +1,96 @@
+// MotionPlanner: the reference policy's SBMP as the POMDP planner uses it. Built once per
+// scene, it answers free-space queries for the generative model (valid, step_valid) and plans
+// RRT-Connect paths turned into macro actions. Type-erased over the configuration dimension:
+// 2 (x, y at robot.fixed_z), 3, or 3 * count for a team.
+//
+// Thread safety: every method is const. plan() with a caller-owned Workspace allocates nothing
+// while it searches; plan() without one borrows a Workspace from an internal pool (a mutex
+// guards only the borrowing), so one planner can serve all episode threads at once.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "planner/motion/rrt_connect.h"
+#include "planner/motion/rrt_settings.h"
+#include "planner/moves.h"
+#include "planner/random.h"
+#include "planner/scene.h"
+
+namespace ropras3::planner::motion {
+
+struct PlanResult {
+  // Solved: a collision-free path was found (status says why not otherwise: invalid start or
+  // goal, or the iteration, time or node cap). A failed plan has an empty path and an empty
+  // macro action (0 steps): the caller decides what to do, and counts the failure.
+  bool solved = false;
+  PlanStatus status = PlanStatus::IterationCap;
+  int dims = 0;
+  std::vector<double> path;  // waypoints of dims coordinates, start first, goal last
+  // The path as primitive moves (per robot for teams), each valid in the discrete model,
+  // capped at max_steps; possibly shorter when a step towards the path is blocked.
+  MacroAction macro;
+  bool macro_reaches_goal = false;  // the moves end within step_size / 2 of the goal per axis
+  int iterations = 0;
+  std::uint64_t states_checked = 0;  // configurations checked (SIMD lanes included)
+  double seconds = 0;
+
+  int waypoints() const { return dims > 0 ? int(path.size()) / dims : 0; }
+  std::span<const double> waypoint(int i) const {
+    return std::span<const double>(path).subspan(std::size_t(i) * dims, dims);
+  }
+};
+
+class MotionPlanner {
+ public:
+  // Scratch for one plan() at a time: the trees, k-d links and path buffer.
+  class Workspace {
+   public:
+    virtual ~Workspace() = default;
+  };
+
+  // The planner of the scene's robot(s): dims() = robot.dims for one robot, 3 * count for a
+  // team (teams of 4). Throws std::invalid_argument for an unusable robot or setting.
+  static std::unique_ptr<MotionPlanner> create(const Scene& scene, const RrtSettings& = {});
+  // One robot of the scene's shape alone (a team's drones planned one at a time, ignoring
+  // each other): dims() = robot.dims.
+  static std::unique_ptr<MotionPlanner> create_single(const Scene& scene, const RrtSettings& = {});
+  virtual ~MotionPlanner() = default;
+
+  virtual int dims() const = 0;
+  virtual int robots() const = 0;
+  // The resolved settings (defaults filled in).
+  virtual const RrtSettings& settings() const = 0;
+
+  // A configuration of dims() coordinates (exact checks, touching is a collision).
+  virtual bool valid(std::span<const double> q) const = 0;
+  // One robot centred at c (2-D robots: c.z() = robot.fixed_z).
+  virtual bool valid(const Eigen::Vector3d& c) const = 0;
+  // One robot's primitive move from -> to: both ends and the points between them, at most
+  // settings().resolution apart, valid. A move that fails leaves the robot in place in the
+  // generative model; macro actions only contain moves that pass.
+  virtual bool step_valid(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const = 0;
+
+  virtual std::unique_ptr<Workspace> make_workspace() const = 0;
+  // Plans start -> goal (dims() coordinates each) and fashions the macro action (at most
+  // max_steps joint steps). Deterministic for a given Rng state when the iteration cap, not
+  // the time cap, ends a failed search. `out` is overwritten; reusing one avoids allocation.
+  virtual void plan(std::span<const double> start, std::span<const double> goal, Rng& rng,
+                    int max_steps, Workspace& ws, PlanResult& out) const = 0;
+  PlanResult plan(std::span<const double> start, std::span<const double> goal, Rng& rng,
+                  int max_steps, Workspace& ws) const;
+  PlanResult plan(std::span<const double> start, std::span<const double> goal, Rng& rng,
+                  int max_steps) const;
+  // One robot between two centres (the first dims() coordinates are used).
+  PlanResult plan_point(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, Rng& rng,
+                        int max_steps) const;
+
+ protected:
+  virtual std::unique_ptr<Workspace> borrow() const = 0;
+  virtual void give_back(std::unique_ptr<Workspace> ws) const = 0;
+};
+
+}  // namespace ropras3::planner::motion

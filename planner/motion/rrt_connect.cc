@@ -1,0 +1,210 @@
+#include "planner/motion/rrt_connect.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace ropras3::planner::motion {
+
+const char* to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::Solved:
+      return "solved";
+    case PlanStatus::InvalidStart:
+      return "invalid start";
+    case PlanStatus::InvalidGoal:
+      return "invalid goal";
+    case PlanStatus::IterationCap:
+      return "iteration cap";
+    case PlanStatus::TimeCap:
+      return "time cap";
+    case PlanStatus::NodeCap:
+      return "node cap";
+  }
+  return "?";
+}
+
+template <int D>
+bool ConfigChecker<D>::valid(const double* q) const {
+  if constexpr (D == 2)
+    return checker_->valid({q[0], q[1], fixed_z_});
+  else if constexpr (D == 3)
+    return checker_->valid({q[0], q[1], q[2]});
+  else
+    return checker_->team_valid(std::span<const double>(q, D));
+}
+
+template <int D>
+bool ConfigChecker<D>::motion_valid(const double* a, const double* b, std::uint64_t* states) const {
+  if constexpr (D == 2)
+    return checker_->motion_valid({a[0], a[1], fixed_z_}, {b[0], b[1], fixed_z_}, resolution_,
+                                  states);
+  else if constexpr (D == 3)
+    return checker_->motion_valid({a[0], a[1], a[2]}, {b[0], b[1], b[2]}, resolution_, states);
+  else
+    return checker_->team_motion_valid(std::span<const double>(a, D), std::span<const double>(b, D),
+                                       resolution_, states);
+}
+
+template <int D>
+RrtConnect<D>::Workspace::Workspace(int cap) : capacity(cap) {
+  for (Tree& t : trees) {
+    t.pts.resize(std::size_t(cap) * D);
+    t.parent.resize(cap);
+    t.kd.reserve(cap);
+  }
+  path.resize(std::size_t(2 * cap) * D);
+}
+
+template <int D>
+RrtConnect<D>::RrtConnect(const Space& space, const ConfigChecker<D>& checker,
+                          const RrtSettings& settings)
+    : space_(space), checker_(checker), settings_(settings) {}
+
+template <int D>
+int RrtConnect<D>::add(Tree& t, const double* q, int parent) const {
+  const int id = t.size++;
+  std::copy(q, q + D, t.pts.data() + std::size_t(id) * D);
+  t.parent[id] = parent;
+  t.kd.insert(t.pts.data());
+  return id;
+}
+
+// One RRT extension of t towards target, repeated while it advances (connect) when `connect`
+// is wanted by the caller: grows from the nearest node by at most `range` per step.
+template <int D>
+bool RrtConnect<D>::grow(Tree& t, const double* target, int& added, std::uint64_t& states,
+                         bool& reached) const {
+  int from = t.kd.nearest(t.pts.data(), target);
+  double q[D];
+  reached = ConfigSpace<D>::steer(&t.pts[std::size_t(from) * D], target, settings_.range, q);
+  if (t.size >= settings_.max_nodes) return false;
+  if (!checker_.motion_valid(&t.pts[std::size_t(from) * D], q, &states)) return false;
+  added = add(t, q, from);
+  return true;
+}
+
+template <int D>
+void RrtConnect<D>::extract(const Workspace& ws, int tree_a, int node_a, int node_b,
+                            Workspace& out) const {
+  // tree_a's branch from its root to node_a, then tree b's from node_b (the same point as
+  // node_a) up to its root; reversed when tree_a grew from the goal.
+  const Tree& a = ws.trees[tree_a];
+  const Tree& b = ws.trees[1 - tree_a];
+  int n = 0;
+  for (int v = node_a; v >= 0; v = a.parent[v]) ++n;
+  int i = n - 1;
+  for (int v = node_a; v >= 0; v = a.parent[v], --i)
+    std::copy_n(&a.pts[std::size_t(v) * D], D, &out.path[std::size_t(i) * D]);
+  for (int v = b.parent[node_b]; v >= 0; v = b.parent[v], ++n)
+    std::copy_n(&b.pts[std::size_t(v) * D], D, &out.path[std::size_t(n) * D]);
+  out.path_size = n;
+  if (tree_a == 1)
+    for (int lo = 0, hi = n - 1; lo < hi; ++lo, --hi)
+      std::swap_ranges(&out.path[std::size_t(lo) * D], &out.path[std::size_t(lo) * D] + D,
+                       &out.path[std::size_t(hi) * D]);
+}
+
+template <int D>
+void RrtConnect<D>::shortcut(Workspace& ws, Rng& rng, std::uint64_t& states) const {
+  double* p = ws.path.data();
+  auto remove_between = [&](int i, int j) {  // keeps waypoints i and j, drops those between
+    std::copy(p + std::size_t(j) * D, p + std::size_t(ws.path_size) * D,
+              p + std::size_t(i + 1) * D);
+    ws.path_size -= j - i - 1;
+  };
+  for (int k = 0; k < settings_.shortcut_attempts && ws.path_size > 2; ++k) {
+    int i = int(rng.below(ws.path_size)), j = int(rng.below(ws.path_size));
+    if (i > j) std::swap(i, j);
+    if (j - i < 2) continue;
+    if (checker_.motion_valid(p + std::size_t(i) * D, p + std::size_t(j) * D, &states))
+      remove_between(i, j);
+  }
+  // A last greedy pass on short paths: from each waypoint, jump to the farthest one visible.
+  if (ws.path_size > 48) return;
+  for (int i = 0; i + 2 < ws.path_size; ++i)
+    for (int j = ws.path_size - 1; j >= i + 2; --j)
+      if (checker_.motion_valid(p + std::size_t(i) * D, p + std::size_t(j) * D, &states)) {
+        remove_between(i, j);
+        break;
+      }
+}
+
+template <int D>
+typename RrtConnect<D>::Outcome RrtConnect<D>::plan(const double* start, const double* goal,
+                                                    Rng& rng, Workspace& ws) const {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  Outcome out;
+  ws.path_size = 0;
+  if (!checker_.valid(start)) {
+    out.status = PlanStatus::InvalidStart;
+    return out;
+  }
+  if (!checker_.valid(goal)) {
+    out.status = PlanStatus::InvalidGoal;
+    return out;
+  }
+  out.states_checked = 2;
+  // A straight line is the commonest answer in open space.
+  if (checker_.motion_valid(start, goal, &out.states_checked)) {
+    std::copy_n(start, D, ws.path.data());
+    std::copy_n(goal, D, ws.path.data() + D);
+    ws.path_size = 2;
+    out.status = PlanStatus::Solved;
+    return out;
+  }
+  for (Tree& t : ws.trees) {
+    t.size = 0;
+    t.kd.clear();
+  }
+  add(ws.trees[0], start, -1);
+  add(ws.trees[1], goal, -1);
+  int grow_from = 0;  // the tree extended towards the sample; the other connects to it
+  double sample[D];
+  for (out.iterations = 0; out.iterations < settings_.max_iterations; ++out.iterations) {
+    if (settings_.max_seconds > 0 && (out.iterations & 31) == 31 &&
+        std::chrono::duration<double>(Clock::now() - t0).count() > settings_.max_seconds) {
+      out.status = PlanStatus::TimeCap;
+      return out;
+    }
+    Tree& ta = ws.trees[grow_from];
+    Tree& tb = ws.trees[1 - grow_from];
+    if (ta.size >= settings_.max_nodes || tb.size >= settings_.max_nodes) {
+      out.status = PlanStatus::NodeCap;
+      return out;
+    }
+    if (rng.bernoulli(settings_.goal_bias))
+      std::copy_n(tb.pts.data(), D, sample);
+    else
+      space_.sample(rng, sample);
+    int a_new = -1;
+    bool reached = false;
+    if (grow(ta, sample, a_new, out.states_checked, reached)) {
+      // Connect: step tb towards the new node until it arrives or is blocked.
+      const double* target = &ta.pts[std::size_t(a_new) * D];
+      int b_new = -1;
+      bool arrived = false;
+      while (grow(tb, target, b_new, out.states_checked, arrived)) {
+        if (arrived) {
+          extract(ws, grow_from, a_new, b_new, ws);
+          shortcut(ws, rng, out.states_checked);
+          out.status = PlanStatus::Solved;
+          ++out.iterations;
+          return out;
+        }
+      }
+    }
+    grow_from = 1 - grow_from;
+  }
+  out.status = PlanStatus::IterationCap;
+  return out;
+}
+
+template class ConfigChecker<2>;
+template class ConfigChecker<3>;
+template class ConfigChecker<12>;
+template class RrtConnect<2>;
+template class RrtConnect<3>;
+template class RrtConnect<12>;
+
+}  // namespace ropras3::planner::motion

@@ -1,0 +1,83 @@
+// RrtConnect<D>: bidirectional RRT (Kuffner & LaValle's RRT-Connect) in a ConfigSpace<D>,
+// with k-d tree nearest neighbours, goal bias and random shortcutting of the found path.
+// Seeded (same Rng state, same path when the iteration cap binds before the time cap) and
+// allocation-free once a Workspace is sized: trees, k-d links, the path and its scratch are all
+// preallocated. The planner is const; concurrent calls need one Workspace each.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "planner/motion/config_space.h"
+#include "planner/motion/kd_tree.h"
+#include "planner/motion/rrt_settings.h"
+#include "planner/motion/simd_checker.h"
+#include "planner/random.h"
+
+namespace ropras3::planner::motion {
+
+// Why a plan ended.
+enum class PlanStatus { Solved, InvalidStart, InvalidGoal, IterationCap, TimeCap, NodeCap };
+const char* to_string(PlanStatus s);
+
+// The validity checks of ConfigSpace<D> configurations through a SimdChecker: D = 2 puts the
+// robot at z = fixed_z, D = 3 is one robot, D = 3 * count a team.
+template <int D>
+class ConfigChecker {
+ public:
+  ConfigChecker(const SimdChecker& checker, double resolution)
+      : checker_(&checker), resolution_(resolution), fixed_z_(checker.robot().fixed_z) {}
+  bool valid(const double* q) const;
+  bool motion_valid(const double* a, const double* b, std::uint64_t* states) const;
+  double resolution() const { return resolution_; }
+
+ private:
+  const SimdChecker* checker_;
+  double resolution_;
+  double fixed_z_;
+};
+
+template <int D>
+class RrtConnect {
+ public:
+  using Space = ConfigSpace<D>;
+
+  struct Tree {
+    std::vector<double> pts;  // node i at pts[i * D]
+    std::vector<int> parent;
+    KdTree<D> kd;
+    int size = 0;
+  };
+  struct Workspace {
+    explicit Workspace(int capacity);
+    int capacity;
+    Tree trees[2];
+    std::vector<double> path;  // waypoints, D each
+    int path_size = 0;
+  };
+  struct Outcome {
+    PlanStatus status = PlanStatus::IterationCap;
+    int iterations = 0;
+    std::uint64_t states_checked = 0;
+  };
+
+  // settings must be resolved (resolve_settings).
+  RrtConnect(const Space& space, const ConfigChecker<D>& checker, const RrtSettings& settings);
+  int capacity() const { return settings_.max_nodes; }
+
+  // Plans start -> goal; on success ws.path holds the shortcut path (start first, goal last).
+  Outcome plan(const double* start, const double* goal, Rng& rng, Workspace& ws) const;
+
+ private:
+  int add(Tree& t, const double* q, int parent) const;
+  bool grow(Tree& t, const double* target, int& added, std::uint64_t& states, bool& reached) const;
+  void extract(const Workspace& ws, int tree_a, int node_a, int node_b, Workspace& out) const;
+  void shortcut(Workspace& ws, Rng& rng, std::uint64_t& states) const;
+
+  Space space_;
+  ConfigChecker<D> checker_;
+  RrtSettings settings_;
+};
+
+}  // namespace ropras3::planner::motion

@@ -1,0 +1,264 @@
+// RRT-Connect through the MotionPlanner facade: paths re-validated by the scalar checker at a
+// finer resolution, macro actions replayed step by step, determinism, failure within caps.
+#include "planner/motion/motion_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "planner/motion/scalar_checker.h"
+#include "planner/motion/synthetic_scenes.h"
+
+namespace ropras3::planner::motion {
+namespace {
+
+using Eigen::Vector3d;
+
+Vector3d centre_of(const std::vector<double>& q, int dims, double fixed_z, int robot = 0) {
+  return {q[3 * robot], q[3 * robot + 1], dims == 2 ? fixed_z : q[3 * robot + 2]};
+}
+
+Vector3d point(std::span<const double> w, int dims, double fixed_z) {
+  return {w[0], w[1], dims == 2 ? fixed_z : w[2]};
+}
+
+// Every edge is valid for the scalar checker at `resolution`.
+void expect_path_valid(const PlanResult& r, const Scene& scene, const std::vector<double>& start,
+                       const std::vector<double>& goal, double resolution) {
+  ASSERT_TRUE(r.solved) << to_string(r.status);
+  ASSERT_GE(r.waypoints(), 2);
+  const ScalarChecker scalar(scene);
+  const int d = r.dims;
+  for (int i = 0; i < d; ++i) {
+    EXPECT_EQ(r.waypoint(0)[i], start[i]);
+    EXPECT_EQ(r.waypoint(r.waypoints() - 1)[i], goal[i]);
+  }
+  for (int i = 0; i + 1 < r.waypoints(); ++i) {
+    if (d == 12) {
+      EXPECT_TRUE(scalar.team_motion_valid(r.waypoint(i), r.waypoint(i + 1), resolution))
+          << "edge " << i;
+    } else {
+      const double z = scene.robot.fixed_z;
+      EXPECT_TRUE(scalar.motion_valid(point(r.waypoint(i), d, z), point(r.waypoint(i + 1), d, z),
+                                      resolution))
+          << "edge " << i;
+    }
+  }
+}
+
+// Replays the macro action from the start: every primitive step is valid in the discrete
+// model, and a team never overlaps.
+void expect_macro_valid(const PlanResult& r, const Scene& scene, const std::vector<double>& start,
+                        double resolution, int max_steps) {
+  const ScalarChecker scalar(scene);
+  const int robots = r.macro.robots;
+  ASSERT_LE(r.macro.steps(), max_steps);
+  std::vector<Vector3d> pos;
+  for (int k = 0; k < robots; ++k)
+    pos.push_back(robots == 1 ? centre_of(start, r.dims, scene.robot.fixed_z)
+                              : centre_of(start, 3, 0, k));
+  for (int s = 0; s < r.macro.steps(); ++s) {
+    for (int k = 0; k < robots; ++k) {
+      const Move m = r.macro.at(s, k);
+      ASSERT_LT(int(m), 2 * scene.robot.dims);
+      const Vector3d to = pos[k] + move_delta(m, scene.params.step_size);
+      ASSERT_TRUE(scalar.motion_valid(pos[k], to, resolution)) << "step " << s << " robot " << k;
+      pos[k] = to;
+    }
+    if (robots > 1) {
+      ASSERT_TRUE(scalar.valid_team(pos)) << "step " << s;
+    }
+  }
+}
+
+TEST(MotionPlanner, MazePathsAndMacroActionsAreValid) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const Problem p = maze_problem(seed);
+    RrtSettings settings;
+    settings.max_seconds = 0;  // deterministic: the iteration cap only
+    auto planner = MotionPlanner::create(p.scene, settings);
+    ASSERT_EQ(planner->dims(), 2);
+    Rng rng(seed);
+    const PlanResult r = planner->plan(p.start, p.goal, rng, 400);
+    const double res = planner->settings().resolution;
+    expect_path_valid(r, p.scene, p.start, p.goal, res);
+    expect_macro_valid(r, p.scene, p.start, res, 400);
+    EXPECT_GT(r.macro.steps(), 90);  // corners to corners: at least 90 unit steps
+    EXPECT_GT(r.states_checked, 0u);
+  }
+}
+
+TEST(MotionPlanner, GrownRobotMakesEdgesValidAtFinerResolution) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const Problem p = random3d_problem(400, seed);
+    RrtSettings settings;
+    settings.max_seconds = 0;
+    settings.resolution = 0.2;
+    settings.margin = 0.1;  // half the resolution: the sampled edges cover the swept robot
+    auto planner = MotionPlanner::create(p.scene, settings);
+    Rng rng(seed);
+    const PlanResult r = planner->plan(p.start, p.goal, rng, 100);
+    if (!r.solved) continue;  // random scenes are not solvable by construction
+    expect_path_valid(r, p.scene, p.start, p.goal, 0.2 / 7);
+    expect_macro_valid(r, p.scene, p.start, 0.2, 100);
+  }
+}
+
+TEST(MotionPlanner, Random3DSolvesMostProblems) {
+  int solved = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const Problem p = random3d_problem(200, seed);
+    RrtSettings settings;
+    settings.max_seconds = 0;
+    auto planner = MotionPlanner::create(p.scene, settings);
+    Rng rng(seed);
+    const PlanResult r = planner->plan(p.start, p.goal, rng, 60);
+    if (!r.solved) continue;
+    ++solved;
+    expect_path_valid(r, p.scene, p.start, p.goal, planner->settings().resolution);
+    expect_macro_valid(r, p.scene, p.start, planner->settings().resolution, 60);
+  }
+  EXPECT_GE(solved, 7);
+}
+
+TEST(MotionPlanner, DroneTeamPathsAndJointMacroActions) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const Problem p = drones_problem(seed);
+    RrtSettings settings;
+    settings.max_seconds = 0;
+    auto planner = MotionPlanner::create(p.scene, settings);
+    ASSERT_EQ(planner->dims(), 12);
+    ASSERT_EQ(planner->robots(), 4);
+    Rng rng(seed);
+    const PlanResult r = planner->plan(p.start, p.goal, rng, 80);
+    expect_path_valid(r, p.scene, p.start, p.goal, planner->settings().resolution);
+    expect_macro_valid(r, p.scene, p.start, planner->settings().resolution, 80);
+    EXPECT_EQ(r.macro.robots, 4);
+    EXPECT_GT(r.macro.steps(), 0);
+  }
+}
+
+TEST(MotionPlanner, SingleDronePlannerInTeamScene) {
+  const Problem p = drones_problem(9);
+  auto planner = MotionPlanner::create_single(p.scene);
+  ASSERT_EQ(planner->dims(), 3);
+  Rng rng(3);
+  const std::vector<double> start(p.start.begin(), p.start.begin() + 3);
+  const std::vector<double> goal(p.goal.begin(), p.goal.begin() + 3);
+  const PlanResult r = planner->plan(start, goal, rng, 200);
+  expect_path_valid(r, p.scene, start, goal, planner->settings().resolution);
+  expect_macro_valid(r, p.scene, start, planner->settings().resolution, 200);
+  EXPECT_TRUE(r.macro_reaches_goal);
+  const PlanResult same = [&] {
+    Rng again(3);
+    return planner->plan_point(Vector3d(start[0], start[1], start[2]),
+                               Vector3d(goal[0], goal[1], goal[2]), again, 200);
+  }();
+  EXPECT_EQ(same.path, r.path);
+}
+
+TEST(MotionPlanner, SameSeedSamePath) {
+  const Problem p = maze_problem(5);
+  RrtSettings settings;
+  settings.max_seconds = 0;
+  auto planner = MotionPlanner::create(p.scene, settings);
+  auto ws = planner->make_workspace();
+  Rng a(42), b(42), c(43);
+  const PlanResult ra = planner->plan(p.start, p.goal, a, 300, *ws);
+  const PlanResult rb = planner->plan(p.start, p.goal, b, 300, *ws);
+  const PlanResult rc = planner->plan(p.start, p.goal, c, 300, *ws);
+  ASSERT_TRUE(ra.solved);
+  EXPECT_EQ(ra.path, rb.path);
+  EXPECT_EQ(ra.macro, rb.macro);
+  EXPECT_EQ(ra.iterations, rb.iterations);
+  EXPECT_NE(ra.path, rc.path);
+}
+
+TEST(MotionPlanner, ConcurrentPlansMatchSerialOnes) {
+  const Problem p = maze_problem(6);
+  RrtSettings settings;
+  settings.max_seconds = 0;
+  auto planner = MotionPlanner::create(p.scene, settings);
+  std::vector<PlanResult> serial(4), parallel(4);
+  for (int i = 0; i < 4; ++i) {
+    Rng rng(100 + i);
+    serial[i] = planner->plan(p.start, p.goal, rng, 200);
+  }
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 4; ++i)
+    threads.emplace_back([&, i] {
+      Rng rng(100 + i);
+      parallel[i] = planner->plan(p.start, p.goal, rng, 200);
+    });
+  for (auto& t : threads) t.join();
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(serial[i].path, parallel[i].path) << i;
+}
+
+TEST(MotionPlanner, UnsolvableFailsWithinItsCaps) {
+  Problem p = maze_problem(7);
+  // Wall the goal cell in completely.
+  Box cage;
+  cage.center = {47.5, 47.5, 0.5};
+  cage.half = {2.5, 2.5, 0.5};
+  for (int side = 0; side < 4; ++side) {
+    Box w = cage;
+    const int axis = side / 2;
+    w.center[axis] += (side % 2 ? -1 : 1) * 2;
+    w.half[axis] = 0.2;
+    p.scene.boxes.push_back(w);
+  }
+  RrtSettings settings;
+  settings.max_seconds = 0;
+  settings.max_iterations = 1500;
+  auto planner = MotionPlanner::create(p.scene, settings);
+  Rng rng(1);
+  const PlanResult r = planner->plan(p.start, p.goal, rng, 100);
+  EXPECT_FALSE(r.solved);
+  EXPECT_EQ(r.status, PlanStatus::IterationCap);
+  EXPECT_EQ(r.iterations, 1500);
+  EXPECT_TRUE(r.path.empty());
+  EXPECT_EQ(r.macro.steps(), 0);
+
+  settings.max_iterations = 1'000'000;
+  settings.max_seconds = 0.02;
+  auto timed = MotionPlanner::create(p.scene, settings);
+  const PlanResult t = timed->plan(p.start, p.goal, rng, 100);
+  EXPECT_FALSE(t.solved);
+  EXPECT_TRUE(t.status == PlanStatus::TimeCap || t.status == PlanStatus::NodeCap)
+      << to_string(t.status);
+
+  const std::vector<double> inside_wall = {25, 0.1};
+  const PlanResult bad = planner->plan(inside_wall, p.goal, rng, 10);
+  EXPECT_EQ(bad.status, PlanStatus::InvalidStart);
+}
+
+TEST(MotionPlanner, StepValidMatchesTheScalarChecker) {
+  const Problem p = maze_problem(8);
+  auto planner = MotionPlanner::create(p.scene);
+  const ScalarChecker scalar(p.scene);
+  Rng rng(2);
+  const double res = planner->settings().resolution;
+  for (int i = 0; i < 20000; ++i) {
+    const Vector3d from(rng.uniform(0, 50), rng.uniform(0, 50), 0.5);
+    const Vector3d to = from + move_delta(Move(rng.below(4)), 1.0);
+    ASSERT_EQ(planner->step_valid(from, to), scalar.motion_valid(from, to, res));
+    ASSERT_EQ(planner->valid(from), scalar.valid(from));
+  }
+}
+
+TEST(MotionPlanner, RejectsBadInput) {
+  const Problem p = maze_problem(1);
+  auto planner = MotionPlanner::create(p.scene);
+  Rng rng(1);
+  const std::vector<double> three = {1, 2, 3};
+  EXPECT_THROW(planner->plan(three, p.goal, rng, 10), std::invalid_argument);
+  RrtSettings bad;
+  bad.goal_bias = 2;
+  EXPECT_THROW(MotionPlanner::create(p.scene, bad), std::invalid_argument);
+  Scene team = p.scene;
+  team.robot.count = 3;
+  EXPECT_THROW(MotionPlanner::create(team), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ropras3::planner::motion
