@@ -4,6 +4,25 @@
 #include <stdexcept>
 
 namespace ropras3::sim {
+namespace {
+
+using DataPtr = std::unique_ptr<mjData, void (*)(mjData*)>;
+
+// The camera and overlay scale are framed on a private copy of the starting state with its
+// kinematics computed, so live recording and replay frame the world identically whether or
+// not the caller has run mj_forward yet.
+struct Framing {
+  mjvCamera camera;
+  double scale;
+};
+Framing frame_world(const mjModel* model, const TraceFrame& state, const RecordOptions& o) {
+  DataPtr data(mj_makeData(model), mj_deleteData);
+  restore_state(model, data.get(), state);
+  return {make_camera(model, data.get(), o.camera, double(o.width) / o.height),
+          o.style.scale > 0 ? o.style.scale : overlay_scale(model, data.get())};
+}
+
+}  // namespace
 
 std::unique_ptr<FrameSink> make_sink(const RecordOptions& o) {
   if (!o.frames_dir.empty()) return std::make_unique<PngSequenceWriter>(o.frames_dir);
@@ -34,11 +53,15 @@ Recorder::Recorder(const mjModel* model, const mjData* data, const RecordOptions
                    std::unique_ptr<FrameSink> sink, double start_time)
     : options_(options),
       renderer_(model, options.width, options.height, options.quality),
-      camera_(make_camera(model, data, options.camera, double(options.width) / options.height)),
       clock_(options.fps, start_time),
       sink_(std::move(sink)) {
   if (!sink_) throw std::invalid_argument("Recorder needs a frame sink");
-  if (options_.style.scale <= 0) options_.style.scale = overlay_scale(model, data);
+  trace_.world = options.world;
+  trace_.fps = options.fps;
+  trace_.initial = capture_state(model, data);
+  const Framing f = frame_world(model, trace_.initial, options_);
+  camera_ = f.camera;
+  options_.style.scale = f.scale;
 }
 
 Recorder::Recorder(const mjModel* model, const mjData* data, const RecordOptions& options)
@@ -51,13 +74,41 @@ bool Recorder::on_substep(const mjModel* model, mjData* data, const OverlayData&
 }
 
 void Recorder::capture(const mjModel* model, mjData* data, const OverlayData& overlay) {
-  render_frame(renderer_, model, data, camera_, options_.overlays ? &overlay : nullptr,
+  // After mj_step the positions MuJoCo derived are those of the previous qpos; bring them up
+  // to date so the frame shows the state at data->time (the next step recomputes them
+  // anyway, and none of them feeds the solver's warm start).
+  mj_kinematics(model, data);
+  mj_comPos(model, data);
+  mj_camlight(model, data);
+  trace_.add_frame(model, data, options_.overlays ? &overlay : nullptr);
+  // Draw the overlay as stored, so a replay of the trace matches this frame exactly.
+  const int k = trace_.frames.back().overlay;
+  render_frame(renderer_, model, data, camera_, k >= 0 ? &trace_.overlays[k] : nullptr,
                options_.style, frame_);
   sink_->write(frame_);
 }
 
 void Recorder::finish() {
+  if (!options_.trace.empty()) save_trace(trace_, options_.trace);
   sink_->finish();
+}
+
+int replay(const mjModel* model, const EpisodeTrace& trace, const RecordOptions& options,
+           FrameSink& sink) {
+  DataPtr data(mj_makeData(model), mj_deleteData);
+  OffscreenRenderer renderer(model, options.width, options.height, options.quality);
+  Framing framing = frame_world(model, trace.initial, options);
+  OverlayStyle style = options.style;
+  style.scale = framing.scale;
+  Image frame;
+  for (const TraceFrame& f : trace.frames) {
+    restore_state(model, data.get(), f);
+    const OverlayData* o =
+        options.overlays && f.overlay >= 0 ? &trace.overlays[f.overlay] : nullptr;
+    render_frame(renderer, model, data.get(), framing.camera, o, style, frame);
+    sink.write(frame);
+  }
+  return int(trace.frames.size());
 }
 
 }  // namespace ropras3::sim

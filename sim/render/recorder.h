@@ -12,6 +12,7 @@
 #include "sim/render/frame_clock.h"
 #include "sim/render/offscreen.h"
 #include "sim/render/overlay.h"
+#include "sim/render/trace.h"
 #include "sim/render/video.h"
 
 namespace ropras3::sim {
@@ -26,6 +27,8 @@ struct RecordOptions {
   bool overlays = true;
   std::string video;       // MP4 to write, or empty
   std::string frames_dir;  // folder for PNG frames, or empty (takes precedence over video)
+  std::string trace;       // where finish() saves the episode's trace (for replay), or empty
+  std::string world;       // the world file, written into the trace
   VideoOptions video_options;
   OverlayStyle style;  // style.scale <= 0: chosen from the world's size
 };
@@ -55,7 +58,8 @@ class Recorder {
   bool on_substep(const mjModel* model, mjData* data, const OverlayData& overlay);
   // Captures a frame now, whatever the clock says (the final state of an episode).
   void capture(const mjModel* model, mjData* data, const OverlayData& overlay);
-  // Flushes the sink; throws what the sink throws (an ffmpeg failure with its stderr).
+  // Saves the trace (when options.trace is set), then flushes the sink; throws what the sink
+  // throws (an ffmpeg failure with its stderr), after the trace is safely written.
   void finish();
 
   int frames() const { return sink_->frames(); }
@@ -63,6 +67,7 @@ class Recorder {
   std::string describe() const { return sink_->describe(); }
   mjvCamera& camera() { return camera_; }
   OffscreenRenderer& renderer() { return renderer_; }
+  const EpisodeTrace& trace() const { return trace_; }
 
  private:
   RecordOptions options_;
@@ -71,6 +76,12 @@ class Recorder {
   FrameClock clock_;
   std::unique_ptr<FrameSink> sink_;
   Image frame_;
+  EpisodeTrace trace_;  // kept always: a few hundred bytes per frame
 };
+
+// Renders every frame of a trace into `sink` with `options`' size, camera and overlays:
+// the same frames a live recording with the same options produced. Returns the frame count.
+int replay(const mjModel* model, const EpisodeTrace& trace, const RecordOptions& options,
+           FrameSink& sink);
 
 }  // namespace ropras3::sim

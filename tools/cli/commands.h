@@ -12,4 +12,7 @@ void add_world_frame(CLI::App& world);
 // Top-level verbs.
 void add_report(CLI::App& app);
 
+// `ropras3 render RESULTS --episode K -o FILE`: replay a recorded episode (tools/cli/render.cc).
+void add_render(CLI::App& app);
+
 }  // namespace ropras3::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   world->require_subcommand(1);
   ropras3::cli::add_world_frame(*world);
   ropras3::cli::add_report(app);
+  ropras3::cli::add_render(app);
 
   try {
     app.parse(argc, argv);

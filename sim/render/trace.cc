@@ -1,0 +1,201 @@
+#include "sim/render/trace.h"
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace ropras3::sim {
+namespace {
+
+using nlohmann::json;
+
+// Overlay positions are drawn as floats; storing them as floats (widened back to double in
+// JSON) makes a replayed frame identical to the live one, bit for bit.
+json points(const std::vector<Eigen::Vector3d>& ps) {
+  json a = json::array();
+  for (const Eigen::Vector3d& p : ps)
+    for (int k = 0; k < 3; ++k) a.push_back(double(float(p[k])));
+  return a;
+}
+
+std::vector<Eigen::Vector3d> points_from(const json& a, const char* field) {
+  if (!a.is_array() || a.size() % 3 != 0)
+    throw std::runtime_error(std::string("trace: '") + field + "' must be a flat array of x, y, z");
+  std::vector<Eigen::Vector3d> out(a.size() / 3);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = {a[3 * i].get<double>(), a[3 * i + 1].get<double>(), a[3 * i + 2].get<double>()};
+  return out;
+}
+
+json point(const Eigen::Vector3d& p) {
+  return points({p});
+}
+
+json frame_json(const TraceFrame& f) {
+  return {{"t", f.time}, {"qpos", f.qpos}, {"mocap", f.mocap_pos}, {"overlay", f.overlay}};
+}
+
+TraceFrame frame_from(const json& j) {
+  TraceFrame f;
+  f.time = j.at("t").get<double>();
+  f.qpos = j.at("qpos").get<std::vector<double>>();
+  f.mocap_pos = j.at("mocap").get<std::vector<double>>();
+  f.overlay = j.value("overlay", -1);
+  return f;
+}
+
+json overlay_json(const OverlayData& o) {
+  json j = {{"particles", points(o.particles)},
+            {"plan", points(o.plan)},
+            {"step", o.step},
+            {"reward", o.reward},
+            {"planner", o.planner},
+            {"outcome", o.outcome},
+            {"note", o.note}};
+  json w = json::array();
+  for (double x : o.weights) w.push_back(x);
+  j["weights"] = std::move(w);
+  json r = json::array();
+  for (const Reading& reading : o.readings) {
+    json e = {{"value", point(reading.value)}};
+    if (reading.sensor) e["sensor"] = point(*reading.sensor);
+    r.push_back(std::move(e));
+  }
+  j["readings"] = std::move(r);
+  if (o.target_belief) {
+    j["target_belief"] = point(*o.target_belief);
+    j["target_spread"] = o.target_spread;
+  }
+  return j;
+}
+
+OverlayData overlay_from(const json& j) {
+  OverlayData o;
+  o.particles = points_from(j.at("particles"), "particles");
+  o.weights = j.at("weights").get<std::vector<double>>();
+  o.plan = points_from(j.at("plan"), "plan");
+  for (const json& e : j.at("readings")) {
+    Reading r;
+    r.value = points_from(e.at("value"), "readings.value").at(0);
+    if (e.contains("sensor")) r.sensor = points_from(e["sensor"], "readings.sensor").at(0);
+    o.readings.push_back(r);
+  }
+  if (j.contains("target_belief")) {
+    o.target_belief = points_from(j["target_belief"], "target_belief").at(0);
+    o.target_spread = j.value("target_spread", 0.0);
+  }
+  o.step = j.at("step").get<int>();
+  o.reward = j.at("reward").get<double>();
+  o.planner = j.at("planner").get<std::string>();
+  o.outcome = j.at("outcome").get<std::string>();
+  o.note = j.value("note", "");
+  return o;
+}
+
+// What the overlay will look like once stored: positions rounded to float.
+OverlayData as_stored(const OverlayData& o) {
+  return overlay_from(overlay_json(o));
+}
+
+}  // namespace
+
+bool same_overlay(const OverlayData& a, const OverlayData& b) {
+  auto same_reading = [](const Reading& x, const Reading& y) {
+    return x.value == y.value && x.sensor == y.sensor;
+  };
+  return a.particles == b.particles && a.weights == b.weights && a.plan == b.plan &&
+         a.readings.size() == b.readings.size() &&
+         std::equal(a.readings.begin(), a.readings.end(), b.readings.begin(), same_reading) &&
+         a.target_belief == b.target_belief && a.target_spread == b.target_spread &&
+         a.step == b.step && a.reward == b.reward && a.planner == b.planner &&
+         a.outcome == b.outcome && a.note == b.note;
+}
+
+TraceFrame capture_state(const mjModel* m, const mjData* d) {
+  TraceFrame f;
+  f.time = d->time;
+  f.qpos.assign(d->qpos, d->qpos + m->nq);
+  f.mocap_pos.assign(d->mocap_pos, d->mocap_pos + 3 * m->nmocap);
+  return f;
+}
+
+void restore_state(const mjModel* m, mjData* d, const TraceFrame& f) {
+  if (int(f.qpos.size()) != m->nq || int(f.mocap_pos.size()) != 3 * m->nmocap)
+    throw std::invalid_argument("trace frame has " + std::to_string(f.qpos.size()) +
+                                " joint positions and " + std::to_string(f.mocap_pos.size() / 3) +
+                                " mocap bodies; the world has " + std::to_string(m->nq) + " and " +
+                                std::to_string(m->nmocap) + " (a trace of another world?)");
+  d->time = f.time;
+  std::copy(f.qpos.begin(), f.qpos.end(), d->qpos);
+  std::copy(f.mocap_pos.begin(), f.mocap_pos.end(), d->mocap_pos);
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_camlight(m, d);
+}
+
+void EpisodeTrace::add_frame(const mjModel* m, const mjData* d, const OverlayData* overlay) {
+  TraceFrame f = capture_state(m, d);
+  if (overlay) {
+    OverlayData stored = as_stored(*overlay);
+    if (overlays.empty() || !same_overlay(overlays.back(), stored))
+      overlays.push_back(std::move(stored));
+    f.overlay = int(overlays.size()) - 1;
+  }
+  frames.push_back(std::move(f));
+}
+
+nlohmann::json to_json(const EpisodeTrace& t) {
+  json overlays = json::array();
+  for (const OverlayData& o : t.overlays) overlays.push_back(overlay_json(o));
+  json frames = json::array();
+  for (const TraceFrame& f : t.frames) frames.push_back(frame_json(f));
+  return {{"format", "ropras3-trace-1"},
+          {"world", t.world},
+          {"fps", t.fps},
+          {"initial", frame_json(t.initial)},
+          {"overlays", std::move(overlays)},
+          {"frames", std::move(frames)}};
+}
+
+EpisodeTrace trace_from_json(const nlohmann::json& j) {
+  try {
+    if (j.value("format", "") != "ropras3-trace-1")
+      throw std::runtime_error("not a ropras3 trace (field 'format' is not \"ropras3-trace-1\")");
+    EpisodeTrace t;
+    t.world = j.at("world").get<std::string>();
+    t.fps = j.at("fps").get<double>();
+    t.initial = frame_from(j.at("initial"));
+    for (const json& o : j.at("overlays")) t.overlays.push_back(overlay_from(o));
+    for (const json& f : j.at("frames")) {
+      t.frames.push_back(frame_from(f));
+      if (t.frames.back().overlay >= int(t.overlays.size()))
+        throw std::runtime_error("frame " + std::to_string(t.frames.size() - 1) +
+                                 " names overlay " + std::to_string(t.frames.back().overlay) +
+                                 " of " + std::to_string(t.overlays.size()));
+    }
+    return t;
+  } catch (const json::exception& e) {
+    throw std::runtime_error(std::string("trace: ") + e.what());
+  }
+}
+
+void save_trace(const EpisodeTrace& t, const std::string& path) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  std::ofstream out(path);
+  out << to_json(t).dump() << '\n';
+  out.close();
+  if (!out) throw std::runtime_error("cannot write trace '" + path + "'");
+}
+
+EpisodeTrace load_trace(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read trace '" + path + "'");
+  try {
+    return trace_from_json(json::parse(in));
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+}  // namespace ropras3::sim

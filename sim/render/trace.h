@@ -1,0 +1,52 @@
+// An episode's picture without its planner: the world state at every captured frame and the
+// overlays shown over it. Recorded live next to the video; replaying it renders the same
+// frames again (other sizes or cameras too) without re-planning or re-simulating.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "sim/render/overlay.h"
+
+namespace ropras3::sim {
+
+// One captured frame: simulated time, joint positions, mocap bodies (the Drone Tag target),
+// and which of the trace's overlays was drawn.
+struct TraceFrame {
+  double time = 0;
+  std::vector<double> qpos;
+  std::vector<double> mocap_pos;
+  int overlay = -1;  // index into EpisodeTrace::overlays, -1: none
+};
+
+struct EpisodeTrace {
+  std::string world;  // the MJCF file the episode ran in
+  double fps = 30;
+  TraceFrame initial;  // the state the camera was framed on
+  // Distinct overlays in order of first use: overlays change once per step, frames many
+  // times per step, so frames share them.
+  std::vector<OverlayData> overlays;
+  std::vector<TraceFrame> frames;
+
+  // Appends a frame of `data`'s state showing `overlay` (stored once if unchanged).
+  void add_frame(const mjModel* model, const mjData* data, const OverlayData* overlay);
+};
+
+TraceFrame capture_state(const mjModel* model, const mjData* data);
+// Puts a frame's state into `data` and recomputes what rendering reads (positions,
+// orientations, centres of mass, cameras, lights). Throws std::invalid_argument when the
+// frame does not fit the model (a trace of another world).
+void restore_state(const mjModel* model, mjData* data, const TraceFrame& frame);
+
+bool same_overlay(const OverlayData& a, const OverlayData& b);
+
+nlohmann::json to_json(const EpisodeTrace& trace);
+// Throws std::runtime_error naming the field that is missing or malformed.
+EpisodeTrace trace_from_json(const nlohmann::json& j);
+void save_trace(const EpisodeTrace& trace, const std::string& path);
+EpisodeTrace load_trace(const std::string& path);
+
+}  // namespace ropras3::sim
