@@ -1,0 +1,102 @@
+#include "planner/solvers/ref_tree.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include "planner/random.h"
+
+namespace ropras3::planner::solvers {
+namespace {
+
+// Drives MaintainExpectation with a random sequence of backups under a root with three macro
+// actions, each with a few observation children that are leaves, and checks every maintained
+// quantity against a from-scratch recomputation from the raw samples.
+TEST(RefTree, RunningSumsEqualRecomputationWithLargeRewards) {
+  const double eta = 0.2, gamma = 0.99;
+  RefTree t(eta);
+  const int root = t.add_history(0);
+  std::vector<int> actions;
+  for (int k = 1; k <= 3; ++k) {
+    MacroAction a;
+    a.moves.assign(std::size_t(k), Move(0));
+    actions.push_back(t.add_action(root, a, std::pow(gamma, k)));
+  }
+  std::map<int, std::vector<double>> rewards;      // per action node
+  std::map<int, std::vector<double>> leaf_values;  // per history child
+  Rng rng(42);
+  for (int it = 0; it < 5000; ++it) {
+    const int a = actions[rng.below(actions.size())];
+    const int o = int(rng.below(4));
+    const int hao = t.child(a, pomdp::ObsKey(o), 1);
+    // Terminal-scale rewards: +-800 (eta * Q reaches +-160 and beyond).
+    const double r = rng.bernoulli(0.5) ? rng.uniform(-800, 800) : -0.1;
+    const double v = rng.uniform(-800, 800);
+    rewards[a].push_back(r);
+    leaf_values[hao].push_back(v);
+    const auto pending = t.begin_update(a, hao, r);
+    const double v_hao = t.record_leaf(hao, v);
+    const double v_root = t.finish_update(root, a, hao, pending, v_hao);
+    ASSERT_TRUE(std::isfinite(v_root)) << "iteration " << it;
+  }
+  long double w_sum = 0;
+  std::int64_t n_root = 0;
+  for (int a : actions) {
+    const RefActionNode& an = t.action(a);
+    long double r_mean = 0;
+    for (double r : rewards[a]) r_mean += r;
+    r_mean /= rewards[a].size();
+    EXPECT_EQ(an.n, std::int64_t(rewards[a].size()));
+    EXPECT_NEAR(an.R, double(r_mean), 1e-9);
+    long double d = 0;
+    std::int64_t n_children = 0;
+    for (const auto& [key, h] : an.children) {
+      long double v_mean = 0;
+      for (double v : leaf_values[h]) v_mean += v;
+      v_mean /= leaf_values[h].size();
+      EXPECT_NEAR(t.history(h).V, double(v_mean), 1e-9);
+      d += leaf_values[h].size() * v_mean;
+      n_children += t.history(h).n;
+    }
+    EXPECT_EQ(n_children, an.n);
+    d /= an.n;
+    EXPECT_NEAR(an.D, double(d), 1e-8);
+    w_sum += an.n * std::exp((long double)eta * (r_mean + (long double)an.discount_k * d));
+    n_root += an.n;
+  }
+  EXPECT_EQ(t.history(root).n, n_root);
+  const double v_exact = double(std::log(w_sum / n_root) / eta);
+  EXPECT_NEAR(t.history(root).V, v_exact, 1e-6);
+  EXPECT_NEAR(t.log_w_from_children(root), t.history(root).log_w, 1e-12);
+}
+
+TEST(RefTree, NoOverflowWhenOneActionDominatesThenCollapses) {
+  const double eta = 0.2;
+  RefTree t(eta);
+  const int root = t.add_history(0);
+  MacroAction a1, a2;
+  a1.moves = {0};
+  a2.moves = {1};
+  const int good = t.add_action(root, a1, 1.0), bad = t.add_action(root, a2, 1.0);
+  const int hg = t.child(good, 0, 1), hb = t.child(bad, 0, 1);
+  auto backup = [&](int a, int h, double r, double v) {
+    const auto p = t.begin_update(a, h, r);
+    return t.finish_update(root, a, h, p, t.record_leaf(h, v));
+  };
+  backup(bad, hb, 0, 0);
+  // eta * Q = +-320: exp would overflow a naive float sum, and the incremental subtraction of
+  // Algorithm 2 would cancel; the log-space form stays exact.
+  for (int i = 0; i < 3; ++i) backup(good, hg, 800, 800);
+  EXPECT_NEAR(t.history(root).V, 1600 + std::log(3.0 / 4.0) / eta, 1e-9);
+  // The dominant action's value collapses: V must follow it down, not keep residue.
+  for (int i = 0; i < 2000; ++i) backup(good, hg, -800, -800);
+  const double q_good = t.q(good);
+  const double expected = std::log((2003.0 * std::exp(eta * q_good) + 1.0) / 2004.0) / eta;
+  EXPECT_TRUE(std::isfinite(t.history(root).V));
+  EXPECT_NEAR(t.history(root).V, expected, 1e-6);
+}
+
+}  // namespace
+}  // namespace ropras3::planner::solvers

@@ -1,0 +1,134 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/solvers/kit.h"
+#include "planner/solvers/lattice_planner.h"
+#include "pomdp_scenes.h"
+
+namespace ropras3::planner::solvers {
+namespace {
+
+struct Case {
+  const char* name;
+  Scene (*scene)();
+};
+
+Scene maze() {
+  return testing::small_maze();
+}
+Scene three_d() {
+  return testing::small_3d();
+}
+Scene lightdark() {
+  return testing::lightdark(3);
+}
+Scene drones() {
+  return testing::drone_arena();
+}
+
+PlannerKit make_kit(const Scene& scene, const std::string& heuristic = "") {
+  const pomdp::FreeSpace free = testing::box_free_space(scene, 0.2);
+  KitOptions o;
+  o.heuristic = heuristic;
+  return PlannerKit(scene, free, lattice_plan_fn(scene, free), o);
+}
+
+class EverySolverEveryScenario : public ::testing::TestWithParam<std::tuple<Case, std::string>> {};
+
+TEST_P(EverySolverEveryScenario, PlansAValidMacroActionDeterministically) {
+  const auto& [c, name] = GetParam();
+  const Scene scene = c.scene();
+  const PlannerKit kit = make_kit(scene);
+  Rng rng(11);
+  const pomdp::ParticleBelief belief = kit.initial_belief(200, rng);
+  SolverOptions o = kit.default_options();
+  o.primitive_depth = 10;
+  auto solver = kit.make_solver(name, o);
+  EXPECT_EQ(solver->name(), name);
+  const Plan a = solver->plan(belief, Budget::sims(60), 5);
+  const Plan b = solver->plan(belief, Budget::sims(60), 5);
+  EXPECT_EQ(a.action, b.action) << "same seed and simulation budget, same macro action";
+  ASSERT_GT(a.action.steps(), 0);
+  EXPECT_EQ(a.action.robots, kit.model().robots());
+  for (Move m : a.action.moves) EXPECT_LT(int(m), kit.model().moves_per_robot());
+  if (name != "bvamp") {
+    EXPECT_EQ(a.stats.simulations, 60);
+    EXPECT_GT(a.stats.tree_nodes, 1);
+    EXPECT_GE(a.stats.depth_reached, 1);
+  }
+  EXPECT_TRUE(std::isfinite(a.stats.root_value));
+  // A fresh solver instance agrees too (no state carried between calls).
+  EXPECT_EQ(kit.make_solver(name, o)->plan(belief, Budget::sims(60), 5).action, a.action);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenarios, EverySolverEveryScenario,
+    ::testing::Combine(::testing::Values(Case{"maze", maze}, Case{"three_d", three_d},
+                                         Case{"lightdark", lightdark}, Case{"drones", drones}),
+                       ::testing::Values("rop", "bvamp", "refbasic", "pomcp", "rpomcp")),
+    [](const auto& param_info) {
+      return std::string(std::get<0>(param_info.param).name) + "_" + std::get<1>(param_info.param);
+    });
+
+TEST(Rop, TreeDeepensAndWideningBoundsRootActions) {
+  const Scene scene = testing::small_maze();
+  const PlannerKit kit = make_kit(scene, "uniform");
+  Rng rng(12);
+  const pomdp::ParticleBelief belief = kit.initial_belief(300, rng);
+  SolverOptions o = kit.default_options();
+  auto solver = kit.make_solver("rop", o);
+  const Plan p = solver->plan(belief, Budget::sims(400), 1);
+  EXPECT_EQ(p.stats.depth_reached, o.depth + 1);
+  // At most ceil(6 * N^0.05) macro actions at the root, N < 400 when the last one was added.
+  EXPECT_LE(p.stats.root_actions, int(std::ceil(6 * std::pow(400.0, 0.05))));
+  EXPECT_GE(p.stats.root_actions, 2);
+  EXPECT_GT(p.stats.sbmp_calls, 0);
+  EXPECT_LE(p.stats.sbmp_seconds, p.stats.total_seconds);
+}
+
+TEST(Rop, HeadsForTheGoalWhenItsPositionIsKnown) {
+  // Known position just left of the goal in the open: the chosen macro action moves east/north.
+  const Scene scene = testing::small_maze();
+  const PlannerKit kit = make_kit(scene, "distance");
+  pomdp::State s;
+  s.x[0] = 14;
+  s.x[1] = 18;
+  const pomdp::ParticleBelief belief(std::vector<pomdp::State>(50, s));
+  const Plan p = kit.make_solver("rop")->plan(belief, Budget::sims(300), 2);
+  ASSERT_GT(p.action.steps(), 0);
+  const Move first = p.action.at(0);
+  EXPECT_TRUE(first == 0 || first == 2) << "first move " << int(first);
+  EXPECT_GT(p.stats.root_value, 0);
+}
+
+TEST(Registry, UnknownNamesListTheValidOnes) {
+  const Scene scene = testing::small_maze();
+  const PlannerKit kit = make_kit(scene);
+  try {
+    kit.make_solver("despot");
+    FAIL() << "expected an exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("despot"), std::string::npos);
+    EXPECT_NE(msg.find("rop, bvamp, refbasic, pomcp, rpomcp"), std::string::npos);
+  }
+  EXPECT_THROW(make_kit(scene, "magic"), std::invalid_argument);
+  EXPECT_THROW(make_kit(scene, "drone"), std::invalid_argument);
+}
+
+TEST(LatticePlanner, FindsShortestPathAroundTheWall) {
+  const Scene scene = testing::small_maze();
+  const auto free = testing::box_free_space(scene, 0.2);
+  const PlanFn plan = lattice_plan_fn(scene, free);
+  Rng rng(3);
+  const SbmpResult r = plan({9, 5, 0.5}, {11, 5, 0.5}, rng, 1000);
+  ASSERT_TRUE(r.solved);
+  // Up to y = 14 (the gap), across and back down: 9 + 2 + 9 = 20 moves.
+  EXPECT_EQ(r.action.steps(), 20);
+  EXPECT_EQ(plan({9, 5, 0.5}, {11, 5, 0.5}, rng, 5).action.steps(), 5);
+  EXPECT_FALSE(plan({9, 5, 0.5}, {10, 5, 0.5}, rng, 1000).solved);  // inside the wall
+}
+
+}  // namespace
+}  // namespace ropras3::planner::solvers
