@@ -33,6 +33,7 @@ packages=(
   libmujoco-dev                             # physics, MJCF, rendering (MuJoCo 2.2.2)
   libosmesa6-dev                            # off-screen OpenGL on the CPU
   libassimp-dev                             # mesh import for the scene extractor
+  libtinyxml2-dev                           # reading MJCF mesh declarations (scene extractor)
   libeigen3-dev                             # linear algebra
   libgtest-dev libgmock-dev                 # unit and integration tests
   libbenchmark-dev                          # benchmarks under bench/

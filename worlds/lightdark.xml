@@ -1,19 +1,48 @@
-<!-- Light-Dark (placeholder geometry for the foundation; the full world comes with the worlds issue) -->
+<!-- Light-Dark (SCENARIOS.md): an open 8 x 8 m box, a light stripe where the robot gets position
+     readings (sigma 0.1), a goal of radius 0.5 and a start mean with sigma 1. The sites give a default
+     layout; the environment draws light0's x, goal0 and spawn0 per episode by the rules of
+     SCENARIOS.md (parameters below). No motion noise; 60 steps, then timeout_reward. -->
 <mujoco model="lightdark">
-  <visual><global offwidth="1280" offheight="960"/></visual>
+  <option timestep="0.002"/>
+  <visual>
+    <global offwidth="1920" offheight="1440"/>
+    <quality shadowsize="4096" offsamples="8"/>
+    <headlight ambient="0.35 0.35 0.38" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05"/>
+    <map znear="0.01" zfar="400"/>
+  </visual>
+  <asset>
+    <texture name="sky" type="skybox" builtin="flat" rgb1="0.69 0.69 0.8" rgb2="0.69 0.69 0.8" width="32" height="32"/>
+    <texture name="grid" type="2d" builtin="checker" rgb1="0.7 0.7 0.82" rgb2="0.68 0.68 0.8" mark="edge" markrgb="0.62 0.62 0.74" width="256" height="256"/>
+    <material name="floor" texture="grid" texuniform="true" texrepeat="0.5 0.5" reflectance="0"/>
+    <material name="obstacle" rgba="0.86 0.86 0.88 1" specular="0.1"/>
+  </asset>
+  <custom>
+    <text name="scenario" data="lightdark"/>
+    <numeric name="bounds" data="0 0 0 8 8 1"/>
+    <numeric name="step_size" data="0.5"/>
+    <numeric name="slip_prob" data="0"/>
+    <numeric name="obs_noise" data="0.1"/>
+    <numeric name="step_reward" data="-0.1"/>
+    <numeric name="goal_reward" data="100"/>
+    <numeric name="danger_reward" data="0"/>
+    <numeric name="max_steps" data="60"/>
+    <numeric name="discount" data="0.99"/>
+    <numeric name="timeout_reward" data="-100"/>
+    <numeric name="light_half_width" data="0.3"/>
+    <numeric name="goal_radius" data="0.5"/>
+    <numeric name="start_sigma" data="1.0"/>
+    <numeric name="min_start_goal" data="4"/>
+    <numeric name="min_light_offset" data="4"/>
+  </custom>
+  <include file="../models/robot2d.xml"/>
   <worldbody>
-    <light pos="4 4 10" dir="0 0 -1"/>
-    <geom name="floor" type="plane" pos="4 4 0" size="4 4 0.1" rgba="0.7 0.7 0.8 1"/>
-    <site name="light0" type="box" pos="6 4 0.01" size="0.3 4 0.01" rgba="0.8 0.2 0.8 0.8"/>
-    <site name="goal0" type="sphere" pos="1.5 6.5 0.5" size="0.5" rgba="0.2 0.8 0.2 0.7"/>
-    <body name="robot" pos="0 0 0.25">
-      <joint name="robot_x" type="slide" axis="1 0 0"/>
-      <joint name="robot_y" type="slide" axis="0 1 0"/>
-      <geom type="box" size="0.2 0.2 0.2" rgba="1 0.55 0 1" mass="1"/>
-    </body>
+    <light name="sun" directional="true" pos="4 4 12" dir="-0.2 -0.3 -1" diffuse="0.6 0.6 0.6" castshadow="true"/>
+    <geom name="floor" type="plane" pos="4 4 0" size="4 4 0.1" material="floor"/>
+    <site name="light0" type="box" pos="6 4 0.5" size="0.3 4 0.5" rgba="0.85 0.2 0.85 0.55"/>
+    <site name="goal0" type="sphere" pos="1.5 6.5 0.5" size="0.5" rgba="0.15 0.85 0.2 0.75"/>
+    <site name="spawn0" type="sphere" pos="1.5 2.5 0.5" size="1" rgba="1 0.6 0.2 0.35"/>
   </worldbody>
-  <actuator>
-    <position name="robot_x" joint="robot_x" kp="50"/>
-    <position name="robot_y" joint="robot_y" kp="50"/>
-  </actuator>
+  <keyframe>
+    <key name="home" qpos="1.5 2.5" ctrl="1.5 2.5"/>
+  </keyframe>
 </mujoco>

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   CLI::App* world = app.add_subcommand("world", "inspect, generate or snapshot world files");
   world->require_subcommand(1);
   ropras3::cli::add_world_frame(*world);
+  ropras3::cli::add_world_inspect(*world);
+  ropras3::cli::add_world_gen(*world);
 
   try {
     app.parse(argc, argv);
