@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   ropras3::cli::add_world_frame(*world);
   ropras3::cli::add_world_inspect(*world);
   ropras3::cli::add_world_gen(*world);
+  ropras3::cli::add_report(app);
 
   try {
     app.parse(argc, argv);
