@@ -1,9 +1,10 @@
 #include "sim/extract_scene.h"
 
+#include <fmt/format.h>
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <memory>
 #include <string_view>
 
@@ -44,7 +45,7 @@ planner::Bounds read_bounds(const mjModel* m, const std::string& path) {
   if (id < 0)
     throw WorldError(fmt::format(
         "{}: custom numeric 'bounds': missing (data=\"xlo ylo zlo xhi yhi zhi\", the box the "
-        "robot's centre stays in)",
+        "robot's body stays in)",
         path));
   if (m->numeric_size[id] != 6)
     throw WorldError(fmt::format("{}: custom numeric 'bounds': has {} values, expected 6", path,
@@ -80,18 +81,18 @@ planner::Scene extract_scene(const mjModel* m, const ExtractOptions& opt,
   robot.dims = opt.robot_dims;
   robot.fixed_z = opt.robot_fixed_z;
   if (opt.robot_geoms.size() != 1)
-    throw WorldError(fmt::format("{}: robot body: has {} colliding geoms, expected exactly 1 "
-                                 "(visual geoms need contype=\"0\" conaffinity=\"0\")",
-                                 path, opt.robot_geoms.size()));
+    throw WorldError(
+        fmt::format("{}: robot body: has {} colliding geoms, expected exactly 1 "
+                    "(visual geoms need contype=\"0\" conaffinity=\"0\")",
+                    path, opt.robot_geoms.size()));
   const int rg = opt.robot_geoms.front();
   const std::string rname = fmt::format("geom '{}'", geom_name(m, rg));
   const mjtNum* rsize = m->geom_size + 3 * rg;
   const Eigen::Vector3d roff(m->geom_pos[3 * rg], m->geom_pos[3 * rg + 1], m->geom_pos[3 * rg + 2]);
   const mjtNum* rq = m->geom_quat + 4 * rg;
   if (roff.norm() > 1e-12 || rq[0] != 1)
-    throw WorldError(
-        fmt::format("{}: {}: the robot's collision geom must sit unrotated at its body's origin",
-                    path, rname));
+    throw WorldError(fmt::format(
+        "{}: {}: the robot's collision geom must sit unrotated at its body's origin", path, rname));
   if (m->geom_type[rg] == mjGEOM_BOX) {
     robot.shape = planner::RobotShape::Box;
     robot.half = Eigen::Vector3d(rsize[0], rsize[1], rsize[2]);
@@ -100,8 +101,8 @@ planner::Scene extract_scene(const mjModel* m, const ExtractOptions& opt,
     robot.radius = rsize[0];
     robot.half = Eigen::Vector3d::Constant(rsize[0]);
   } else {
-    throw WorldError(fmt::format("{}: {}: the robot's collision geom must be a box or a sphere",
-                                 path, rname));
+    throw WorldError(
+        fmt::format("{}: {}: the robot's collision geom must be a box or a sphere", path, rname));
   }
 
   // Obstacles.
@@ -157,8 +158,10 @@ planner::Scene extract_scene(const mjModel* m, const ExtractOptions& opt,
 
   // Regions.
   static constexpr std::pair<const char*, planner::RegionKind> kPrefixes[] = {
-      {"landmark", planner::RegionKind::Landmark}, {"danger", planner::RegionKind::Danger},
-      {"goal", planner::RegionKind::Goal},         {"spawn", planner::RegionKind::Spawn},
+      {"landmark", planner::RegionKind::Landmark},
+      {"danger", planner::RegionKind::Danger},
+      {"goal", planner::RegionKind::Goal},
+      {"spawn", planner::RegionKind::Spawn},
       {"light", planner::RegionKind::Light}};
   for (int s = 0; s < m->nsite; ++s) {
     const char* raw = mj_id2name(m, mjOBJ_SITE, s);
@@ -169,8 +172,8 @@ planner::Scene extract_scene(const mjModel* m, const ExtractOptions& opt,
       planner::Region r;
       r.kind = kind;
       r.name = name;
-      r.center = Eigen::Vector3d(d->site_xpos[3 * s], d->site_xpos[3 * s + 1],
-                                 d->site_xpos[3 * s + 2]);
+      r.center =
+          Eigen::Vector3d(d->site_xpos[3 * s], d->site_xpos[3 * s + 1], d->site_xpos[3 * s + 2]);
       r.rot = rot_of(d->site_xmat + 9 * s);
       const mjtNum* size = m->site_size + 3 * s;
       switch (m->site_type[s]) {
@@ -191,10 +194,11 @@ planner::Scene extract_scene(const mjModel* m, const ExtractOptions& opt,
               "{}: site '{}': region shape not supported (use type box, sphere or cylinder)", path,
               name));
       }
-      if (robot.dims == 2 && !r.contains(Eigen::Vector3d(r.center.x(), r.center.y(), robot.fixed_z)))
-        throw WorldError(fmt::format(
-            "{}: site '{}': a 2-D world's region must span the robot's height z = {}", path, name,
-            robot.fixed_z));
+      if (robot.dims == 2 &&
+          !r.contains(Eigen::Vector3d(r.center.x(), r.center.y(), robot.fixed_z)))
+        throw WorldError(
+            fmt::format("{}: site '{}': a 2-D world's region must span the robot's height z = {}",
+                        path, name, robot.fixed_z));
       scene.regions.push_back(r);
       if (region_sites) region_sites->push_back(s);
       break;

@@ -17,9 +17,9 @@
 namespace ropras3::sim {
 
 struct ExtractOptions {
-  std::string path;                 // the world file (for mesh files and messages)
-  std::vector<int> excluded_bodies; // robot and target bodies: their geoms are not obstacles
-  std::vector<int> robot_geoms;     // geoms giving the robot's collision shape (one robot's)
+  std::string path;                  // the world file (for mesh files and messages)
+  std::vector<int> excluded_bodies;  // robot and target bodies: their geoms are not obstacles
+  std::vector<int> robot_geoms;      // geoms giving the robot's collision shape (one robot's)
   int robot_count = 1;
   int robot_dims = 2;
   double robot_fixed_z = 0.5;

@@ -2,13 +2,13 @@
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <fmt/format.h>
 #include <tinyxml2.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cmath>
-#include <fmt/format.h>
 #include <sstream>
 
 #include "sim/extract_scene.h"
@@ -41,8 +41,7 @@ planner::Box tightest_face_box(const std::vector<Eigen::Vector3d>& points,
   // Only the largest faces' frames are tried on big meshes: keeps the cost O(512 · vertices).
   std::vector<std::pair<double, Eigen::Vector3i>> faces;
   for (const Eigen::Vector3i& t : triangles) {
-    const double area =
-        (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]).norm();
+    const double area = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]).norm();
     if (area > 1e-12) faces.emplace_back(area, t);
   }
   if (faces.size() > 512) {
@@ -71,8 +70,8 @@ void MeshIndex::parse_file(const fs::path& file, int depth) {
   if (depth > 8) throw WorldError(fmt::format("{}: <include>: nested too deeply", world_path_));
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(file.string().c_str()) != tinyxml2::XML_SUCCESS)
-    throw WorldError(fmt::format("{}: {}: cannot parse XML: {}", world_path_, file.string(),
-                                 doc.ErrorStr()));
+    throw WorldError(
+        fmt::format("{}: {}: cannot parse XML: {}", world_path_, file.string(), doc.ErrorStr()));
   const tinyxml2::XMLElement* root = doc.RootElement();
   const fs::path main_dir = fs::path(world_path_).parent_path();
   for (const tinyxml2::XMLElement* e = root ? root->FirstChildElement() : nullptr; e;
@@ -80,8 +79,10 @@ void MeshIndex::parse_file(const fs::path& file, int depth) {
     const std::string tag = e->Name();
     if (tag == "compiler") {
       // MuJoCo resolves meshdir (else assetdir) against the main file's folder.
-      if (const char* dir = e->Attribute("meshdir")) meshdir_ = main_dir / dir;
-      else if (const char* adir = e->Attribute("assetdir")) meshdir_ = main_dir / adir;
+      if (const char* dir = e->Attribute("meshdir"))
+        meshdir_ = main_dir / dir;
+      else if (const char* adir = e->Attribute("assetdir"))
+        meshdir_ = main_dir / adir;
     } else if (tag == "include") {
       if (const char* inc = e->Attribute("file")) parse_file(main_dir / inc, depth + 1);
     } else if (tag == "asset") {
@@ -116,10 +117,10 @@ planner::Box MeshIndex::bound(const mjModel* m, int mesh_id, const std::string& 
   const std::string where = fmt::format("{}: geom '{}' (mesh '{}')", world_path_, geom, mesh);
   const auto it = entries_.find(mesh);
   if (it == entries_.end())
-    throw WorldError(fmt::format("{}: no <mesh file> of that name in the world or its includes",
-                                 where));
-  const fs::path file = it->second.file.is_absolute() ? it->second.file
-                                                      : meshdir_ / it->second.file;
+    throw WorldError(
+        fmt::format("{}: no <mesh file> of that name in the world or its includes", where));
+  const fs::path file =
+      it->second.file.is_absolute() ? it->second.file : meshdir_ / it->second.file;
 
   Assimp::Importer importer;
   const aiScene* scene =
@@ -133,8 +134,7 @@ planner::Box MeshIndex::bound(const mjModel* m, int mesh_id, const std::string& 
     const aiMesh* am = scene->mMeshes[k];
     const int base = int(pts.size());
     for (unsigned v = 0; v < am->mNumVertices; ++v)
-      pts.emplace_back(Eigen::Vector3d(am->mVertices[v].x, am->mVertices[v].y,
-                                       am->mVertices[v].z)
+      pts.emplace_back(Eigen::Vector3d(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z)
                            .cwiseProduct(it->second.scale));
     for (unsigned f = 0; f < am->mNumFaces; ++f)
       if (am->mFaces[f].mNumIndices == 3)

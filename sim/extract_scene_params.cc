@@ -1,6 +1,7 @@
 // Task parameters from the world file's <custom> block (names and defaults: worlds/README.md).
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 #include <functional>
 #include <string>
 
@@ -23,16 +24,16 @@ planner::TaskParams extract_params(const mjModel* m, const std::string& path) {
   planner::TaskParams p;
   double max_steps = p.max_steps;
   const NumericField fields[] = {
-      {"step_size", [](auto& t) -> double& { return t.step_size; },
-       [](double v) { return v > 0; }, "must be > 0"},
+      {"step_size", [](auto& t) -> double& { return t.step_size; }, [](double v) { return v > 0; },
+       "must be > 0"},
       {"slip_prob", [](auto& t) -> double& { return t.slip_prob; },
        [](double v) { return v >= 0 && v <= 1; }, "must be in [0, 1]"},
-      {"obs_noise", [](auto& t) -> double& { return t.obs_noise; },
-       [](double v) { return v >= 0; }, "must be >= 0"},
-      {"step_reward", [](auto& t) -> double& { return t.step_reward; },
-       [](double) { return true; }, "must be finite"},
-      {"goal_reward", [](auto& t) -> double& { return t.goal_reward; },
-       [](double) { return true; }, "must be finite"},
+      {"obs_noise", [](auto& t) -> double& { return t.obs_noise; }, [](double v) { return v >= 0; },
+       "must be >= 0"},
+      {"step_reward", [](auto& t) -> double& { return t.step_reward; }, [](double) { return true; },
+       "must be finite"},
+      {"goal_reward", [](auto& t) -> double& { return t.goal_reward; }, [](double) { return true; },
+       "must be finite"},
       {"danger_reward", [](auto& t) -> double& { return t.danger_reward; },
        [](double) { return true; }, "must be finite"},
       {"max_steps", [&max_steps](auto&) -> double& { return max_steps; },
@@ -66,8 +67,7 @@ planner::TaskParams extract_params(const mjModel* m, const std::string& path) {
     const mjtNum* data = m->numeric_data + m->numeric_adr[i];
     const std::string element = fmt::format("{}: custom numeric '{}'", path, name);
     if (name == "bounds") continue;  // read by extract_scene
-    if (size != 1)
-      throw WorldError(fmt::format("{}: has {} values, expected 1", element, size));
+    if (size != 1) throw WorldError(fmt::format("{}: has {} values, expected 1", element, size));
     const double v = data[0];
     if (!std::isfinite(v)) throw WorldError(fmt::format("{}: must be finite", element));
     bool known = false;

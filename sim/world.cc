@@ -1,9 +1,10 @@
 #include "sim/world.h"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <fmt/format.h>
 
 #include "sim/extract_scene.h"
 #include "sim/mujoco_errors.h"
@@ -95,9 +96,8 @@ World World::load(const std::string& path) {
 
   World w;
   w.path_ = path;
-  w.model_ = std::shared_ptr<const mjModel>(raw, [](const mjModel* p) {
-    mj_deleteModel(const_cast<mjModel*>(p));
-  });
+  w.model_ = std::shared_ptr<const mjModel>(
+      raw, [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
   const mjModel* m = raw;
 
   const bool has_robot = mj_name2id(m, mjOBJ_BODY, "robot") >= 0;

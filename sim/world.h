@@ -27,13 +27,13 @@ struct WorldError : std::runtime_error {
 // One controllable robot body (the robot, or drone k) and its ids in the mjModel.
 // Axis a (0 x, 1 y, 2 z) is present when joint[a] >= 0; 2-D robots have joint[2] == -1.
 struct RobotHandle {
-  std::string name;                 // "robot", "drone0" … "drone3"
-  int body = -1;                    // mjOBJ_BODY id
+  std::string name;                         // "robot", "drone0" … "drone3"
+  int body = -1;                            // mjOBJ_BODY id
   std::array<int, 3> joint{-1, -1, -1};     // slide joint ids (robot_x, robot_y, robot_z)
   std::array<int, 3> qpos_adr{-1, -1, -1};  // m->jnt_qposadr of each joint
   std::array<int, 3> dof_adr{-1, -1, -1};   // m->jnt_dofadr of each joint
   std::array<int, 3> actuator{-1, -1, -1};  // position actuators of the same names
-  std::vector<int> geoms;           // the body's colliding geoms (contype|conaffinity != 0)
+  std::vector<int> geoms;                   // the body's colliding geoms (contype|conaffinity != 0)
   Eigen::Vector3d home = Eigen::Vector3d::Zero();  // body_pos: position with all joints at 0
   int dims() const { return joint[2] >= 0 ? 3 : 2; }
 };

@@ -48,10 +48,10 @@ struct Random3dSpec {
   std::string name = "random3d";
 };
 
-// Generate a Random3D world as MJCF text. `models_dir` is how the written file reaches
-// models/ (a path relative to the file's folder, or absolute). Obstacles fill whole lattice
-// cells, so every lattice point is either deep inside an obstacle or 0.25 m clear of one; the
-// goal is drawn until its shortest danger-free path from the spawn is at least
+// Generate a Random3D world as MJCF text. `models_dir` is the path from the written file's
+// folder to models/ (MuJoCo 2.2.2 resolves <include> relative to the main file only). Obstacles
+// fill whole lattice cells, so every lattice point is either deep inside an obstacle or 0.25 m
+// clear of one; the goal is drawn until its shortest danger-free path from the spawn is at least
 // spec.min_goal_moves moves. Throws std::invalid_argument on impossible specs (negative
 // counts, too many obstacles) or when no goal can be placed after many tries.
 std::string generate_random3d(const Random3dSpec& spec, const std::string& models_dir);

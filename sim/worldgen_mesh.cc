@@ -1,8 +1,8 @@
 // Procedural model meshes (drone, pillar crate) and their STL export through assimp.
-#include <assimp/Exporter.hpp>
 #include <assimp/scene.h>
 
 #include <Eigen/Geometry>
+#include <assimp/Exporter.hpp>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -23,8 +23,8 @@ void TriMesh::add_box(const Eigen::Vector3f& center, const Eigen::Vector3f& half
   static constexpr int kFaces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
                                        {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
   for (const auto& f : kFaces) {
-    for (const Eigen::Vector3i t : {Eigen::Vector3i(base + f[0], base + f[1], base + f[2]),
-                                    Eigen::Vector3i(base + f[0], base + f[2], base + f[3])}) {
+    for (const Eigen::Vector3i& t : {Eigen::Vector3i(base + f[0], base + f[1], base + f[2]),
+                                     Eigen::Vector3i(base + f[0], base + f[2], base + f[3])}) {
       const Eigen::Vector3f &a = vertices[t[0]], &b = vertices[t[1]], &c = vertices[t[2]];
       const bool outwards = (b - a).cross(c - a).dot((a + b + c) / 3.0f - center) > 0;
       triangles.push_back(outwards ? t : Eigen::Vector3i(t[0], t[2], t[1]));
@@ -64,14 +64,14 @@ double TriMesh::volume() const {
 
 TriMesh drone_mesh() {
   TriMesh m;
-  m.add_box({0, 0, 0}, {0.07f, 0.05f, 0.025f});          // fuselage
+  m.add_box({0, 0, 0}, {0.07f, 0.05f, 0.025f});             // fuselage
   m.add_box({0.075f, 0, -0.005f}, {0.01f, 0.03f, 0.012f});  // camera pod at the front (+x)
   const float arm = 0.17f;  // motor distance from the centre, on the diagonals
   for (int k = 0; k < 4; ++k) {
     const float a = float(M_PI) / 4.0f + float(k) * float(M_PI) / 2.0f;
     const Eigen::Matrix3f rot = Eigen::AngleAxisf(a, Eigen::Vector3f::UnitZ()).toRotationMatrix();
     const Eigen::Vector3f dir(std::cos(a), std::sin(a), 0);
-    m.add_box(dir * (arm / 2), {arm / 2, 0.008f, 0.006f}, rot);     // arm
+    m.add_box(dir * (arm / 2), {arm / 2, 0.008f, 0.006f}, rot);                     // arm
     m.add_cylinder(dir * arm + Eigen::Vector3f(0, 0, 0.012f), 0.018f, 0.018f, 16);  // motor
     m.add_cylinder(dir * arm + Eigen::Vector3f(0, 0, 0.034f), 0.075f, 0.003f, 32);  // rotor disc
   }
@@ -96,10 +96,10 @@ void write_stl(const TriMesh& mesh, const std::filesystem::path& file) {
   scene->mRootNode = new aiNode();
   scene->mRootNode->mMeshes = new unsigned[1]{0};
   scene->mRootNode->mNumMeshes = 1;
-  scene->mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  scene->mMaterials = new aiMaterial* [1] { new aiMaterial() };
   scene->mNumMaterials = 1;
   auto* m = new aiMesh();
-  scene->mMeshes = new aiMesh*[1]{m};
+  scene->mMeshes = new aiMesh* [1] { m };
   scene->mNumMeshes = 1;
   m->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
   m->mMaterialIndex = 0;
@@ -118,8 +118,8 @@ void write_stl(const TriMesh& mesh, const std::filesystem::path& file) {
   }
   Assimp::Exporter exporter;
   if (exporter.Export(scene.get(), "stlb", file.string()) != aiReturn_SUCCESS)
-    throw std::runtime_error(file.string() + ": assimp could not write STL: " +
-                             exporter.GetErrorString());
+    throw std::runtime_error(file.string() +
+                             ": assimp could not write STL: " + exporter.GetErrorString());
 }
 
 }  // namespace ropras3::sim

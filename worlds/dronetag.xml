@@ -1,7 +1,8 @@
 <!-- Multi-Drone Tag (SCENARIOS.md): four holonomic drones and a target in a 30 x 30 x 4 m
      arena bounded by glass walls, no inner obstacles (the paper's Figure 1). Drones move 0.5 m
-     along one of six directions per step; the drones' centres stay in [0, 30]^2 x [0, 4] (the walls'
-     inner faces are 0.5 m outside it, so every lattice point is clear of them). The target is the
+     along one of six directions per step; the drones' centres stay in [0, 30]^2 x [0, 4]: the walls'
+     inner faces are 0.5 m outside it, so every lattice point is clear of them, and `bounds` (the
+     box a drone's body stays in) is that box grown by 0.5 m. The target is the
      mocap body `target`: the environment moves it by the rules of SCENARIOS.md. -->
 <mujoco model="dronetag">
   <compiler meshdir="../models/meshes"/>
@@ -23,7 +24,7 @@
   </asset>
   <custom>
     <text name="scenario" data="dronetag"/>
-    <numeric name="bounds" data="0 0 0 30 30 4"/>
+    <numeric name="bounds" data="-0.5 -0.5 0 30.5 30.5 4.5"/>
     <numeric name="step_size" data="0.5"/>
     <numeric name="slip_prob" data="0"/>
     <numeric name="obs_noise" data="0.5"/>

@@ -31,20 +31,24 @@ void run_random3d(const GenArgs& a) {
   const fs::path rel = fs::relative(models, out.parent_path());
   sim::Random3dSpec spec = a.spec;
   spec.name = out.stem().string();
-  const std::string xml = sim::generate_random3d(spec, rel.empty() ? models.string() : rel.string());
+  // MuJoCo 2.2.2 resolves <include> only relative to the main file, so the path must be relative.
+  if (rel.empty())
+    throw std::runtime_error(
+        fmt::format("{}: no relative path from there to {}", out.string(), models.string()));
+  const std::string xml = sim::generate_random3d(spec, rel.string());
   std::ofstream f(out);
   f << xml;
   if (!f) throw std::runtime_error(fmt::format("{}: cannot write", out.string()));
-  fmt::print("wrote {} ({} obstacles, {} dangers, seed {})\n", a.out, spec.obstacles,
-             spec.dangers, spec.seed);
+  fmt::print("wrote {} ({} obstacles, {} dangers, seed {})\n", a.out, spec.obstacles, spec.dangers,
+             spec.seed);
 }
 
 void run_mesh(const GenArgs& a) {
   ensure_parent(a.out);
   const sim::TriMesh mesh = a.kind == "drone" ? sim::drone_mesh() : sim::pillar_mesh();
   sim::write_stl(mesh, a.out);
-  fmt::print("wrote {} ({} mesh: {} vertices, {} triangles)\n", a.out, a.kind,
-             mesh.vertices.size(), mesh.triangles.size());
+  fmt::print("wrote {} ({} mesh: {} vertices, {} triangles)\n", a.out, a.kind, mesh.vertices.size(),
+             mesh.triangles.size());
 }
 
 }  // namespace
@@ -56,21 +60,26 @@ void add_world_gen(CLI::App& world) {
 
   CLI::App* r3 = gen->add_subcommand("random3d", "write a seeded Random3D world");
   r3->add_option("--obstacles", args->spec.obstacles, "number of obstacle boxes")
-      ->capture_default_str()->check(CLI::Range(0, 5000));
+      ->capture_default_str()
+      ->check(CLI::Range(0, 5000));
   r3->add_option("--dangers", args->spec.dangers, "number of danger zones")
-      ->capture_default_str()->check(CLI::Range(0, 500));
+      ->capture_default_str()
+      ->check(CLI::Range(0, 500));
   r3->add_option("--landmarks", args->spec.landmarks, "number of landmark regions")
-      ->capture_default_str()->check(CLI::Range(0, 500));
+      ->capture_default_str()
+      ->check(CLI::Range(0, 500));
   r3->add_option("--seed", args->spec.seed, "generator seed")->capture_default_str();
   r3->add_option("--min-goal-moves", args->spec.min_goal_moves,
                  "least length of the goal's shortest free path from the spawn, in moves")
-      ->capture_default_str()->check(CLI::Range(1.0, 1000.0));
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1000.0));
   r3->add_option("-o,--out", args->out, "MJCF file to write")->required();
   r3->callback([args] { run_random3d(*args); });
 
   CLI::App* mesh = gen->add_subcommand("mesh", "write a model mesh as binary STL");
-  mesh->add_option("kind", args->kind, "drone | pillar")->required()->check(
-      CLI::IsMember({"drone", "pillar"}));
+  mesh->add_option("kind", args->kind, "drone | pillar")
+      ->required()
+      ->check(CLI::IsMember({"drone", "pillar"}));
   mesh->add_option("-o,--out", args->out, "STL file to write")->required();
   mesh->callback([args] { run_mesh(*args); });
 }

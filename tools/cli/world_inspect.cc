@@ -9,7 +9,9 @@
 namespace ropras3::cli {
 namespace {
 
-std::string vec(const Eigen::Vector3d& v) { return fmt::format("({:.3g}, {:.3g}, {:.3g})", v.x(), v.y(), v.z()); }
+std::string vec(const Eigen::Vector3d& v) {
+  return fmt::format("({:.3g}, {:.3g}, {:.3g})", v.x(), v.y(), v.z());
+}
 
 void run_inspect(const std::string& file) {
   const sim::World world = sim::World::load(file);
@@ -48,7 +50,8 @@ void run_inspect(const std::string& file) {
 
 void add_world_inspect(CLI::App& world) {
   auto file = std::make_shared<std::string>();
-  CLI::App* cmd = world.add_subcommand("inspect", "print what the scene extractor reads from a world");
+  CLI::App* cmd =
+      world.add_subcommand("inspect", "print what the scene extractor reads from a world");
   cmd->add_option("file", *file, "MJCF world file")->required()->check(CLI::ExistingFile);
   cmd->callback([file] { run_inspect(*file); });
 }

@@ -1,0 +1,125 @@
+// Every committed world loads, steps 1,000 physics steps stably with its robots driven through
+// their actuators, and its regions and path requirements hold.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "planner/heuristics/distance_field.h"
+#include "planner/motion/scalar_checker.h"
+#include "sim/world.h"
+#include "world_test_util.h"
+
+namespace ropras3::sim {
+namespace {
+
+using planner::RegionKind;
+
+class CommittedWorld : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    world = std::make_unique<World>(World::load(testing::world_path(GetParam())));
+  }
+  std::unique_ptr<World> world;
+};
+
+TEST_P(CommittedWorld, StepsStablyAndActuatorsTrack) {
+  const mjModel* m = world->model();
+  std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m), mj_deleteData);
+  const int home = mj_name2id(m, mjOBJ_KEY, "home");
+  ASSERT_GE(home, 0) << "every world has a keyframe 'home'";
+  mj_resetDataKeyframe(m, d.get(), home);
+  // Command one primitive step along +x then +y for robot 0, the others hold still.
+  const RobotHandle& r = world->robots().front();
+  const double step = world->params().step_size;
+  const Eigen::Vector3d start(d->qpos[r.qpos_adr[0]], d->qpos[r.qpos_adr[1]],
+                              r.dims() == 3 ? d->qpos[r.qpos_adr[2]] : r.home.z());
+  for (int i = 0; i < 1000; ++i) {
+    if (i == 0) d->ctrl[r.actuator[0]] = start.x() + step;
+    if (i == 500) d->ctrl[r.actuator[1]] = start.y() + step;
+    mj_step(m, d.get());
+  }
+  for (int i = 0; i < m->nq; ++i) ASSERT_TRUE(std::isfinite(d->qpos[i])) << GetParam();
+  EXPECT_EQ(d->warning[mjWARN_BADQACC].number, 0);
+  // The home placement is free and the steps chosen are free too: the robot got there.
+  EXPECT_NEAR(d->qpos[r.qpos_adr[0]], start.x() + step, 0.02) << GetParam();
+  EXPECT_NEAR(d->qpos[r.qpos_adr[1]], start.y() + step, 0.02) << GetParam();
+  for (int k = 0; k < m->nv; ++k) EXPECT_LT(std::abs(d->qvel[k]), 0.1) << "settled";
+}
+
+TEST_P(CommittedWorld, HomeAndSpawnsAreFree) {
+  const planner::Scene& s = world->scene();
+  const planner::motion::ScalarChecker checker(s);
+  const mjModel* m = world->model();
+  const int home = mj_name2id(m, mjOBJ_KEY, "home");
+  std::vector<Eigen::Vector3d> centres;
+  for (const RobotHandle& r : world->robots()) {
+    const mjtNum* q = m->key_qpos + home * m->nq;
+    centres.emplace_back(q[r.qpos_adr[0]], q[r.qpos_adr[1]],
+                         r.dims() == 3 ? q[r.qpos_adr[2]] : s.robot.fixed_z);
+  }
+  if (centres.size() == 1)
+    EXPECT_TRUE(checker.valid(centres[0]));
+  else
+    EXPECT_TRUE(checker.valid_team(centres));
+  for (const planner::Region* spawn : s.regions_of(RegionKind::Spawn)) {
+    Eigen::Vector3d c = spawn->center;
+    if (s.robot.dims == 2) c.z() = s.robot.fixed_z;
+    EXPECT_TRUE(checker.valid(c)) << spawn->name;
+    for (const planner::Region* danger : s.regions_of(RegionKind::Danger))
+      EXPECT_FALSE(danger->contains(c)) << spawn->name << " in " << danger->name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, CommittedWorld, ::testing::ValuesIn(testing::committed_worlds()));
+
+// Moves along the lattice from `anchor` to the nearest goal, avoiding obstacles and dangers.
+double moves_to_goal(const World& world, const Eigen::Vector3d& anchor) {
+  const planner::Scene& s = world.scene();
+  const planner::motion::ScalarChecker checker(s);
+  const auto dangers = s.regions_of(RegionKind::Danger);
+  const planner::heuristics::DistanceField field(
+      s, anchor, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+        for (const planner::Region* d : dangers)
+          if (d->contains(b)) return false;
+        return checker.motion_valid(a, b, 0.05);
+      });
+  return field.moves_to_goal(anchor);
+}
+
+TEST(MazeWorld, EverySpawnNeedsAtLeast100MovesAndLandmarksAreReachable) {
+  const World w = World::load(testing::world_path("maze2d"));
+  const planner::Scene& s = w.scene();
+  const auto spawns = s.regions_of(RegionKind::Spawn);
+  ASSERT_EQ(spawns.size(), 2u);
+  for (const planner::Region* sp : spawns) {
+    const Eigen::Vector3d anchor(sp->center.x(), sp->center.y(), s.robot.fixed_z);
+    const double moves = moves_to_goal(w, anchor);
+    EXPECT_TRUE(std::isfinite(moves)) << sp->name;
+    EXPECT_GE(moves, 100) << sp->name;
+  }
+  // Spawns share one lattice: their offset is a whole number of steps.
+  const Eigen::Vector3d offset = (spawns[0]->center - spawns[1]->center) / s.params.step_size;
+  EXPECT_TRUE(offset.isApprox(offset.array().round().matrix()));
+  EXPECT_GE(s.regions_of(RegionKind::Landmark).size(), 6u);
+  EXPECT_GE(s.regions_of(RegionKind::Danger).size(), 4u);
+}
+
+TEST(Random3dWorlds, GoalIsReachableAndFarFromTheCentreSpawn) {
+  const int expected[4][2] = {{100, 15}, {200, 10}, {300, 10}, {400, 5}};
+  for (int k = 1; k <= 4; ++k) {
+    const World w = World::load(testing::world_path("random3d_" + std::to_string(k)));
+    const planner::Scene& s = w.scene();
+    EXPECT_EQ(s.obstacle_count(), std::size_t(expected[k - 1][0] + 5));  // + floor and 4 walls
+    EXPECT_EQ(s.regions_of(RegionKind::Danger).size(), std::size_t(expected[k - 1][1]));
+    const auto spawns = s.regions_of(RegionKind::Spawn);
+    ASSERT_EQ(spawns.size(), 1u);
+    EXPECT_TRUE(spawns[0]->center.isApprox(Eigen::Vector3d(25, 25, 3)));
+    const double moves = moves_to_goal(w, spawns[0]->center);
+    EXPECT_TRUE(std::isfinite(moves)) << "random3d_" << k << ": a valid path must exist";
+    EXPECT_GE(moves * s.params.step_size, 40) << "random3d_" << k;
+  }
+}
+
+}  // namespace
+}  // namespace ropras3::sim
