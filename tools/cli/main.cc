@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   ropras3::cli::add_world_inspect(*world);
   ropras3::cli::add_world_gen(*world);
   ropras3::cli::add_report(app);
+  ropras3::cli::add_render(app);
 
   try {
     app.parse(argc, argv);
