@@ -147,6 +147,8 @@ World World::load(const std::string& path) {
   }
   if (scenario == "lightdark") need(planner::RegionKind::Light);
 
+  w.home_key_ = mj_name2id(m, mjOBJ_KEY, "home");
+
   w.obstacle_geom_.assign(std::size_t(m->ngeom), false);
   w.geom_robot_.assign(std::size_t(m->ngeom), -1);
   for (int g = 0; g < m->ngeom; ++g) {

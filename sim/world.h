@@ -62,6 +62,10 @@ class World {
   int target_body() const { return target_body_; }
   int target_mocap() const { return target_mocap_; }
 
+  // The keyframe `home` (robots, and the target, at their starting places) or -1 if absent;
+  // reset with mj_resetDataKeyframe(model(), d, home_key()).
+  int home_key() const { return home_key_; }
+
   // Whether geom g is an obstacle of the contract (colliding, not on a robot or the target).
   bool is_obstacle_geom(int g) const { return obstacle_geom_[std::size_t(g)]; }
   // Index into robots() of the robot owning geom g, or -1.
@@ -76,6 +80,7 @@ class World {
   std::vector<RobotHandle> robots_;
   int target_body_ = -1;
   int target_mocap_ = -1;
+  int home_key_ = -1;
   std::vector<bool> obstacle_geom_;
   std::vector<int> geom_robot_;
 };

@@ -26,7 +26,7 @@ class CommittedWorld : public ::testing::TestWithParam<std::string> {
 TEST_P(CommittedWorld, StepsStablyAndActuatorsTrack) {
   const mjModel* m = world->model();
   std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m), mj_deleteData);
-  const int home = mj_name2id(m, mjOBJ_KEY, "home");
+  const int home = world->home_key();
   ASSERT_GE(home, 0) << "every world has a keyframe 'home'";
   mj_resetDataKeyframe(m, d.get(), home);
   // Command one primitive step along +x then +y for robot 0, the others hold still.
