@@ -69,12 +69,12 @@ int RrtConnect<D>::add(Tree& t, const double* q, int parent) const {
   return id;
 }
 
-// One RRT extension of t towards target, repeated while it advances (connect) when `connect`
-// is wanted by the caller: grows from the nearest node by at most `range` per step.
+// One RRT step of t towards target, from node `from` (-1: the nearest node): a new node at
+// most `range` away when the motion there is free. `reached`: the step ends at the target.
 template <int D>
-bool RrtConnect<D>::grow(Tree& t, const double* target, int& added, std::uint64_t& states,
+bool RrtConnect<D>::grow(Tree& t, const double* target, int from, int& added, std::uint64_t& states,
                          bool& reached) const {
-  int from = t.kd.nearest(t.pts.data(), target);
+  if (from < 0) from = t.kd.nearest(t.pts.data(), target);
   double q[D];
   reached = ConfigSpace<D>::steer(&t.pts[std::size_t(from) * D], target, settings_.range, q);
   if (t.size >= settings_.max_nodes) return false;
@@ -179,12 +179,13 @@ typename RrtConnect<D>::Outcome RrtConnect<D>::plan(const double* start, const d
       space_.sample(rng, sample);
     int a_new = -1;
     bool reached = false;
-    if (grow(ta, sample, a_new, out.states_checked, reached)) {
-      // Connect: step tb towards the new node until it arrives or is blocked.
+    if (grow(ta, sample, -1, a_new, out.states_checked, reached)) {
+      // Connect: step tb towards the new node until it arrives or is blocked, each step from
+      // the node the last one added (no nearest-neighbour query after the first).
       const double* target = &ta.pts[std::size_t(a_new) * D];
       int b_new = -1;
       bool arrived = false;
-      while (grow(tb, target, b_new, out.states_checked, arrived)) {
+      while (grow(tb, target, b_new, b_new, out.states_checked, arrived)) {
         if (arrived) {
           extract(ws, grow_from, a_new, b_new, ws);
           shortcut(ws, rng, out.states_checked);

@@ -71,7 +71,8 @@ class RrtConnect {
 
  private:
   int add(Tree& t, const double* q, int parent) const;
-  bool grow(Tree& t, const double* target, int& added, std::uint64_t& states, bool& reached) const;
+  bool grow(Tree& t, const double* target, int from, int& added, std::uint64_t& states,
+            bool& reached) const;
   void extract(const Workspace& ws, int tree_a, int node_a, int node_b, Workspace& out) const;
   void shortcut(Workspace& ws, Rng& rng, std::uint64_t& states) const;
 

@@ -54,7 +54,8 @@ void SimdChecker::add_cull(int kind, const Vector3d& lo, const Vector3d& hi) {
   cull_[kind].add(lo - extent_ - slack(lo), hi + extent_ + slack(hi));
 }
 
-SimdChecker::SimdChecker(const Scene& scene) : robot_(scene.robot), bounds_(scene.bounds) {
+SimdChecker::SimdChecker(const Scene& scene, bool broad_phase)
+    : robot_(scene.robot), bounds_(scene.bounds), broad_phase_(broad_phase) {
   validate_robot(robot_);
   const bool box_robot = robot_.shape == RobotShape::Box;
   extent_ = box_robot ? robot_.half : Vector3d::Constant(robot_.radius);
@@ -98,7 +99,7 @@ void SimdChecker::gather(const Vector3d& lo, const Vector3d& hi, Candidates& out
     out.begin[kind] = n;
     out.all[kind] = false;
     const CullBoxes& cb = cull_[kind];
-    if (!cull) {
+    if (!cull || !broad_phase_) {
       out.all[kind] = cb.count > 0;
       continue;
     }

@@ -18,8 +18,9 @@ namespace ropras3::planner::motion {
 
 class SimdChecker {
  public:
-  // Throws std::invalid_argument naming the field when the robot is unusable.
-  explicit SimdChecker(const Scene& scene);
+  // Throws std::invalid_argument naming the field when the robot is unusable. Without the
+  // broad phase every obstacle is tested (the benchmark's comparison; same answers).
+  explicit SimdChecker(const Scene& scene, bool broad_phase = true);
 
   // One robot centred at c (2-D robots: c.z() = robot.fixed_z), as ScalarChecker::valid.
   bool valid(const Eigen::Vector3d& c) const;
@@ -81,6 +82,7 @@ class SimdChecker {
 
   Robot robot_;
   Bounds bounds_;
+  bool broad_phase_;
   Eigen::Vector3d extent_;  // robot half-extents (sphere: radius on every axis)
   std::vector<AabbObs> aabbs_;
   std::vector<kernel::ObbAxes> obb_axes_;  // box robot against rotated boxes
