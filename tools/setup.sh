@@ -37,6 +37,7 @@ packages=(
   libgtest-dev libgmock-dev                 # unit and integration tests
   libbenchmark-dev                          # benchmarks under bench/
   libompl-dev                               # benchmark peer (RRTConnect)
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev  # OMPL's link libraries
   libcli11-dev nlohmann-json3-dev libfmt-dev libtbb-dev
   libpng-dev                                # PNG frames
   ffmpeg                                    # video encoding (child process)

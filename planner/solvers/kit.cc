@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "planner/pomdp/lightdark_model.h"
+#include "planner/solvers/keepout.h"
 
 namespace ropras3::planner::solvers {
 
@@ -15,7 +16,10 @@ PlannerKit::PlannerKit(const Scene& scene, pomdp::FreeSpace free, PlanFn sbmp, K
   if (kind.empty()) kind = m.name() == "dronetag" ? "drone" : "entropy";
   context_.model = model_.get();
   context_.sbmp = std::move(sbmp);
-  context_.targets = std::make_shared<heuristics::TargetSampler>(m, free, kind, options.targets);
+  const pomdp::FreeSpace reference_free =
+      options.keepout_danger ? keepout_free_space(m.scene(), free) : free;
+  context_.targets =
+      std::make_shared<heuristics::TargetSampler>(m, reference_free, kind, options.targets);
 
   heuristics::MovesToGoal moves;
   double horizon_reward = 0;
@@ -23,7 +27,8 @@ PlannerKit::PlannerKit(const Scene& scene, pomdp::FreeSpace free, PlanFn sbmp, K
     const auto spawns = m.scene().regions_of(RegionKind::Spawn);
     Eigen::Vector3d anchor = spawns.front()->center;
     if (m.robot_dims() == 2) anchor.z() = m.scene().robot.fixed_z;
-    field_ = std::make_unique<heuristics::DistanceField>(m.scene(), anchor, free.step_valid);
+    field_ =
+        std::make_unique<heuristics::DistanceField>(m.scene(), anchor, reference_free.step_valid);
     const heuristics::DistanceField* f = field_.get();
     moves = [f](const Eigen::Vector3d& p) { return f->moves_to_goal(p); };
   } else if (m.name() == "lightdark") {

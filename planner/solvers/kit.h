@@ -2,7 +2,8 @@
 // the generative model, the distance field (navigation), the leaf value and the sampling
 // heuristic. Episode threads share one kit and each makes its own solver from it.
 //
-//   pomdp::FreeSpace free{...};                       // the motion core's checks
+//   pomdp::FreeSpace free = solvers::simd_free_space(scene);   // the motion core's checks
+//   // the SBMP plans on keepout_scene(scene) so that it avoids danger zones
 //   solvers::PlannerKit kit(scene, free, sbmp, {.heuristic = "entropy"});
 //   auto solver = kit.make_solver("rop");             // one per thread
 //   auto belief = kit.initial_belief(1000, rng);
@@ -24,6 +25,9 @@ struct KitOptions {
   heuristics::TargetOptions targets;
   bool rollout = false;  // leaf value by a greedy distance-field rollout first (navigation)
   int rollout_steps = 20;
+  // Danger zones are keep-out space for the distance field and the sampling heuristic (see
+  // keepout.h; give the SBMP keepout_scene(scene) too).
+  bool keepout_danger = true;
 };
 
 class PlannerKit {

@@ -1,8 +1,8 @@
 // LatticePlanner: an exact shortest-path planner on the primitive-move lattice through the
 // start (A* with the Manhattan heuristic, ties broken towards deeper nodes and then at random,
-// so equal-length paths vary with the seed). It stands in for the SBMP where a lattice search is cheap and exact (Light-
-// Dark's empty box, tests) and is the reference the RRT-Connect macro actions are compared
-// with; the scenarios' benchmarks use the motion core's RRT-Connect.
+// so equal-length paths vary with the seed). It stands in for the SBMP where a lattice search is
+// cheap and exact (Light- Dark's empty box, tests) and is the reference the RRT-Connect macro
+// actions are compared with; the scenarios' benchmarks use the motion core's RRT-Connect.
 #pragma once
 
 #include "planner/pomdp/model.h"
