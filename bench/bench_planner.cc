@@ -14,6 +14,7 @@
 #include "planner/solvers/keepout.h"
 #include "planner/solvers/kit.h"
 #include "planner/solvers/lattice_planner.h"
+#include "planner/solvers/motion_adapter.h"
 
 namespace ropras3::bench {
 namespace {
@@ -30,13 +31,18 @@ Setup make_setup(const std::string& scenario) {
   return {drone_scene(), 1.0};
 }
 
+// sbmp: "rrt" (the motion core's RRT-Connect, the paper's setting) or "lattice" (exact A* on
+// the move lattice). Both plan on the keep-out scene (danger zones as obstacles).
 void BM_Plan(benchmark::State& state, std::string scenario, std::string solver_name,
-             std::string heuristic) {
+             std::string heuristic, std::string sbmp) {
   const Setup setup = make_setup(scenario);
-  const pomdp::FreeSpace free = solvers::simd_free_space(setup.scene);
   solvers::KitOptions ko;
   ko.heuristic = heuristic;
-  const solvers::PlannerKit kit(setup.scene, free, solvers::lattice_plan_fn(setup.scene, free), ko);
+  const solvers::MotionWiring w = solvers::wire_motion(setup.scene);
+  const Scene keepout = solvers::keepout_scene(setup.scene);
+  const solvers::PlanFn plan_fn =
+      sbmp == "rrt" ? w.sbmp : solvers::lattice_plan_fn(keepout, solvers::simd_free_space(keepout));
+  const solvers::PlannerKit kit(setup.scene, w.free, plan_fn, ko);
   Rng rng(1);
   const pomdp::ParticleBelief belief = kit.initial_belief(1000, rng);
   auto solver = kit.make_solver(solver_name);
@@ -65,15 +71,18 @@ void BM_Plan(benchmark::State& state, std::string scenario, std::string solver_n
   state.counters["sbmp_time_pct"] = 100 * sbmp_seconds / seconds;
 }
 
-#define PLAN_BENCH(label, scenario, solver, heuristic, iters)    \
-  BENCHMARK_CAPTURE(BM_Plan, label, scenario, solver, heuristic) \
-      ->Iterations(iters)                                        \
+#define PLAN_BENCH(label, scenario, solver, heuristic, iters)           \
+  BENCHMARK_CAPTURE(BM_Plan, label, scenario, solver, heuristic, "rrt") \
+      ->Iterations(iters)                                               \
       ->Unit(benchmark::kMillisecond)
 
 PLAN_BENCH(lightdark_rop_entropy, "lightdark", "rop", "entropy", 10);
 PLAN_BENCH(lightdark_rop_uniform, "lightdark", "rop", "uniform", 10);
 PLAN_BENCH(maze2d_rop_entropy, "maze2d", "rop", "entropy", 3);
 PLAN_BENCH(maze2d_rop_distance, "maze2d", "rop", "distance", 3);
+BENCHMARK_CAPTURE(BM_Plan, maze2d_rop_entropy_lattice, "maze2d", "rop", "entropy", "lattice")
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
 PLAN_BENCH(maze2d_refbasic, "maze2d", "refbasic", "entropy", 2);
 PLAN_BENCH(maze2d_pomcp, "maze2d", "pomcp", "entropy", 2);
 PLAN_BENCH(maze2d_rpomcp, "maze2d", "rpomcp", "entropy", 2);

@@ -4,6 +4,7 @@
 
 #include "planner/solvers/kit.h"
 #include "planner/solvers/lattice_planner.h"
+#include "planner/solvers/motion_adapter.h"
 #include "pomdp_scenes.h"
 
 namespace ropras3::planner::solvers {
@@ -128,6 +129,36 @@ TEST(LatticePlanner, FindsShortestPathAroundTheWall) {
   EXPECT_EQ(r.action.steps(), 20);
   EXPECT_EQ(plan({9, 5, 0.5}, {11, 5, 0.5}, rng, 5).action.steps(), 5);
   EXPECT_FALSE(plan({9, 5, 0.5}, {10, 5, 0.5}, rng, 1000).solved);  // inside the wall
+}
+
+}  // namespace
+}  // namespace ropras3::planner::solvers
+
+namespace ropras3::planner::solvers {
+namespace {
+
+TEST(MotionWiring, RrtConnectMacroActionsAreValidAndRopPlansWithThem) {
+  const Scene scene = testing::small_maze();
+  const MotionWiring w = wire_motion(scene);
+  Rng rng(21);
+  const SbmpResult r = w.sbmp({3, 3, 0.5}, {18, 18, 0.5}, rng, 200);
+  ASSERT_TRUE(r.solved);
+  // Replay the moves: each is a valid primitive move in the model's free space, and none
+  // enters the danger zone the reference plans around.
+  Eigen::Vector3d p(3, 3, 0.5);
+  const auto dangers = scene.regions_of(RegionKind::Danger);
+  for (Move m : r.action.moves) {
+    const Eigen::Vector3d q = p + move_delta(m, 1.0);
+    ASSERT_TRUE(w.free.step_valid(p, q));
+    EXPECT_FALSE(pomdp::rules::in_any(dangers, q, true));
+    p = q;
+  }
+  EXPECT_LT((p - Eigen::Vector3d(18, 18, 0.5)).cwiseAbs().maxCoeff(), 1.0);
+  const PlannerKit kit(scene, w.free, w.sbmp);
+  const pomdp::ParticleBelief belief = kit.initial_belief(100, rng);
+  const Plan plan = kit.make_solver("rop")->plan(belief, Budget::sims(40), 3);
+  EXPECT_GT(plan.action.steps(), 0);
+  EXPECT_GT(plan.stats.sbmp_calls, 0);
 }
 
 }  // namespace
