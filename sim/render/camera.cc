@@ -46,6 +46,26 @@ int tracked_body(const mjModel* m) {
   return -1;
 }
 
+// An (azimuth, elevation) from which a ray from the body's centre to a camera at `distance`
+// meets no geom but the body's own; nullopt when every candidate is blocked.
+std::optional<std::pair<double, double>> unoccluded_view(const mjModel* m, const mjData* d,
+                                                         int body, double distance) {
+  const Eigen::Vector3d at(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
+  for (double elevation : {-65.0, -80.0, -50.0}) {
+    for (int k = 0; k < 8; ++k) {
+      const double azimuth = 60.0 + 45.0 * k;
+      const double a = azimuth * M_PI / 180, e = elevation * M_PI / 180;
+      // The camera sits opposite its viewing direction from the body.
+      const mjtNum to_camera[3] = {-std::cos(e) * std::cos(a), -std::cos(e) * std::sin(a),
+                                   -std::sin(e)};
+      int geom = -1;
+      const mjtNum hit = mj_ray(m, d, at.data(), to_camera, nullptr, 1, body, &geom);
+      if (hit < 0 || hit > distance) return std::make_pair(azimuth, elevation);
+    }
+  }
+  return std::nullopt;
+}
+
 double fovy_rad(const mjModel* m) {
   return m->vis.global.fovy * M_PI / 180.0;
 }
@@ -204,10 +224,16 @@ mjvCamera make_camera(const mjModel* m, const mjData* d, CameraPreset preset, do
       cam.type = mjCAMERA_TRACKING;
       cam.trackbodyid = body;
       for (int k = 0; k < 3; ++k) cam.lookat[k] = d->xpos[3 * body + k];
+      // Steep enough to see down between Random3D's blocks, far enough to show the
+      // neighbourhood the next macro action crosses; of a few such views, the first from
+      // which nothing stands between the camera and the robot.
+      cam.distance = std::clamp(0.5 * std::max(half.x(), half.y()), 4.0, 30.0);
       cam.azimuth = 60;
-      cam.elevation = -45;
-      // About a fifth of the map across, so nearby obstacles and landmarks stay in view.
-      cam.distance = std::clamp(0.45 * std::max(half.x(), half.y()), 4.0, 30.0);
+      cam.elevation = -65;
+      if (const auto view = unoccluded_view(m, d, body, cam.distance)) {
+        cam.azimuth = view->first;
+        cam.elevation = view->second;
+      }
       break;
     }
     case CameraPreset::Wide: {
@@ -216,9 +242,9 @@ mjvCamera make_camera(const mjModel* m, const mjData* d, CameraPreset preset, do
       cam.lookat[1] = e.center().y();
       cam.lookat[2] = e.lo.z();
       cam.azimuth = 90;
-      cam.elevation = -55;
+      cam.elevation = -60;
       const double radius = std::hypot(half.x(), half.y());
-      cam.distance = 0.95 * radius / tan_half;
+      cam.distance = 0.8 * radius / tan_half;
       break;
     }
     default:

@@ -1,8 +1,11 @@
 #include "sim/render/offscreen.h"
 
+#include <GL/gl.h>
+#include <GL/glext.h>
 #include <GL/osmesa.h>
 #include <png.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -48,6 +51,17 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN)
     throw std::runtime_error("MuJoCo: the off-screen framebuffer is not supported by OSMesa");
+  if (!quality.fine_geometry) {
+    // MuJoCo asks for trilinear, anisotropic texture filtering; in software that doubles the
+    // cost of a textured floor. Bilinear from the nearest mip level looks the same at video size.
+    for (int i = 0; i < context_.ntexture; ++i) {
+      if (context_.textureType[i] != mjTEXTURE_2D) continue;
+      glBindTexture(GL_TEXTURE_2D, context_.texture[i]);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+      glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, 1.0f);
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
@@ -60,6 +74,15 @@ OffscreenRenderer::~OffscreenRenderer() {
 
 void OffscreenRenderer::update_scene(const mjModel* model, mjData* data, mjvCamera& camera) {
   mjv_updateScene(model, data, &option_, nullptr, &camera, mjCAT_ALL, &scene_);
+  if (!quality_.fine_geometry) {
+    // A plane is drawn as a grid with the geom's third size as spacing (0.1 m gives a
+    // 50 m floor 250 000 quads); a dozen cells a side light a floor just as well.
+    for (int i = 0; i < scene_.ngeom; ++i) {
+      mjvGeom& g = scene_.geoms[i];
+      if (g.type == mjGEOM_PLANE)
+        g.size[2] = std::max(g.size[2], std::max(g.size[0], g.size[1]) / 6);
+    }
+  }
   scene_.flags[mjRND_SHADOW] = quality_.shadows;
   scene_.flags[mjRND_REFLECTION] = quality_.reflections;
   scene_.flags[mjRND_SKYBOX] = quality_.skybox;

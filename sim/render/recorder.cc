@@ -36,9 +36,14 @@ std::unique_ptr<FrameSink> make_sink(const RecordOptions& o) {
 }
 
 double overlay_scale(const mjModel* model, const mjData* data) {
+  // Markers are sized to the move lattice (Light-Dark's 0.5 m step is 1) but never shrink
+  // below a few pixels on a large map.
+  double step = 0.5;
+  const int id = mj_name2id(model, mjOBJ_NUMERIC, "step_size");
+  if (id >= 0 && model->numeric_size[id] > 0) step = model->numeric_data[model->numeric_adr[id]];
   const Extent e = world_extent(model, data);
-  const Eigen::Vector3d size = e.hi - e.lo;
-  return std::clamp(std::max(size.x(), size.y()) / 8.0, 0.25, 20.0);
+  const double across = std::max(e.hi.x() - e.lo.x(), e.hi.y() - e.lo.y());
+  return std::clamp(std::max(step / 0.5, across / 16.0), 0.25, 20.0);
 }
 
 void render_frame(OffscreenRenderer& renderer, const mjModel* model, mjData* data,

@@ -37,8 +37,8 @@ struct RecordOptions {
 // std::invalid_argument when neither is set.
 std::unique_ptr<FrameSink> make_sink(const RecordOptions& options);
 
-// Overlay sizes that read well in this world: 1 for an 8 m box, proportionally more for
-// larger maps.
+// Overlay sizes that read well in this world: step_size / 0.5 (1 in Light-Dark), at least
+// the map's width / 16.
 double overlay_scale(const mjModel* model, const mjData* data);
 
 // Renders one frame: the world as `camera` sees it, the overlay, and the status line.
