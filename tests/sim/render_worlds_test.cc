@@ -77,9 +77,9 @@ std::optional<Mark> goal_mark(const mjModel* m, const mjData* d) {
   return body_mark(m, d, "target");
 }
 
-class CommittedWorld : public ::testing::TestWithParam<std::string> {};
+class RenderedWorld : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(CommittedWorld, RobotAndGoalShowTheirColoursWhereTheyProject) {
+TEST_P(RenderedWorld, RobotAndGoalShowTheirColoursWhereTheyProject) {
   auto m = testing::load_file(GetParam());
   DataPtr d(mj_makeData(m.get()));
   if (m->nkey > 0) mj_resetDataKeyframe(m.get(), d.get(), 0);  // the robot at its spawn
@@ -141,7 +141,7 @@ TEST_P(CommittedWorld, RobotAndGoalShowTheirColoursWhereTheyProject) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Worlds, CommittedWorld, ::testing::ValuesIn(committed_worlds()),
+INSTANTIATE_TEST_SUITE_P(Render, RenderedWorld, ::testing::ValuesIn(committed_worlds()),
                          [](const auto& p) {
                            std::string n = fs::path(p.param).stem().string();
                            for (char& c : n)
