@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <string>
@@ -33,7 +34,13 @@ namespace {
 
 using namespace ropras3::planner;
 using namespace ropras3::planner::motion;
-using Clock = std::chrono::steady_clock;
+// Thread CPU time: the machine's two cores are shared with other builds, and CPU time is what
+// the planner itself spends (wall time includes waiting for a core).
+double cpu_now() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -123,9 +130,9 @@ void bench_ours(benchmark::State& state, const ProblemSet& set, PlanStats& out) 
   for (auto _ : state) {
     const int k = i % kScenes;
     Rng rng(1000 + i);
-    const auto t0 = Clock::now();
+    const double t0 = cpu_now();
     planners[k]->plan(set.problems[k].start, set.problems[k].goal, rng, 1000, *ws[k], r);
-    const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double t = cpu_now() - t0;
     state.SetIterationTime(t);
     out.seconds.push_back(t);
     out.solved += r.solved;
@@ -194,10 +201,10 @@ void bench_ompl(benchmark::State& state, const ProblemSet& set, PlanStats& out) 
     Setup& s = setups[i % kScenes];
     s.planner->clear();
     s.pdef->clearSolutionPaths();
-    const auto t0 = Clock::now();
+    const double t0 = cpu_now();
     const ob::PlannerStatus status =
         s.planner->solve(ob::timedPlannerTerminationCondition(kTimeCap));
-    const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double t = cpu_now() - t0;
     state.SetIterationTime(t);
     out.seconds.push_back(t);
     out.solved += status == ob::PlannerStatus::EXACT_SOLUTION;
@@ -232,7 +239,7 @@ void bench_check(benchmark::State& state, const ProblemSet& set, const std::stri
   for (auto _ : state) {
     std::uint64_t lanes = 0;
     int valid = 0;
-    const auto t0 = Clock::now();
+    const double t0 = cpu_now();
     if (mode == "batch_simd") {
       simd.valid_many(xs.data(), ys.data(), zs.data(), xs.size(),
                       reinterpret_cast<bool*>(flags.data()));
@@ -255,7 +262,7 @@ void bench_check(benchmark::State& state, const ProblemSet& set, const std::stri
         valid += ok;
       }
     }
-    const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double t = cpu_now() - t0;
     benchmark::DoNotOptimize(valid);
     state.SetIterationTime(t);
     seconds += t;

@@ -20,6 +20,7 @@ template <int D>
 class KdTree {
  public:
   static constexpr int kBuffer = 32;
+  static constexpr int kLeaf = 8;
 
   void reserve(int capacity) {
     levels_.clear();
@@ -85,7 +86,7 @@ class KdTree {
   }
 
   void build(const double* pts, Level& l, int lo, int hi) {
-    if (hi - lo <= 0) return;
+    if (hi - lo <= kLeaf) return;
     // Split along the axis of widest spread, at the median.
     double lo_c[D], hi_c[D];
     for (int k = 0; k < D; ++k) {
@@ -113,7 +114,10 @@ class KdTree {
 
   static void search(const double* pts, const Level& l, int lo, int hi, const double* q, int& best,
                      double& best_d2) {
-    if (hi - lo <= 0) return;
+    if (hi - lo <= kLeaf) {  // small subtrees: a plain scan beats descending
+      for (int k = lo; k < hi; ++k) visit(pts, q, l.index[k], best, best_d2);
+      return;
+    }
     const int mid = (lo + hi) / 2;
     const int node = l.index[mid];
     visit(pts, q, node, best, best_d2);

@@ -46,6 +46,20 @@ bool ConfigChecker<D>::motion_valid(const double* a, const double* b, std::uint6
 }
 
 template <int D>
+int ConfigChecker<D>::valid_prefix(const double* a, const double* b, int* segments,
+                                   std::uint64_t* states) const {
+  if constexpr (D == 2)
+    return checker_->valid_prefix({a[0], a[1], fixed_z_}, {b[0], b[1], fixed_z_}, resolution_,
+                                  segments, states);
+  else if constexpr (D == 3)
+    return checker_->valid_prefix({a[0], a[1], a[2]}, {b[0], b[1], b[2]}, resolution_, segments,
+                                  states);
+  else
+    return checker_->team_valid_prefix(std::span<const double>(a, D), std::span<const double>(b, D),
+                                       resolution_, segments, states);
+}
+
+template <int D>
 RrtConnect<D>::Workspace::Workspace(int cap) : capacity(cap) {
   for (Tree& t : trees) {
     t.pts.resize(std::size_t(cap) * D);
@@ -71,15 +85,38 @@ int RrtConnect<D>::add(Tree& t, const double* q, int parent) const {
 
 // One RRT step of t towards target, from node `from` (-1: the nearest node): a new node at
 // most `range` away when the motion there is free. `reached`: the step ends at the target.
+// With extend_to_collision a blocked step may still add its last free point (`blocked`).
 template <int D>
 bool RrtConnect<D>::grow(Tree& t, const double* target, int from, int& added, std::uint64_t& states,
-                         bool& reached) const {
+                         bool& reached, bool& blocked) const {
   if (from < 0) from = t.kd.nearest(t.pts.data(), target);
   double q[D];
-  reached = ConfigSpace<D>::steer(&t.pts[std::size_t(from) * D], target, settings_.range, q);
+  const double* f = &t.pts[std::size_t(from) * D];
+  reached = ConfigSpace<D>::steer(f, target, settings_.range, q);
+  blocked = false;
   if (t.size >= settings_.max_nodes) return false;
-  if (!checker_.motion_valid(&t.pts[std::size_t(from) * D], q, &states)) return false;
-  added = add(t, q, from);
+  if (!settings_.extend_to_collision) {
+    if (!checker_.motion_valid(f, q, &states)) return false;
+    added = add(t, q, from);
+    return true;
+  }
+  int n = 0;
+  const int free = checker_.valid_prefix(f, q, &n, &states);
+  if (free == n + 1) {
+    added = add(t, q, from);
+    return true;
+  }
+  if (free < 2) return false;
+  double partial[D];
+  const double frac = double(free - 1) / n;
+  for (int i = 0; i < D; ++i) partial[i] = f[i] + (q[i] - f[i]) * frac;
+  // The partial edge is sampled afresh: it must pass the same motion check as every edge.
+  if (ConfigSpace<D>::distance(f, partial) < settings_.range / 8 ||
+      !checker_.motion_valid(f, partial, &states))
+    return false;
+  reached = false;
+  blocked = true;
+  added = add(t, partial, from);
   return true;
 }
 
@@ -178,14 +215,15 @@ typename RrtConnect<D>::Outcome RrtConnect<D>::plan(const double* start, const d
     else
       space_.sample(rng, sample);
     int a_new = -1;
-    bool reached = false;
-    if (grow(ta, sample, -1, a_new, out.states_checked, reached)) {
+    bool reached = false, blocked = false;
+    if (grow(ta, sample, -1, a_new, out.states_checked, reached, blocked)) {
       // Connect: step tb towards the new node until it arrives or is blocked, each step from
       // the node the last one added (no nearest-neighbour query after the first).
       const double* target = &ta.pts[std::size_t(a_new) * D];
       int b_new = -1;
       bool arrived = false;
-      while (grow(tb, target, b_new, b_new, out.states_checked, arrived)) {
+      while (grow(tb, target, b_new, b_new, out.states_checked, arrived, blocked)) {
+        if (blocked) break;
         if (arrived) {
           extract(ws, grow_from, a_new, b_new, ws);
           shortcut(ws, rng, out.states_checked);

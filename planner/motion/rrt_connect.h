@@ -30,6 +30,8 @@ class ConfigChecker {
       : checker_(&checker), resolution_(resolution), fixed_z_(checker.robot().fixed_z) {}
   bool valid(const double* q) const;
   bool motion_valid(const double* a, const double* b, std::uint64_t* states) const;
+  // SimdChecker::valid_prefix for configurations.
+  int valid_prefix(const double* a, const double* b, int* segments, std::uint64_t* states) const;
   double resolution() const { return resolution_; }
 
  private:
@@ -72,7 +74,7 @@ class RrtConnect {
  private:
   int add(Tree& t, const double* q, int parent) const;
   bool grow(Tree& t, const double* target, int from, int& added, std::uint64_t& states,
-            bool& reached) const;
+            bool& reached, bool& blocked) const;
   void extract(const Workspace& ws, int tree_a, int node_a, int node_b, Workspace& out) const;
   void shortcut(Workspace& ws, Rng& rng, std::uint64_t& states) const;
 

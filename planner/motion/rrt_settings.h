@@ -16,7 +16,11 @@ struct RrtSettings {
   double max_seconds = 0.25;   // wall-clock cap, read every 32 iterations; <= 0: none
   double goal_bias = 0.05;     // probability a sample is the other tree's root
   int shortcut_attempts = -1;  // random shortcuts tried on a found path; < 0: 32
-  int max_nodes = 0;           // node capacity per tree; 0: 4 x max_iterations + 64, at most 100000
+  // A blocked extension still adds the last free point of its motion (when at least
+  // range / 8 out). Measured slower on the maze (more iterations), so off by default: only whole
+  // steps are added, as in OMPL's RRTConnect.
+  bool extend_to_collision = false;
+  int max_nodes = 0;  // node capacity per tree; 0: 4 x max_iterations + 64, at most 100000
 };
 
 // The settings with every 0 / negative "default" field filled in for this scene (the robot of

@@ -277,6 +277,42 @@ bool SimdChecker::team_valid(std::span<const double> q) const {
   return team_motion_valid(q, q, 1.0);
 }
 
+namespace {
+constexpr int kMaxTeam = 8;
+}
+
+// The lanes' team configurations a + (b - a) idx / n (b exactly at idx = n) that are invalid.
+LaneMask SimdChecker::team_invalid(std::span<const double> a, std::span<const double> b, int n,
+                                   const Lanes& idx, const Candidates* cand) const {
+  const int count = robot_.count;
+  const Lanes t = n > 0 ? Lanes(idx / double(n)) : Lanes(0.0);
+  const LaneMask at_end = idx == double(n);
+  std::array<P, kMaxTeam> p;
+  LaneMask bad(false);
+  for (int r = 0; r < count; ++r) {
+    const Vector3d ar(a[3 * r], a[3 * r + 1], a[3 * r + 2]);
+    const Vector3d br(b[3 * r], b[3 * r + 1], b[3 * r + 2]);
+    p[r] = lerp(ar, br, t);
+    stdx::where(at_end, p[r].x) = br.x();
+    stdx::where(at_end, p[r].y) = br.y();
+    stdx::where(at_end, p[r].z) = br.z();
+    bad = bad || invalid(p[r], cand[r], false);
+  }
+  for (int r = 0; r < count; ++r)
+    for (int s = r + 1; s < count; ++s) {
+      const Lanes dx = p[r].x - p[s].x, dy = p[r].y - p[s].y, dz = p[r].z - p[s].z;
+      if (robot_.shape == RobotShape::Box) {
+        bad = bad ||
+              (kernel::vabs(dx) <= 2 * robot_.half.x() && kernel::vabs(dy) <= 2 * robot_.half.y() &&
+               kernel::vabs(dz) <= 2 * robot_.half.z());
+      } else {
+        const double d = 2 * robot_.radius;
+        bad = bad || dx * dx + dy * dy + dz * dz <= d * d;
+      }
+    }
+  return bad;
+}
+
 bool SimdChecker::team_motion_valid(std::span<const double> a, std::span<const double> b,
                                     double resolution, std::uint64_t* states) const {
   const int count = robot_.count;
@@ -285,11 +321,10 @@ bool SimdChecker::team_motion_valid(std::span<const double> a, std::span<const d
   if (!(resolution > 0))
     throw std::invalid_argument(
         fmt::format("team_motion_valid: resolution = {} must be > 0", resolution));
-  const int n = int(std::ceil(config_distance(a, b) / resolution));
-  constexpr int kMaxTeam = 8;
   if (count > kMaxTeam)
     throw std::invalid_argument(
         fmt::format("scene.robot.count = {}: teams of at most {} robots", count, kMaxTeam));
+  const int n = int(std::ceil(config_distance(a, b) / resolution));
   std::array<Candidates, kMaxTeam> cand;
   for (int r = 0; r < count; ++r) {
     const Vector3d ar(a[3 * r], a[3 * r + 1], a[3 * r + 2]);
@@ -298,37 +333,64 @@ bool SimdChecker::team_motion_valid(std::span<const double> a, std::span<const d
   }
   const int stride = (n + kLanes) / kLanes;
   const Lanes first = kLaneIndex * double(stride) + double(stride - 1);
-  std::array<P, kMaxTeam> p;
   for (int j = 0; j < stride; ++j) {
     const Lanes idx = kernel::vmin(first - double(j), Lanes(double(n)));
-    const Lanes t = n > 0 ? Lanes(idx / double(n)) : Lanes(0.0);
-    const LaneMask at_end = idx == double(n);
     if (states) *states += kLanes;
-    for (int r = 0; r < count; ++r) {
-      const Vector3d ar(a[3 * r], a[3 * r + 1], a[3 * r + 2]);
-      const Vector3d br(b[3 * r], b[3 * r + 1], b[3 * r + 2]);
-      p[r] = lerp(ar, br, t);
-      stdx::where(at_end, p[r].x) = br.x();
-      stdx::where(at_end, p[r].y) = br.y();
-      stdx::where(at_end, p[r].z) = br.z();
-      if (stdx::any_of(invalid(p[r], cand[r], true))) return false;
-    }
-    for (int r = 0; r < count; ++r)
-      for (int s = r + 1; s < count; ++s) {
-        const Lanes dx = p[r].x - p[s].x, dy = p[r].y - p[s].y, dz = p[r].z - p[s].z;
-        LaneMask overlap;
-        if (robot_.shape == RobotShape::Box) {
-          overlap = kernel::vabs(dx) <= 2 * robot_.half.x() &&
-                    kernel::vabs(dy) <= 2 * robot_.half.y() &&
-                    kernel::vabs(dz) <= 2 * robot_.half.z();
-        } else {
-          const double d = 2 * robot_.radius;
-          overlap = dx * dx + dy * dy + dz * dz <= d * d;
-        }
-        if (stdx::any_of(overlap)) return false;
-      }
+    if (stdx::any_of(team_invalid(a, b, n, idx, cand.data()))) return false;
   }
   return true;
+}
+
+int SimdChecker::team_valid_prefix(std::span<const double> a, std::span<const double> b,
+                                   double resolution, int* segments, std::uint64_t* states) const {
+  const int count = robot_.count;
+  check_team_size(a.size(), count);
+  check_team_size(b.size(), count);
+  if (!(resolution > 0))
+    throw std::invalid_argument(
+        fmt::format("team_valid_prefix: resolution = {} must be > 0", resolution));
+  if (count > kMaxTeam)
+    throw std::invalid_argument(
+        fmt::format("scene.robot.count = {}: teams of at most {} robots", count, kMaxTeam));
+  const int n = int(std::ceil(config_distance(a, b) / resolution));
+  *segments = n;
+  std::array<Candidates, kMaxTeam> cand;
+  for (int r = 0; r < count; ++r) {
+    const Vector3d ar(a[3 * r], a[3 * r + 1], a[3 * r + 2]);
+    const Vector3d br(b[3 * r], b[3 * r + 1], b[3 * r + 2]);
+    gather(ar.cwiseMin(br), ar.cwiseMax(br), cand[r]);
+  }
+  for (int base = 0; base <= n; base += kLanes) {
+    const Lanes idx = kernel::vmin(kLaneIndex + double(base), Lanes(double(n)));
+    if (states) *states += kLanes;
+    const LaneMask bad = team_invalid(a, b, n, idx, cand.data());
+    if (stdx::any_of(bad)) return base + stdx::find_first_set(bad);
+  }
+  return n + 1;
+}
+
+int SimdChecker::valid_prefix(const Vector3d& a, const Vector3d& b, double resolution,
+                              int* segments, std::uint64_t* states) const {
+  if (!(resolution > 0))
+    throw std::invalid_argument(
+        fmt::format("valid_prefix: resolution = {} must be > 0", resolution));
+  const int n = int(std::ceil((b - a).norm() / resolution));
+  *segments = n;
+  Candidates cand;
+  gather(a.cwiseMin(b), a.cwiseMax(b), cand);
+  for (int base = 0; base <= n; base += kLanes) {
+    const Lanes idx = kernel::vmin(kLaneIndex + double(base), Lanes(double(n)));
+    const Lanes t = n > 0 ? Lanes(idx / double(n)) : Lanes(0.0);
+    P p = lerp(a, b, t);
+    const LaneMask at_end = idx == double(n);
+    stdx::where(at_end, p.x) = b.x();
+    stdx::where(at_end, p.y) = b.y();
+    stdx::where(at_end, p.z) = b.z();
+    if (states) *states += kLanes;
+    const LaneMask bad = invalid(p, cand, false);
+    if (stdx::any_of(bad)) return base + stdx::find_first_set(bad);
+  }
+  return n + 1;
 }
 
 }  // namespace ropras3::planner::motion

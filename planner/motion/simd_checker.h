@@ -34,6 +34,14 @@ class SimdChecker {
   bool motion_valid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double resolution,
                     std::uint64_t* states = nullptr) const;
 
+  // How many of motion_valid's sample points, taken in order from a, are valid before the
+  // first invalid one (n + 1 when the whole motion is); n is returned in *segments. The
+  // planner extends its trees up to the last free point with it.
+  int valid_prefix(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double resolution,
+                   int* segments, std::uint64_t* states = nullptr) const;
+  int team_valid_prefix(std::span<const double> a, std::span<const double> b, double resolution,
+                        int* segments, std::uint64_t* states = nullptr) const;
+
   // A team configuration: robot.count centres, 3 coordinates each (robot 0 first).
   bool team_valid(std::span<const double> q) const;
   // The straight team motion a -> b, sampled as ScalarChecker::team_motion_valid.
@@ -76,6 +84,8 @@ class SimdChecker {
   };
 
   LaneMask out_of_bounds(const kernel::P3<Lanes>& p) const;
+  LaneMask team_invalid(std::span<const double> a, std::span<const double> b, int n,
+                        const Lanes& idx, const Candidates* cand) const;
   template <bool kBoxRobot>
   LaneMask hits(const kernel::P3<Lanes>& p, const Candidates& cand, bool any_exit) const;
   void add_cull(int kind, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
