@@ -11,6 +11,8 @@
 #include <string>
 
 #include "sim/mujoco_errors.h"
+#include "sim/render/camera.h"
+#include "sim/render/offscreen.h"
 #include "sim/render/recorder.h"
 #include "sim/render/trace.h"
 #include "sim/results.h"
@@ -59,8 +61,37 @@ std::string trace_of_episode(const std::string& results, int episode) {
   throw std::invalid_argument(results + " has no episode " + std::to_string(episode));
 }
 
+// A world file: one still of it at its "home" keyframe (the robot at its spawn), as the
+// chosen camera preset frames it. What renders/examples/ holds.
+void render_still(const std::string& world, const std::string& out, sim::RecordOptions o) {
+  sim::install_mujoco_handlers();
+  std::array<char, 1024> err{};
+  std::unique_ptr<mjModel, void (*)(mjModel*)> m(
+      mj_loadXML(world.c_str(), nullptr, err.data(), int(err.size())), mj_deleteModel);
+  if (!m) throw std::runtime_error(world + ": " + err.data());
+  std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m.get()), mj_deleteData);
+  if (m->nkey > 0) mj_resetDataKeyframe(m.get(), d.get(), 0);
+  mj_forward(m.get(), d.get());
+  sim::OffscreenRenderer r(m.get(), o.width, o.height, o.quality);
+  mjvCamera cam = sim::make_camera(m.get(), d.get(), o.camera, double(o.width) / o.height);
+  const sim::Image img = r.render(m.get(), d.get(), cam);
+  const auto parent = fs::path(out).parent_path();
+  if (!parent.empty()) fs::create_directories(parent);
+  sim::write_png(img, out);
+  std::printf("wrote %s (%dx%d, camera %s) from %s\n", out.c_str(), o.width, o.height,
+              sim::to_string(o.camera == sim::CameraPreset::Auto
+                                 ? sim::auto_preset(sim::world_kind(m.get()))
+                                 : o.camera),
+              world.c_str());
+}
+
 void run_render(RenderArgs& a) {
   sim::RecordOptions o = finish_record_flags(a.flags);
+  if (fs::path(a.input).extension() == ".xml") {
+    if (fs::path(a.out).extension() != ".png")
+      throw std::invalid_argument("a still of a world file needs -o FILE.png");
+    return render_still(a.input, a.out, o);
+  }
   if (o.frames_dir.empty() && a.out.empty())
     throw std::invalid_argument("render needs -o FILE.mp4 or --frames DIR");
   o.video = a.out;
@@ -88,9 +119,12 @@ void run_render(RenderArgs& a) {
 void add_render(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "render", "replay a recorded episode to MP4 or PNG frames, without re-planning");
+      "render",
+      "replay a recorded episode to MP4 or PNG frames, without re-planning (or, given a world "
+      "file, render one still of it to PNG)");
   cmd->add_option("input", args->input,
-                  "results file (JSON lines) from `ropras3 run --video`, or a trace file")
+                  "results file (JSON lines) from `ropras3 run --video`, a trace file, or a "
+                  "world file (.xml) for a still")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--episode", args->episode, "which episode of the results file");

@@ -1,0 +1,141 @@
+// bench_render: off-screen rendering cost per committed world at 640x480 (OSMesa llvmpipe on
+// the CPU), with and without the episode overlays (1000 belief particles, a 10-step plan, a
+// reading, the status line), and the recorder's cost per simulated second of an episode at
+// 30 fps (physics sub-steps included). Results table: bench/README.md (render section).
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner/random.h"
+#include "sim/mujoco_errors.h"
+#include "sim/render/recorder.h"
+
+namespace ropras3::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace ropras3::sim;
+
+struct Loaded {
+  std::unique_ptr<mjModel, void (*)(mjModel*)> m{nullptr, mj_deleteModel};
+  std::unique_ptr<mjData, void (*)(mjData*)> d{nullptr, mj_deleteData};
+};
+
+Loaded load(const std::string& path) {
+  install_mujoco_handlers();
+  char err[1024] = {};
+  Loaded l;
+  l.m.reset(mj_loadXML(path.c_str(), nullptr, err, sizeof err));
+  if (!l.m) throw std::runtime_error(path + ": " + err);
+  l.d.reset(mj_makeData(l.m.get()));
+  if (l.m->nkey > 0) mj_resetDataKeyframe(l.m.get(), l.d.get(), 0);
+  mj_forward(l.m.get(), l.d.get());
+  return l;
+}
+
+// A belief cloud around the robot (σ = 1.5 m), weights uniform in (0, 1], and a plan.
+OverlayData overlay_near_robot(const mjModel* m, const mjData* d) {
+  const int body =
+      std::max(mj_name2id(m, mjOBJ_BODY, "robot"), mj_name2id(m, mjOBJ_BODY, "drone0"));
+  const Eigen::Vector3d at(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
+  planner::Rng rng(7);
+  OverlayData o;
+  for (int i = 0; i < 1000; ++i) {
+    o.particles.push_back(at + Eigen::Vector3d(1.5 * rng.normal(), 1.5 * rng.normal(), 0));
+    o.weights.push_back(1.0 - rng.uniform());
+  }
+  for (int k = 0; k <= 10; ++k) o.plan.push_back(at + Eigen::Vector3d(0.5 * k, 0.25 * (k / 3), 0));
+  o.readings.push_back({at + Eigen::Vector3d(0.1, -0.1, 0), at});
+  o.step = 123;
+  o.reward = -12.3;
+  o.planner = "rop";
+  o.outcome = "running";
+  return o;
+}
+
+void frame(benchmark::State& state, const std::string& path, bool overlays) {
+  Loaded l = load(path);
+  OffscreenRenderer r(l.m.get(), 640, 480);
+  mjvCamera cam = make_camera(l.m.get(), l.d.get(), CameraPreset::Auto, 640.0 / 480.0);
+  const OverlayData o = overlay_near_robot(l.m.get(), l.d.get());
+  OverlayStyle style;
+  style.scale = overlay_scale(l.m.get(), l.d.get());
+  Image img;
+  for (auto _ : state) {
+    render_frame(r, l.m.get(), l.d.get(), cam, overlays ? &o : nullptr, style, img);
+    benchmark::DoNotOptimize(img.rgb.data());
+  }
+  state.counters["fps"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// Discards frames: measures rendering, not encoding.
+class NullSink final : public FrameSink {
+ public:
+  void write(const Image&) override { ++n_; }
+  void finish() override {}
+  int frames() const override { return n_; }
+  std::string describe() const override { return "null"; }
+
+ private:
+  int n_ = 0;
+};
+
+// One simulated second of physics with the recorder attached (30 frames), against the same
+// second without it: the difference is what recording adds per simulated second.
+void record_second(benchmark::State& state, const std::string& path, bool record) {
+  Loaded l = load(path);
+  RecordOptions opt;
+  const OverlayData o = overlay_near_robot(l.m.get(), l.d.get());
+  Recorder rec(l.m.get(), l.d.get(), opt, std::make_unique<NullSink>(), l.d->time);
+  const int substeps = int(std::lround(1.0 / l.m->opt.timestep));
+  for (auto _ : state) {
+    for (int i = 0; i < substeps; ++i) {
+      mj_step(l.m.get(), l.d.get());
+      if (record) rec.on_substep(l.m.get(), l.d.get(), o);
+    }
+  }
+  state.counters["frames/s_sim"] = double(rec.frames()) / double(state.iterations());
+}
+
+}  // namespace
+}  // namespace ropras3::bench
+
+int main(int argc, char** argv) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> worlds;
+  for (const auto& e : fs::directory_iterator(fs::path(ROPRAS3_SOURCE_DIR) / "worlds"))
+    if (e.path().extension() == ".xml") worlds.push_back(e.path().string());
+  std::sort(worlds.begin(), worlds.end());
+  for (const std::string& w : worlds) {
+    const std::string name = fs::path(w).stem().string();
+    benchmark::RegisterBenchmark(("frame/" + name + "/overlays").c_str(),
+                                 [w](benchmark::State& s) { ropras3::bench::frame(s, w, true); })
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(0.5)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(("frame/" + name + "/bare").c_str(),
+                                 [w](benchmark::State& s) { ropras3::bench::frame(s, w, false); })
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(0.5)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(
+        ("sim_second/" + name + "/recorded").c_str(),
+        [w](benchmark::State& s) { ropras3::bench::record_second(s, w, true); })
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(
+        ("sim_second/" + name + "/physics_only").c_str(),
+        [w](benchmark::State& s) { ropras3::bench::record_second(s, w, false); })
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1)
+        ->UseRealTime();
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+}
