@@ -46,31 +46,41 @@ Eigen::Vector3d DroneTagModel::target_position(const State& s) const {
 }
 
 Step DroneTagModel::step(const State& s, std::span<const Move> joint, Rng& rng) const {
-  Step st;
-  st.next = s;
+  State next = s;
   std::array<Eigen::Vector3d, 4> drones;
   const int n = robots();
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d from = robot_position(s, i);
     const Eigen::Vector3d to = from + move_delta(joint[i], rules_.step);
     drones[i] = free_.step_valid(from, to) ? to : from;
-    for (int a = 0; a < 3; ++a) st.next.x[3 * i + a] = drones[i][a];
+    for (int a = 0; a < 3; ++a) next.x[3 * i + a] = drones[i][a];
   }
   const std::span<const Eigen::Vector3d> team(drones.data(), std::size_t(n));
   const Eigen::Vector3d target =
       rules::target_step(rules_, target_position(s), team, rng, free_.valid);
-  for (int a = 0; a < 3; ++a) st.next.x[3 * n + a] = target[a];
-  st.next.t = s.t + 1;
+  for (int a = 0; a < 3; ++a) next.x[3 * n + a] = target[a];
+  next.t = s.t + 1;
+  return arrive(next, rng);
+}
+
+Step DroneTagModel::arrive(const State& next, Rng& rng) const {
+  Step st;
+  st.next = next;
+  const int n = robots();
+  std::array<Eigen::Vector3d, 4> drones;
+  for (int i = 0; i < n; ++i) drones[i] = robot_position(next, i);
+  const std::span<const Eigen::Vector3d> team(drones.data(), std::size_t(n));
+  const Eigen::Vector3d target = target_position(next);
   st.reward = scene_.params.step_reward;
   if (rules::target_captured(rules_, team, target)) {
     st.reward += rules_.capture_reward;
     st.next.terminal = true;
-  } else if (st.next.t >= scene_.params.max_steps) {
+  } else if (next.t >= scene_.params.max_steps) {
     st.next.terminal = true;
   }
   Observation& o = st.obs;
   o.terminal = st.next.terminal;
-  for (int i = 0; i < 3 * n; ++i) o.v[i] = st.next.x[i];
+  for (int i = 0; i < 3 * n; ++i) o.v[i] = next.x[i];
   o.n = std::uint8_t(3 * n);
   if (rules::target_sensed(rules_, team, target)) {
     const Eigen::Vector3d r = rules::noisy_reading(target, 3, rules_.reading_sd, rng);

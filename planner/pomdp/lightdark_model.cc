@@ -19,21 +19,26 @@ Eigen::Vector3d LightDarkModel::robot_position(const State& s, int) const {
 }
 
 Step LightDarkModel::step(const State& s, std::span<const Move> joint, Rng& rng) const {
-  Step st;
-  st.next = s;
+  State next = s;
   const Eigen::Vector3d to = robot_position(s, 0) + move_delta(joint[0], scene_.params.step_size);
   const auto& b = scene_.bounds;
   if (to.x() >= b.lo.x() && to.x() <= b.hi.x() && to.y() >= b.lo.y() && to.y() <= b.hi.y()) {
-    st.next.x[0] = to.x();
-    st.next.x[1] = to.y();
+    next.x[0] = to.x();
+    next.x[1] = to.y();
   }
-  st.next.t = s.t + 1;
-  const auto out = rules::navigation_outcome(goals_, {}, robot_position(st.next, 0), true,
-                                             scene_.params, st.next.t, horizon_reward_);
+  next.t = s.t + 1;
+  return arrive(next, rng);
+}
+
+Step LightDarkModel::arrive(const State& next, Rng& rng) const {
+  Step st;
+  st.next = next;
+  const auto out = rules::navigation_outcome(goals_, {}, robot_position(next, 0), true,
+                                             scene_.params, next.t, horizon_reward_);
   st.reward = out.reward;
   st.next.terminal = out.terminal;
   st.obs.terminal = out.terminal;
-  const Eigen::Vector3d p = robot_position(st.next, 0);
+  const Eigen::Vector3d p = robot_position(next, 0);
   if (lit(p)) {
     const Eigen::Vector3d r = rules::noisy_reading(p, 2, scene_.params.obs_noise, rng);
     st.obs.reading = true;

@@ -68,6 +68,11 @@ class Model {
 
   // One joint primitive action (robots() moves, robot 0 first) from a non-terminal state.
   virtual Step step(const State& s, std::span<const Move> joint, Rng& rng) const = 0;
+  // Judges a state the robot(s) reached (positions and t set, terminal false), by the scenario's
+  // rules: the step's reward, whether it is terminal, and the observation received there.
+  // step() is the move followed by arrive(); the environment calls it on the true state read
+  // from MuJoCo, so both sides reward and observe alike.
+  virtual Step arrive(const State& next, Rng& rng) const = 0;
   // The transition alone (what a belief update propagates particles with).
   virtual State transition(const State& s, std::span<const Move> joint, Rng& rng) const {
     return step(s, joint, rng).next;

@@ -66,15 +66,20 @@ Observation NavigationModel::observe(const State& s, Rng& rng) const {
   return o;
 }
 
-Step NavigationModel::step(const State& s, std::span<const Move> joint, Rng& rng) const {
+Step NavigationModel::arrive(const State& next, Rng& rng) const {
   Step st;
-  st.next = apply(s, rules::draw_slip(joint[0], robot_dims(), scene_.params.slip_prob, rng));
-  const auto out = rules::navigation_outcome(goals_, dangers_, robot_position(st.next, 0), planar_,
-                                             scene_.params, st.next.t, 0.0);
+  st.next = next;
+  const auto out = rules::navigation_outcome(goals_, dangers_, robot_position(next, 0), planar_,
+                                             scene_.params, next.t, 0.0);
   st.reward = out.reward;
   st.next.terminal = out.terminal;
   st.obs = observe(st.next, rng);
   return st;
+}
+
+Step NavigationModel::step(const State& s, std::span<const Move> joint, Rng& rng) const {
+  return arrive(apply(s, rules::draw_slip(joint[0], robot_dims(), scene_.params.slip_prob, rng)),
+                rng);
 }
 
 double NavigationModel::log_likelihood(const Observation& o, const State& next) const {

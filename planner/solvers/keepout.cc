@@ -4,7 +4,8 @@
 
 namespace ropras3::planner::solvers {
 
-Scene keepout_scene(const Scene& scene) {
+Scene keepout_scene(const Scene& scene, double margin) {
+  if (margin < 0) margin = scene.params.step_size;
   Scene out = scene;
   const bool planar = scene.robot.dims == 2;
   const double z_mid = 0.5 * (scene.bounds.lo.z() + scene.bounds.hi.z());
@@ -14,13 +15,12 @@ Scene keepout_scene(const Scene& scene) {
       case RegionShape::Box: {
         Box b;
         b.center = r->center;
-        b.half = r->half;
+        b.half = r->half.array() + margin;
         b.rot = r->rot;
         b.axis_aligned = r->rot.isIdentity(1e-12);
         if (planar) {
           b.center.z() = z_mid;
           b.half.z() = z_half;
-          if (!b.axis_aligned) b.half.z() = z_half;  // tilted boxes keep their rotation
         }
         b.name = "keepout:" + r->name;
         out.boxes.push_back(b);
@@ -30,14 +30,14 @@ Scene keepout_scene(const Scene& scene) {
         if (planar) {
           Cylinder c;
           c.center = {r->center.x(), r->center.y(), z_mid};
-          c.radius = r->half.x();
+          c.radius = r->half.x() + margin;
           c.half_length = z_half;
           c.name = "keepout:" + r->name;
           out.cylinders.push_back(c);
         } else {
           Sphere s;
           s.center = r->center;
-          s.radius = r->half.x();
+          s.radius = r->half.x() + margin;
           s.name = "keepout:" + r->name;
           out.spheres.push_back(s);
         }
@@ -47,8 +47,8 @@ Scene keepout_scene(const Scene& scene) {
         Cylinder c;
         c.center = r->center;
         c.axis = r->rot.col(2);
-        c.radius = r->half.x();
-        c.half_length = r->half.z();
+        c.radius = r->half.x() + margin;
+        c.half_length = r->half.z() + margin;
         if (planar) {
           c.center.z() = z_mid;
           c.axis = Eigen::Vector3d::UnitZ();
@@ -63,19 +63,17 @@ Scene keepout_scene(const Scene& scene) {
   return out;
 }
 
-pomdp::FreeSpace keepout_free_space(const Scene& scene, pomdp::FreeSpace free) {
+pomdp::FreeSpace keepout_free_space(const Scene& scene, pomdp::FreeSpace free, double margin) {
+  if (margin < 0) margin = scene.params.step_size;
   const auto dangers = scene.regions_of(RegionKind::Danger);
   if (dangers.empty()) return free;
   // The regions are copied: the FreeSpace must not refer into a scene that may go away.
   std::vector<Region> copies;
   for (const Region* r : dangers) copies.push_back(*r);
   const bool planar = scene.robot.dims == 2;
-  auto in_danger = [copies, planar](const Eigen::Vector3d& p) {
-    for (const Region& r : copies) {
-      Eigen::Vector3d q = p;
-      if (planar) q.z() = r.center.z();
-      if (r.contains(q)) return true;
-    }
+  auto in_danger = [copies, planar, margin](const Eigen::Vector3d& p) {
+    for (const Region& r : copies)
+      if (pomdp::rules::distance_to(r, p, planar) <= margin) return true;
     return false;
   };
   pomdp::FreeSpace out;

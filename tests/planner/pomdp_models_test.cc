@@ -152,3 +152,29 @@ TEST(DroneTagModel, TargetStartsUniformAndDronesAtTheCentre) {
 
 }  // namespace
 }  // namespace ropras3::planner::pomdp
+
+namespace ropras3::planner::pomdp {
+namespace {
+
+// arrive() on a state the environment read from MuJoCo judges it like the model's own step.
+TEST(Model, ArriveJudgesAReachedStateLikeStep) {
+  Scene scene = testing::small_maze();
+  scene.params.slip_prob = 0;
+  const NavigationModel m(scene, testing::box_free_space(scene));
+  Rng a(9), b(9);
+  State s;
+  s.x[0] = 17;
+  s.x[1] = 16;
+  const Move north = 2;
+  const Step stepped = m.step(s, std::span<const Move>(&north, 1), a);
+  State reached = s;
+  reached.x[1] = 17;
+  reached.t = 1;
+  const Step judged = m.arrive(reached, b);
+  EXPECT_EQ(judged.next.terminal, stepped.next.terminal);
+  EXPECT_TRUE(judged.next.terminal);
+  EXPECT_DOUBLE_EQ(judged.reward, stepped.reward);
+}
+
+}  // namespace
+}  // namespace ropras3::planner::pomdp

@@ -33,11 +33,15 @@ class Corridor final : public pomdp::Model {
   Eigen::Vector3d uncertain_position(const State& s) const override { return {s.x[0], 0, 0}; }
   static bool lit(double x) { return x == 0 || x == 3; }
   pomdp::Step step(const State& s, std::span<const Move> joint, Rng& rng) const override {
-    pomdp::Step st;
-    st.next = s;
+    State next = s;
     if (rng.bernoulli(kSuccess))
-      st.next.x[0] = std::clamp(s.x[0] + (joint[0] == 0 ? 1.0 : -1.0), 0.0, 4.0);
-    st.next.t = s.t + 1;
+      next.x[0] = std::clamp(s.x[0] + (joint[0] == 0 ? 1.0 : -1.0), 0.0, 4.0);
+    next.t = s.t + 1;
+    return arrive(next, rng);
+  }
+  pomdp::Step arrive(const State& next, Rng&) const override {
+    pomdp::Step st;
+    st.next = next;
     st.reward = kStep;
     if (st.next.x[0] == 4) {
       st.reward += kGoalReward;
