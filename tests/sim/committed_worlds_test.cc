@@ -123,3 +123,41 @@ TEST(Random3dWorlds, GoalIsReachableAndFarFromTheCentreSpawn) {
 
 }  // namespace
 }  // namespace ropras3::sim
+
+namespace ropras3::sim {
+namespace {
+
+TEST(WorldHandles, DroneTeamAndTargetIds) {
+  const World w = World::load(testing::world_path("dronetag"));
+  const mjModel* m = w.model();
+  ASSERT_EQ(w.robots().size(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    const RobotHandle& r = w.robots()[std::size_t(k)];
+    EXPECT_EQ(r.name, "drone" + std::to_string(k));
+    EXPECT_EQ(r.dims(), 3);
+    for (int a = 0; a < 3; ++a) {
+      const std::string joint = r.name + "_" + "xyz"[a];
+      EXPECT_EQ(r.joint[std::size_t(a)], mj_name2id(m, mjOBJ_JOINT, joint.c_str()));
+      EXPECT_EQ(r.actuator[std::size_t(a)], mj_name2id(m, mjOBJ_ACTUATOR, joint.c_str()));
+      EXPECT_EQ(r.qpos_adr[std::size_t(a)], m->jnt_qposadr[r.joint[std::size_t(a)]]);
+    }
+    ASSERT_EQ(r.geoms.size(), 1u);
+    EXPECT_EQ(w.robot_of_geom(r.geoms[0]), k);
+    EXPECT_FALSE(w.is_obstacle_geom(r.geoms[0]));
+  }
+  EXPECT_EQ(w.target_body(), mj_name2id(m, mjOBJ_BODY, "target"));
+  EXPECT_GE(w.target_mocap(), 0);
+  EXPECT_EQ(w.scene().robot.count, 4);
+  EXPECT_TRUE(w.is_obstacle_geom(mj_name2id(m, mjOBJ_GEOM, "floor")));
+}
+
+TEST(WorldHandles, RegionSitesFollowSceneOrder) {
+  const World w = World::load(testing::world_path("maze2d"));
+  for (std::size_t i = 0; i < w.scene().regions.size(); ++i)
+    EXPECT_EQ(mj_id2name(w.model(), mjOBJ_SITE, w.region_site(i)), w.scene().regions[i].name);
+  EXPECT_EQ(w.robots().front().dims(), 2);
+  EXPECT_EQ(w.target_body(), -1);
+}
+
+}  // namespace
+}  // namespace ropras3::sim
