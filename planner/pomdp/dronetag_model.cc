@@ -56,11 +56,22 @@ Step DroneTagModel::step(const State& s, std::span<const Move> joint, Rng& rng) 
     drones[i] = free_.step_valid(from, to) ? to : from;
     for (int a = 0; a < 3; ++a) st.next.x[3 * i + a] = drones[i][a];
   }
-  const std::span<const Eigen::Vector3d> team(drones.data(), std::size_t(n));
-  const Eigen::Vector3d target =
-      rules::target_step(rules_, target_position(s), team, rng, free_.valid);
-  for (int a = 0; a < 3; ++a) st.next.x[3 * n + a] = target[a];
+  const std::span<const Eigen::Vector3d> moved(drones.data(), std::size_t(n));
+  const Eigen::Vector3d moved_target =
+      rules::target_step(rules_, target_position(s), moved, rng, free_.valid);
+  for (int a = 0; a < 3; ++a) st.next.x[3 * n + a] = moved_target[a];
   st.next.t = s.t + 1;
+  return arrive(st.next, rng);
+}
+
+Step DroneTagModel::arrive(const State& next, Rng& rng) const {
+  Step st;
+  st.next = next;
+  const int n = robots();
+  std::array<Eigen::Vector3d, 4> drones;
+  for (int i = 0; i < n; ++i) drones[i] = robot_position(next, i);
+  const std::span<const Eigen::Vector3d> team(drones.data(), std::size_t(n));
+  const Eigen::Vector3d target = target_position(next);
   st.reward = scene_.params.step_reward;
   if (rules::target_captured(rules_, team, target)) {
     st.reward += rules_.capture_reward;

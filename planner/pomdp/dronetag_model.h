@@ -26,6 +26,7 @@ class DroneTagModel final : public Model {
   Eigen::Vector3d target_position(const State& s) const;
   Eigen::Vector3d uncertain_position(const State& s) const override { return target_position(s); }
   Step step(const State& s, std::span<const Move> joint, Rng& rng) const override;
+  Step arrive(const State& next, Rng& rng) const override;
   double log_likelihood(const Observation& o, const State& next) const override;
   void condition(State& s, const Observation& o) const override;
   void reseed(State& s, const Observation& o, Rng& rng) const override;

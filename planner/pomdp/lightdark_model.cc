@@ -28,6 +28,12 @@ Step LightDarkModel::step(const State& s, std::span<const Move> joint, Rng& rng)
     st.next.x[1] = to.y();
   }
   st.next.t = s.t + 1;
+  return arrive(st.next, rng);
+}
+
+Step LightDarkModel::arrive(const State& next, Rng& rng) const {
+  Step st;
+  st.next = next;
   const auto out = rules::navigation_outcome(goals_, {}, robot_position(st.next, 0), true,
                                              scene_.params, st.next.t, horizon_reward_);
   st.reward = out.reward;

@@ -22,6 +22,7 @@ class LightDarkModel final : public Model {
   Eigen::Vector3d robot_position(const State& s, int r) const override;
   Eigen::Vector3d uncertain_position(const State& s) const override { return robot_position(s, 0); }
   Step step(const State& s, std::span<const Move> joint, Rng& rng) const override;
+  Step arrive(const State& next, Rng& rng) const override;
   double log_likelihood(const Observation& o, const State& next) const override;
   // Per axis N(start mean, 1) inside the bounds (rules::draw_lightdark_start).
   State sample_initial(Rng& rng) const override;

@@ -68,6 +68,11 @@ class Model {
 
   // One joint primitive action (robots() moves, robot 0 first) from a non-terminal state.
   virtual Step step(const State& s, std::span<const Move> joint, Rng& rng) const = 0;
+  // The reward, termination and observation of arriving in `next` (positions set, t already
+  // counted, terminal not yet decided): step() is the transition followed by arrive(). The
+  // environment calls it with the true state MuJoCo reached, so the real world and the
+  // planner's model share one reward, termination and sensing rule.
+  virtual Step arrive(const State& next, Rng& rng) const = 0;
   // The transition alone (what a belief update propagates particles with).
   virtual State transition(const State& s, std::span<const Move> joint, Rng& rng) const {
     return step(s, joint, rng).next;

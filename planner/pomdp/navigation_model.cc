@@ -67,8 +67,13 @@ Observation NavigationModel::observe(const State& s, Rng& rng) const {
 }
 
 Step NavigationModel::step(const State& s, std::span<const Move> joint, Rng& rng) const {
+  return arrive(apply(s, rules::draw_slip(joint[0], robot_dims(), scene_.params.slip_prob, rng)),
+                rng);
+}
+
+Step NavigationModel::arrive(const State& next, Rng& rng) const {
   Step st;
-  st.next = apply(s, rules::draw_slip(joint[0], robot_dims(), scene_.params.slip_prob, rng));
+  st.next = next;
   const auto out = rules::navigation_outcome(goals_, dangers_, robot_position(st.next, 0), planar_,
                                              scene_.params, st.next.t, 0.0);
   st.reward = out.reward;

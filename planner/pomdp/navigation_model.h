@@ -20,6 +20,7 @@ class NavigationModel final : public Model {
   Eigen::Vector3d robot_position(const State& s, int r) const override;
   Eigen::Vector3d uncertain_position(const State& s) const override { return robot_position(s, 0); }
   Step step(const State& s, std::span<const Move> joint, Rng& rng) const override;
+  Step arrive(const State& next, Rng& rng) const override;
   State transition(const State& s, std::span<const Move> joint, Rng& rng) const override;
   double log_likelihood(const Observation& o, const State& next) const override;
   // Uniform over the spawn regions (one drawn uniformly, then a free lattice-aligned point in
