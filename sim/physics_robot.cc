@@ -7,10 +7,15 @@
 namespace ropras3::sim {
 
 PhysicsRobots::PhysicsRobots(const World& world, SettleSettings settle)
-    : world_(world), settle_(settle) {
+    : world_(world), model_(world.model()), settle_(settle) {
   install_mujoco_handlers();
-  data_ = mj_makeData(world_.model());
-  mj_forward(world_.model(), data_);
+  data_ = mj_makeData(model_);
+  mj_forward(model_, data_);
+}
+
+void PhysicsRobots::use_model(const mjModel* model) {
+  model_ = model;
+  mj_forward(model_, data_);
 }
 
 PhysicsRobots::~PhysicsRobots() { mj_deleteData(data_); }
@@ -21,7 +26,7 @@ void PhysicsRobots::command(int r, const Eigen::Vector3d& p) {
 }
 
 void PhysicsRobots::place(std::span<const Eigen::Vector3d> robots) {
-  const mjModel* m = world_.model();
+  const mjModel* m = model_;
   for (std::size_t r = 0; r < robots.size() && r < world_.robots().size(); ++r) {
     const RobotHandle& h = world_.robots()[r];
     for (int a = 0; a < h.dims(); ++a) {
@@ -37,7 +42,7 @@ void PhysicsRobots::set_target(const Eigen::Vector3d& target) {
   const int k = world_.target_mocap();
   if (k < 0) return;
   for (int a = 0; a < 3; ++a) data_->mocap_pos[3 * k + a] = target[a];
-  mj_forward(world_.model(), data_);
+  mj_forward(model_, data_);
 }
 
 Eigen::Vector3d PhysicsRobots::target() const {
@@ -61,7 +66,7 @@ std::vector<Eigen::Vector3d> PhysicsRobots::positions() const {
 
 void PhysicsRobots::settle(const std::vector<Eigen::Vector3d>& goal,
                            const SubstepCallback& on_substep) {
-  const mjModel* m = world_.model();
+  const mjModel* m = model_;
   const double t_end = data_->time + settle_.max_seconds;
   while (data_->time < t_end) {
     mj_step(m, data_);
@@ -92,10 +97,12 @@ void PhysicsRobots::settle(const std::vector<Eigen::Vector3d>& goal,
 }
 
 std::vector<bool> PhysicsRobots::move(std::span<const planner::Move> joint, double step,
-                                      const SubstepCallback& on_substep) {
+                                      const SubstepCallback& on_substep,
+                                      const std::vector<bool>& hold) {
   const std::size_t n = world_.robots().size();
   std::vector<Eigen::Vector3d> start = positions(), goal = start;
   for (std::size_t r = 0; r < n && r < joint.size(); ++r) {
+    if (r < hold.size() && hold[r]) continue;
     goal[r] += planner::move_delta(joint[r], step);
     command(int(r), goal[r]);
   }

@@ -36,6 +36,11 @@ class PhysicsRobots {
   PhysicsRobots& operator=(const PhysicsRobots&) = delete;
 
   const World& world() const { return world_; }
+  // The model physics runs on: the world's, or an episode's private copy (use_model).
+  const mjModel* model() const { return model_; }
+  // Run on `model` from now on: a copy of the world's model with the same sizes (Light-Dark
+  // moves its stripe and goal sites per episode). The caller keeps it alive.
+  void use_model(const mjModel* model);
   const mjData* data() const { return data_; }
   mjData* mutable_data() { return data_; }
 
@@ -49,10 +54,12 @@ class PhysicsRobots {
   Eigen::Vector3d position(int r) const;
   std::vector<Eigen::Vector3d> positions() const;
 
-  // Make one joint primitive move (one Move per robot) of `step` metres. Returns, per robot,
-  // whether contacts blocked it (it was then driven back to its start).
+  // Make one joint primitive move (one Move per robot) of `step` metres; robots with
+  // hold[r] set stay where they are. Returns, per robot, whether contacts blocked it (it was
+  // then driven back to its start).
   std::vector<bool> move(std::span<const planner::Move> joint, double step,
-                         const SubstepCallback& on_substep = {});
+                         const SubstepCallback& on_substep = {},
+                         const std::vector<bool>& hold = {});
 
   // Simulated seconds run so far.
   double time() const { return data_->time; }
@@ -63,6 +70,7 @@ class PhysicsRobots {
   void command(int r, const Eigen::Vector3d& p);
 
   const World& world_;
+  const mjModel* model_;
   SettleSettings settle_;
   mjData* data_ = nullptr;
 };

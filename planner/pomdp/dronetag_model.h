@@ -24,6 +24,8 @@ class DroneTagModel final : public Model {
   int state_dims() const override { return 3 * robots() + 3; }
   Eigen::Vector3d robot_position(const State& s, int r) const override;
   Eigen::Vector3d target_position(const State& s) const;
+  // The free-space checks the model uses (the environment moves the true target with them).
+  const FreeSpace& free_space() const { return free_; }
   Eigen::Vector3d uncertain_position(const State& s) const override { return target_position(s); }
   Step step(const State& s, std::span<const Move> joint, Rng& rng) const override;
   Step arrive(const State& next, Rng& rng) const override;

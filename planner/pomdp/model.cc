@@ -62,4 +62,8 @@ std::unique_ptr<Model> make_model(const Scene& scene, const FreeSpace& free) {
       "unknown scenario \"{}\" in the scene's params (valid: lightdark, navigation, dronetag)", s));
 }
 
+Step Model::arrive(const State&, Rng&) const {
+  throw std::logic_error("model '" + name() + "' cannot judge true states (no arrive())");
+}
+
 }  // namespace ropras3::planner::pomdp

@@ -72,7 +72,9 @@ class Model {
   // counted, terminal not yet decided): step() is the transition followed by arrive(). The
   // environment calls it with the true state MuJoCo reached, so the real world and the
   // planner's model share one reward, termination and sensing rule.
-  virtual Step arrive(const State& next, Rng& rng) const = 0;
+  // Models used only inside the planner (tests' toy problems) may leave it out; the default
+  // throws std::logic_error.
+  virtual Step arrive(const State& next, Rng& rng) const;
   // The transition alone (what a belief update propagates particles with).
   virtual State transition(const State& s, std::span<const Move> joint, Rng& rng) const {
     return step(s, joint, rng).next;
