@@ -13,6 +13,7 @@ void add_world_gen(CLI::App& world);      // world_gen.cc
 
 // Top-level verbs.
 void add_report(CLI::App& app);
+void add_run(CLI::App& app);  // run.cc
 
 // `ropras3 render RESULTS --episode K -o FILE`: replay a recorded episode (tools/cli/render.cc).
 void add_render(CLI::App& app);
