@@ -14,9 +14,8 @@ namespace ropras3::sim {
 using nlohmann::json;
 
 json batch_identity(const BatchSettings& s) {
-  json budget = s.episode.budget.simulations > 0
-                    ? json{{"sims", s.episode.budget.simulations}}
-                    : json{{"seconds", s.episode.budget.seconds}};
+  json budget = s.episode.budget.simulations > 0 ? json{{"sims", s.episode.budget.simulations}}
+                                                 : json{{"seconds", s.episode.budget.seconds}};
   return {{"world", s.world},
           {"planner", s.episode.planner},
           {"heuristic", s.episode.heuristic.empty() ? std::string("default") : s.episode.heuristic},

@@ -3,9 +3,8 @@
 // episodes the file already holds (resume).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "sim/episode.h"

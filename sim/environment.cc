@@ -43,10 +43,9 @@ void Environment::reset(const planner::pomdp::Model& model, planner::Rng& rng) {
   std::vector<Eigen::Vector3d> robots;
   for (int r = 0; r < model.robots(); ++r) robots.push_back(model.robot_position(state_, r));
   if (int(world_.robots().size()) != model.robots())
-    throw std::invalid_argument(world_.path() + ": the world has " +
-                                std::to_string(world_.robots().size()) +
-                                " robots but the scenario's model has " +
-                                std::to_string(model.robots()));
+    throw std::invalid_argument(
+        world_.path() + ": the world has " + std::to_string(world_.robots().size()) +
+        " robots but the scenario's model has " + std::to_string(model.robots()));
   physics_.place(robots);
   if (const auto* tag = dynamic_cast<const planner::pomdp::DroneTagModel*>(&model))
     physics_.set_target(tag->target_position(state_));
@@ -89,8 +88,7 @@ TrueStep Environment::step(std::span<const planner::Move> intended, planner::Rng
   out.actual.assign(intended.begin(), intended.begin() + n);
   // The slip is drawn here, from the world, by the scenario's rule.
   if (params.scenario == "navigation")
-    for (auto& m : out.actual)
-      m = rules::draw_slip(m, model_->robot_dims(), params.slip_prob, rng);
+    for (auto& m : out.actual) m = rules::draw_slip(m, model_->robot_dims(), params.slip_prob, rng);
 
   // A move off the map is refused before physics (the map's edge is not always a wall).
   std::vector<planner::Move> commanded = out.actual;

@@ -22,8 +22,8 @@ namespace ropras3::sim {
 
 // What one primitive step did in the world.
 struct TrueStep {
-  planner::pomdp::State state;        // the true state reached (positions from MuJoCo)
-  planner::pomdp::Observation obs;    // what the agent senses there
+  planner::pomdp::State state;      // the true state reached (positions from MuJoCo)
+  planner::pomdp::Observation obs;  // what the agent senses there
   double reward = 0;
   bool terminal = false;
   std::vector<planner::Move> actual;  // the moves actually attempted (after slip)
@@ -47,6 +47,9 @@ class Environment {
                 const SubstepCallback& on_substep = {});
 
   const planner::pomdp::State& state() const { return state_; }
+  // The episode's scene as drawn; tests and what-if runs may change its parameters (e.g. turn
+  // the slip off) between draw_scene() and step().
+  planner::Scene& scene() { return scene_; }
   const World& world() const { return world_; }
   PhysicsRobots& physics() { return physics_; }
   const mjData* data() const { return physics_.data(); }

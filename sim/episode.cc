@@ -105,8 +105,8 @@ std::string outcome_of(const pomdp::Model& model, const pomdp::State& s, double 
 
 }  // namespace
 
-json run_episode(const World& world, const WorldPlanning& planning,
-                 const EpisodeSettings& settings, std::uint64_t seed, const EpisodeHooks& hooks) {
+json run_episode(const World& world, const WorldPlanning& planning, const EpisodeSettings& settings,
+                 std::uint64_t seed, const EpisodeHooks& hooks) {
   const auto wall_start = std::chrono::steady_clock::now();
   // Independent streams: the world's randomness (layout, start, slips, readings), the
   // agent's (belief updates, recording) and the planner's seeds never share draws, so
@@ -147,7 +147,9 @@ json run_episode(const World& world, const WorldPlanning& planning,
   bool terminal = false;
   double last_reward = 0;
   const int n = model.robots();
-  const int max_steps = scene.params.max_steps;
+  const int max_steps = settings.max_steps > 0
+                            ? std::min(settings.max_steps, scene.params.max_steps)
+                            : scene.params.max_steps;
 
   while (!terminal && steps < max_steps) {
     if (settings.max_plans > 0 && plans >= settings.max_plans) break;
@@ -156,7 +158,8 @@ json run_episode(const World& world, const WorldPlanning& planning,
     sbmp_calls += plan.stats.sbmp_calls;
     sbmp_failures += plan.stats.sbmp_failures;
     plan_seconds += plan.stats.total_seconds;
-    if (plan.action.steps() == 0) throw std::logic_error(solver->name() + " returned an empty macro action");
+    if (plan.action.steps() == 0)
+      throw std::logic_error(solver->name() + " returned an empty macro action");
     json plan_json = plan_record(plan);
     for (int k = 0; k < plan.action.steps() && !terminal && steps < max_steps; ++k) {
       const std::span<const planner::Move> joint(&plan.action.moves[std::size_t(k) * n],
@@ -168,7 +171,9 @@ json run_episode(const World& world, const WorldPlanning& planning,
       step["belief"] = belief_record(model, belief, settings.recorded_particles, agent_rng);
       SubstepCallback substep;
       if (hooks.on_substep)
-        substep = [&](const mjData& d) { hooks.on_substep(env.model(), const_cast<mjData*>(&d), step); };
+        substep = [&](const mjData& d) {
+          hooks.on_substep(env.model(), const_cast<mjData*>(&d), step);
+        };
       const TrueStep truth = env.step(joint, world_rng, substep);
       belief.update(model, joint, truth.obs, agent_rng);
 

@@ -13,11 +13,10 @@
 // judged, tabulated and rendered later without re-planning.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "planner/motion/motion_planner.h"
@@ -52,6 +51,7 @@ struct EpisodeSettings {
   std::size_t particles = 1000;
   int recorded_particles = 32;  // particles kept per step in the record (for rendering)
   int max_plans = 0;            // > 0: stop after this many planning calls (Drone Tag: 40)
+  int max_steps = 0;            // > 0: stop after this many primitive steps (else the world's)
   bool replan_on_reading = true;
   SettleSettings settle;
 };

@@ -18,7 +18,9 @@ void PhysicsRobots::use_model(const mjModel* model) {
   mj_forward(model_, data_);
 }
 
-PhysicsRobots::~PhysicsRobots() { mj_deleteData(data_); }
+PhysicsRobots::~PhysicsRobots() {
+  mj_deleteData(data_);
+}
 
 void PhysicsRobots::command(int r, const Eigen::Vector3d& p) {
   const RobotHandle& h = world_.robots()[std::size_t(r)];

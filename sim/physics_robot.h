@@ -22,7 +22,7 @@ struct SettleSettings {
   double position_tolerance = 0.02;  // m: a robot this close to its waypoint has arrived
   double velocity_tolerance = 0.05;  // m/s: and this slow has settled
   double max_seconds = 3.0;          // simulated-time cap per phase (go, and retreat if blocked)
-  double blocked_fraction = 0.25;    // ended farther than this × step from the waypoint: blocked
+  double blocked_fraction = 0.1;     // ended farther than this × step from the waypoint: blocked
 };
 
 // Called after every physics sub-step (for video frames); gets the data and the sim time.

@@ -1,8 +1,7 @@
 #include "sim/progress.h"
 
-#include <unistd.h>
-
 #include <fmt/format.h>
+#include <unistd.h>
 
 namespace ropras3::sim {
 
@@ -15,10 +14,15 @@ std::string format_duration(double s) {
 }
 
 Progress::Progress(int total, int already_done, std::FILE* out)
-    : total_(total), done_(already_done), started_from_(already_done), out_(out),
-      tty_(::isatty(::fileno(out)) != 0), start_(std::chrono::steady_clock::now()) {
+    : total_(total),
+      done_(already_done),
+      started_from_(already_done),
+      out_(out),
+      tty_(::isatty(::fileno(out)) != 0),
+      start_(std::chrono::steady_clock::now()) {
   if (already_done > 0)
-    std::fprintf(out_, "resuming: %d of %d episodes already in the results file\n", already_done, total);
+    std::fprintf(out_, "resuming: %d of %d episodes already in the results file\n", already_done,
+                 total);
   if (tty_) draw();
 }
 
@@ -37,14 +41,14 @@ void Progress::draw() {
   const double left = ran > 0 ? elapsed / ran * (total_ - done_) : -1;
   const int width = 24;
   const int filled = total_ > 0 ? done_ * width / total_ : width;
-  const std::string bar = std::string(std::size_t(filled), '#') + std::string(std::size_t(width - filled), '.');
-  const std::string stats =
-      ran > 0 ? fmt::format("success {:.0f}% of {}  mean reward {:.1f}", 100.0 * successes_ / ran,
-                            ran, reward_sum_ / ran)
-              : std::string("running…");
-  const std::string line = fmt::format("[{}] {}/{} episodes  {}  elapsed {}  left {}", bar,
-                                       done_, total_, stats, format_duration(elapsed),
-                                       left >= 0 ? format_duration(left) : std::string("?"));
+  const std::string bar =
+      std::string(std::size_t(filled), '#') + std::string(std::size_t(width - filled), '.');
+  const std::string stats = ran > 0 ? fmt::format("success {:.0f}% of {}  mean reward {:.1f}",
+                                                  100.0 * successes_ / ran, ran, reward_sum_ / ran)
+                                    : std::string("running…");
+  const std::string line =
+      fmt::format("[{}] {}/{} episodes  {}  elapsed {}  left {}", bar, done_, total_, stats,
+                  format_duration(elapsed), left >= 0 ? format_duration(left) : std::string("?"));
   if (tty_)
     std::fprintf(out_, "\r%s\033[K", line.c_str());
   else

@@ -1,13 +1,13 @@
 // `ropras3 run`: episodes of one world with one planner, in parallel, written as JSON lines
 // as each ends; re-running with the same --out resumes. With no flags: a short Maze2D run
 // with ROP-RaS3.
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <thread>
-
-#include <fmt/format.h>
 
 #include "planner/heuristics/targets.h"
 #include "planner/solvers/solver.h"
@@ -63,7 +63,8 @@ void check_name(const std::string& what, const std::string& value,
 
 int run(RunArgs a) {
   check_name("planner", a.planner, planner::solvers::solver_names());
-  if (!a.heuristic.empty()) check_name("heuristic", a.heuristic, planner::heuristics::TargetSampler::kinds());
+  if (!a.heuristic.empty())
+    check_name("heuristic", a.heuristic, planner::heuristics::TargetSampler::kinds());
   if (a.sims < 0) throw std::invalid_argument("--sims must be > 0");
   if (a.episodes <= 0) throw std::invalid_argument("--episodes must be > 0");
   if (a.particles == 0) throw std::invalid_argument("--particles must be > 0");
@@ -80,9 +81,13 @@ int run(RunArgs a) {
   if (a.sims > 0)
     s.episode.budget = planner::solvers::Budget::sims(a.sims);
   else
-    s.episode.budget = planner::solvers::Budget::time(a.budget > 0 ? a.budget : lightdark ? 0.1 : 1.0);
+    s.episode.budget = planner::solvers::Budget::time(a.budget > 0 ? a.budget
+                                                      : lightdark  ? 0.1
+                                                                   : 1.0);
   // Drone Tag ends after 40 planning calls (the paper); the world file may say otherwise.
-  s.episode.max_plans = a.max_plans >= 0 ? a.max_plans : stem.find("dronetag") != std::string::npos ? 40 : 0;
+  s.episode.max_plans = a.max_plans >= 0                             ? a.max_plans
+                        : stem.find("dronetag") != std::string::npos ? 40
+                                                                     : 0;
   s.episodes = a.episodes;
   s.seed = a.seed;
   s.jobs = a.jobs > 0 ? a.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
@@ -90,13 +95,16 @@ int run(RunArgs a) {
   s.out = !a.out.empty() ? a.out
                          : fmt::format("results/{}-{}-{}.jsonl", stem, a.planner,
                                        a.heuristic.empty() ? "default" : a.heuristic);
-  std::fprintf(stderr, "ropras3 run: %s, planner %s, heuristic %s, %s per plan, %d episodes, %d jobs -> %s\n",
-               s.world.c_str(), a.planner.c_str(), a.heuristic.empty() ? "default" : a.heuristic.c_str(),
-               a.sims > 0 ? fmt::format("{} simulations", a.sims).c_str()
-                          : fmt::format("{:g} s", s.episode.budget.seconds).c_str(),
-               s.episodes, s.jobs, s.out.c_str());
+  std::fprintf(
+      stderr,
+      "ropras3 run: %s, planner %s, heuristic %s, %s per plan, %d episodes, %d jobs -> %s\n",
+      s.world.c_str(), a.planner.c_str(), a.heuristic.empty() ? "default" : a.heuristic.c_str(),
+      a.sims > 0 ? fmt::format("{} simulations", a.sims).c_str()
+                 : fmt::format("{:g} s", s.episode.budget.seconds).c_str(),
+      s.episodes, s.jobs, s.out.c_str());
   const sim::BatchSummary summary = sim::run_batch(s);
-  std::fprintf(stderr, "ran %d episodes (%d already done) -> %s\n", summary.ran, summary.skipped, s.out.c_str());
+  std::fprintf(stderr, "ran %d episodes (%d already done) -> %s\n", summary.ran, summary.skipped,
+               s.out.c_str());
   std::fputs(sim::format_report(summary.records, sim::ReportFormat::Markdown).c_str(), stdout);
   return 0;
 }
@@ -105,21 +113,35 @@ int run(RunArgs a) {
 
 void add_run(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
-  CLI::App* cmd = app.add_subcommand("run", "run episodes of a world with a planner and write results");
-  cmd->add_option("--world", a->world, "world name (worlds/NAME.xml) or MJCF file")->capture_default_str();
-  cmd->add_option("--planner", a->planner, "rop | bvamp | pomcp | rpomcp | refbasic")->capture_default_str();
-  cmd->add_option("--heuristic", a->heuristic, "uniform | distance | entropy | drone (default: entropy; drone for Drone Tag)");
-  cmd->add_option("--budget", a->budget, "planning time per call, seconds (default 0.1 Light-Dark, 1 elsewhere)")
+  CLI::App* cmd =
+      app.add_subcommand("run", "run episodes of a world with a planner and write results");
+  cmd->add_option("--world", a->world, "world name (worlds/NAME.xml) or MJCF file")
+      ->capture_default_str();
+  cmd->add_option("--planner", a->planner, "rop | bvamp | pomcp | rpomcp | refbasic")
+      ->capture_default_str();
+  cmd->add_option("--heuristic", a->heuristic,
+                  "uniform | distance | entropy | drone (default: entropy; drone for Drone Tag)");
+  cmd->add_option("--budget", a->budget,
+                  "planning time per call, seconds (default 0.1 Light-Dark, 1 elsewhere)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--sims", a->sims, "simulations per planning call instead of a time budget (reproducible)")
+  cmd->add_option("--sims", a->sims,
+                  "simulations per planning call instead of a time budget (reproducible)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--episodes", a->episodes, "number of episodes")->capture_default_str()->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", a->seed, "base seed; episode k uses a seed derived from it")->capture_default_str();
-  cmd->add_option("--jobs", a->jobs, "episodes in parallel (default: all cores)")->check(CLI::PositiveNumber);
-  cmd->add_option("--out", a->out, "results file, JSON lines (default results/WORLD-PLANNER-HEURISTIC.jsonl)");
+  cmd->add_option("--episodes", a->episodes, "number of episodes")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", a->seed, "base seed; episode k uses a seed derived from it")
+      ->capture_default_str();
+  cmd->add_option("--jobs", a->jobs, "episodes in parallel (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--out", a->out,
+                  "results file, JSON lines (default results/WORLD-PLANNER-HEURISTIC.jsonl)");
   cmd->add_option("--particles", a->particles, "belief particles")->capture_default_str();
-  cmd->add_option("--epsilon", a->epsilon, "epsilon-exploration of the sampling heuristic")->capture_default_str();
-  cmd->add_option("--max-plans", a->max_plans, "stop an episode after this many planning calls (0: no cap; default 40 for Drone Tag)");
+  cmd->add_option("--epsilon", a->epsilon, "epsilon-exploration of the sampling heuristic")
+      ->capture_default_str();
+  cmd->add_option(
+      "--max-plans", a->max_plans,
+      "stop an episode after this many planning calls (0: no cap; default 40 for Drone Tag)");
   cmd->add_flag("--quiet", a->quiet, "no progress bar");
   cmd->callback([a] { run(*a); });
 }

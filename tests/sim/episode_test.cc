@@ -1,0 +1,116 @@
+// Episodes run end to end against MuJoCo at a small fixed simulation budget; the same seed
+// gives the same trajectory; an interrupted batch resumes without duplicates.
+#include "sim/episode.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+
+#include "sim/batch.h"
+#include "sim/results.h"
+
+namespace ropras3::sim {
+namespace {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string world_path(const std::string& name) {
+  return std::string(ROPRAS3_SOURCE_DIR) + "/worlds/" + name + ".xml";
+}
+
+EpisodeSettings small(int sims) {
+  EpisodeSettings s;
+  s.budget = planner::solvers::Budget::sims(sims);
+  s.particles = 200;
+  return s;
+}
+
+// The trajectory without the wall-clock fields (those differ run to run).
+json strip_timing(json traj) {
+  for (auto& step : traj)
+    if (step.contains("plan")) {
+      step["plan"].erase("seconds");
+      step["plan"].erase("sbmp_seconds");
+    }
+  return traj;
+}
+
+TEST(Episode, LightDarkRunsToTheEndAndIsDeterministic) {
+  const World world = World::load(world_path("lightdark"));
+  const WorldPlanning planning(world);
+  const json a = run_episode(world, planning, small(50), 1234);
+  ASSERT_GT(a["steps"].get<int>(), 0);
+  EXPECT_NE(a["outcome"], "unfinished");
+  EXPECT_EQ(a["trajectory"].size(), a["steps"].get<std::size_t>());
+  EXPECT_GE(a["plans"].get<int>(), 1);
+  const json& first = a["trajectory"][0];
+  for (const char* f : {"t", "plan", "action", "actual", "true", "obs", "reward", "belief"})
+    EXPECT_TRUE(first.contains(f)) << "a step records " << f;
+  EXPECT_EQ(first["belief"]["particles"].size(), 32u);
+  double total = 0;
+  for (const auto& s : a["trajectory"]) total += s["reward"].get<double>();
+  EXPECT_NEAR(total, a["total_reward"].get<double>(), 1e-9);
+
+  const json b = run_episode(world, planning, small(50), 1234);
+  EXPECT_EQ(strip_timing(a["trajectory"]), strip_timing(b["trajectory"]));
+  const json c = run_episode(world, planning, small(50), 99);
+  EXPECT_NE(strip_timing(a["trajectory"]), strip_timing(c["trajectory"]));
+}
+
+TEST(Episode, Maze2dClosesTheLoop) {
+  const World world = World::load(world_path("maze2d"));
+  const WorldPlanning planning(world);
+  EpisodeSettings s = small(20);
+  s.max_steps = 60;  // enough to plan, act, sense and replan many times, in seconds
+  const json a = run_episode(world, planning, s, 7);
+  EXPECT_GT(a["plans"].get<int>(), 1);
+  EXPECT_GT(a["sbmp_calls"].get<long>(), 0);
+  // The robot really moved in MuJoCo.
+  const auto& start = a["start"]["robots"][0];
+  const auto& end = a["trajectory"].back()["true"]["robots"][0];
+  EXPECT_NE(start, end);
+  const json b = run_episode(world, planning, s, 7);
+  EXPECT_EQ(strip_timing(a["trajectory"]), strip_timing(b["trajectory"]));
+}
+
+TEST(Batch, InterruptedRunResumesWithoutDuplicates) {
+  const fs::path out =
+      fs::temp_directory_path() / ("ropras3_batch_" + std::to_string(::getpid()) + ".jsonl");
+  fs::remove(out);
+  BatchSettings s;
+  s.world = world_path("lightdark");
+  s.episode = small(20);
+  s.episodes = 2;
+  s.jobs = 2;
+  s.out = out.string();
+  s.progress = false;
+  const BatchSummary first = run_batch(s);
+  EXPECT_EQ(first.ran, 2);
+  s.episodes = 4;  // the "interrupted" run asked for 4 and got 2
+  const BatchSummary second = run_batch(s);
+  EXPECT_EQ(second.skipped, 2);
+  EXPECT_EQ(second.ran, 2);
+  const auto recs = read_results(out.string());
+  std::multiset<int> eps;
+  for (const auto& r : recs) eps.insert(r["episode"].get<int>());
+  EXPECT_EQ(eps, (std::multiset<int>{0, 1, 2, 3}));
+  // A resumed episode is the one a fresh run would have produced.
+  fs::path fresh = out;
+  fresh += ".fresh";
+  fs::remove(fresh);
+  s.out = fresh.string();
+  const BatchSummary all = run_batch(s);
+  for (const auto& r : recs) {
+    for (const auto& q : all.records) {
+      if (q["episode"] == r["episode"]) {
+        EXPECT_EQ(strip_timing(q["trajectory"]), strip_timing(r["trajectory"]));
+      }
+    }
+  }
+  fs::remove(out);
+  fs::remove(fresh);
+}
+
+}  // namespace
+}  // namespace ropras3::sim
