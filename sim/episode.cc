@@ -13,18 +13,7 @@ namespace solvers = planner::solvers;
 using nlohmann::json;
 
 WorldPlanning::WorldPlanning(const World& world)
-    : motion_(planner::motion::MotionPlanner::create_single(world.scene())) {
-  const planner::motion::MotionPlanner* mp = motion_.get();
-  free_.valid = [mp](const Eigen::Vector3d& q) { return mp->valid(q); };
-  free_.step_valid = [mp](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    return mp->step_valid(a, b);
-  };
-  sbmp_ = [mp](const Eigen::Vector3d& start, const Eigen::Vector3d& goal, planner::Rng& rng,
-               int max_steps) {
-    const planner::motion::PlanResult r = mp->plan_point(start, goal, rng, max_steps);
-    return solvers::SbmpResult{r.solved, r.macro};
-  };
-}
+    : wiring_(planner::solvers::wire_motion(world.scene())) {}
 
 std::uint64_t episode_seed(std::uint64_t seed, int k) {
   planner::Rng mix(seed * 0x9e3779b97f4a7c15ULL + std::uint64_t(k) + 1);

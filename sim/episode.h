@@ -22,6 +22,7 @@
 #include "planner/motion/motion_planner.h"
 #include "planner/pomdp/belief.h"
 #include "planner/solvers/kit.h"
+#include "planner/solvers/motion_adapter.h"
 #include "planner/solvers/solver.h"
 #include "sim/environment.h"
 #include "sim/world.h"
@@ -29,18 +30,17 @@
 namespace ropras3::sim {
 
 // What the agent plans with in one world, built once and shared by every episode thread:
-// the motion planner (the SBMP of the reference policy) and the free-space checks bound to it.
+// the motion core's checks for the generative model and its RRT-Connect as the reference
+// policy's SBMP (planning around danger zones), from solvers::wire_motion.
 class WorldPlanning {
  public:
   explicit WorldPlanning(const World& world);
-  const planner::pomdp::FreeSpace& free() const { return free_; }
-  const planner::solvers::PlanFn& sbmp() const { return sbmp_; }
-  const planner::motion::MotionPlanner& motion() const { return *motion_; }
+  const planner::pomdp::FreeSpace& free() const { return wiring_.free; }
+  const planner::solvers::PlanFn& sbmp() const { return wiring_.sbmp; }
+  const planner::motion::MotionPlanner& motion() const { return *wiring_.model_space; }
 
  private:
-  std::unique_ptr<planner::motion::MotionPlanner> motion_;
-  planner::pomdp::FreeSpace free_;
-  planner::solvers::PlanFn sbmp_;
+  planner::solvers::MotionWiring wiring_;
 };
 
 struct EpisodeSettings {
