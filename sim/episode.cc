@@ -12,8 +12,21 @@ namespace pomdp = planner::pomdp;
 namespace solvers = planner::solvers;
 using nlohmann::json;
 
+namespace {
+// No wall-clock cap on RRT-Connect: an iteration cap bounds every call instead, since a
+// search that ends by the clock would make the same seed and simulation budget plan
+// differently on a busy machine. 4000 iterations (about 1-2 ms in the maze) keeps a failing
+// query, e.g. towards a target the danger keep-out has cut off, from eating the budget.
+planner::motion::RrtSettings deterministic_rrt() {
+  planner::motion::RrtSettings s;
+  s.max_seconds = 0;
+  s.max_iterations = 4000;
+  return s;
+}
+}  // namespace
+
 WorldPlanning::WorldPlanning(const World& world)
-    : wiring_(planner::solvers::wire_motion(world.scene())) {}
+    : wiring_(planner::solvers::wire_motion(world.scene(), deterministic_rrt())) {}
 
 std::uint64_t episode_seed(std::uint64_t seed, int k) {
   planner::Rng mix(seed * 0x9e3779b97f4a7c15ULL + std::uint64_t(k) + 1);
