@@ -50,7 +50,10 @@ if(ROPRAS3_NATIVE)
 endif()
 if(ROPRAS3_SANITIZE)
   target_compile_options(ropras3_options INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+    # GCC 12 reports false -Wmaybe-uninitialized inside Eigen's AVX-512 code once ASan
+    # instruments it; the Release build keeps the warning.
+    -Wno-maybe-uninitialized)
   target_link_options(ropras3_options INTERFACE -fsanitize=address,undefined)
 endif()
 
