@@ -126,6 +126,7 @@ json run_episode(const World& world, const WorldPlanning& planning, const Episod
   auto solver = kit.make_solver(settings.planner);
 
   env.reset(model, world_rng);
+  if (hooks.on_start) hooks.on_start(env.model(), env.data(), scene);
   pomdp::ParticleBelief belief = kit.initial_belief(settings.particles, agent_rng);
 
   json record;
@@ -206,6 +207,7 @@ json run_episode(const World& world, const WorldPlanning& planning, const Episod
     }
   }
   const std::string outcome = outcome_of(model, env.state(), last_reward, terminal);
+  if (hooks.on_end) hooks.on_end(env.model(), env.physics().mutable_data(), outcome);
   record["outcome"] = outcome;
   record["success"] = outcome == "goal" || outcome == "captured";
   record["total_reward"] = total;

@@ -58,6 +58,10 @@ struct EpisodeSettings {
 
 // Hooks for a live viewer or recorder (all optional).
 struct EpisodeHooks {
+  // Once the episode's world is set up and the robots placed, before the first plan.
+  std::function<void(const mjModel*, const mjData*, const planner::Scene&)> on_start;
+  // After the last step, with the outcome ("goal", "danger", "captured", "timeout", …).
+  std::function<void(const mjModel*, mjData*, const std::string& outcome)> on_end;
   // After every physics sub-step, with the step's record so far (belief before the update).
   std::function<void(const mjModel*, mjData*, const nlohmann::json& step)> on_substep;
   // After every primitive step, with its record.

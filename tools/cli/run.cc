@@ -12,8 +12,11 @@
 #include "planner/heuristics/targets.h"
 #include "planner/solvers/solver.h"
 #include "sim/batch.h"
+#include "sim/render/recorder.h"
+#include "sim/render/step_overlay.h"
 #include "sim/results.h"
 #include "tools/cli/commands.h"
+#include "tools/cli/render_options.h"
 
 namespace ropras3::cli {
 namespace fs = std::filesystem;
@@ -52,7 +55,84 @@ struct RunArgs {
   double epsilon = 0;
   int max_plans = -1;
   bool quiet = false;
+  std::string video;  // MP4 (or, with --frames, unused): episode k goes to NAME-epK.mp4 when > 1
+  RecordFlags record;
 };
+
+// The video file of episode k: FILE itself for a single episode, else FILE-epK.EXT.
+std::string video_path(const std::string& file, int k, int episodes) {
+  if (episodes == 1) return file;
+  const fs::path p(file);
+  return (p.parent_path() / fmt::format("{}-ep{}{}", p.stem().string(), k, p.extension().string()))
+      .string();
+}
+
+// Per-episode recording through the episode hooks. A video that fails (ffmpeg missing or
+// failing) is reported and noted in the record; the episode's results are saved regardless.
+sim::HooksFor video_hooks(const RunArgs& a, const sim::BatchSettings& s) {
+  const bool frames = !a.record.options.frames_dir.empty();
+  if (a.video.empty() && !frames) return {};
+  RecordFlags flags = a.record;
+  const sim::RecordOptions base = finish_record_flags(flags);
+  const std::string out_dir = fs::path(s.out).parent_path().string();
+  return [=](int k, nlohmann::json& extra) {
+    struct Live {
+      std::unique_ptr<sim::Recorder> recorder;
+      std::unique_ptr<sim::StepOverlay> overlay;
+    };
+    auto live = std::make_shared<Live>();
+    sim::RecordOptions o = base;
+    o.world = s.world;
+    if (frames) {
+      o.frames_dir = s.episodes == 1
+                         ? base.frames_dir
+                         : (fs::path(base.frames_dir) / fmt::format("ep{}", k)).string();
+      o.trace = (fs::path(o.frames_dir) / "trace.json").string();
+    } else {
+      o.video = video_path(a.video, k, s.episodes);
+      o.trace = o.video + ".trace.json";
+    }
+    extra["trace"] =
+        fs::relative(fs::absolute(o.trace), fs::absolute(out_dir.empty() ? "." : out_dir)).string();
+    if (!o.video.empty()) extra["video"] = o.video;
+    auto fail = [&extra, k](const std::exception& e) {
+      std::fprintf(stderr, "\nropras3 run: episode %d: recording failed, results kept: %s\n", k,
+                   e.what());
+      extra["video_error"] = e.what();
+      extra.erase("trace");
+    };
+    sim::EpisodeHooks h;
+    h.on_start = [live, o, fail, planner = s.episode.planner](const mjModel* m, const mjData* d,
+                                                              const planner::Scene& scene) {
+      try {
+        live->recorder = std::make_unique<sim::Recorder>(m, d, o);
+        live->overlay =
+            std::make_unique<sim::StepOverlay>(planner, scene.params.step_size, scene.robot.fixed_z,
+                                               scene.params.scenario == "dronetag");
+      } catch (const std::exception& e) {
+        live->recorder.reset();
+        fail(e);
+      }
+    };
+    h.on_substep = [live](const mjModel* m, mjData* d, const nlohmann::json& step) {
+      if (live->recorder) live->recorder->on_substep(m, d, live->overlay->during(step));
+    };
+    h.on_step = [live](const mjModel*, mjData*, const nlohmann::json& step) {
+      if (live->recorder) live->overlay->after(step);
+    };
+    h.on_end = [live, fail](const mjModel* m, mjData* d, const std::string& outcome) {
+      if (!live->recorder) return;
+      try {
+        live->recorder->capture(m, d, live->overlay->finished(outcome));
+        live->recorder->finish();
+      } catch (const std::exception& e) {
+        fail(e);
+      }
+      live->recorder.reset();
+    };
+    return h;
+  };
+}
 
 void check_name(const std::string& what, const std::string& value,
                 const std::vector<std::string>& valid) {
@@ -102,7 +182,7 @@ int run(RunArgs a) {
       a.sims > 0 ? fmt::format("{} simulations", a.sims).c_str()
                  : fmt::format("{:g} s", s.episode.budget.seconds).c_str(),
       s.episodes, s.jobs, s.out.c_str());
-  const sim::BatchSummary summary = sim::run_batch(s);
+  const sim::BatchSummary summary = sim::run_batch(s, video_hooks(a, s));
   std::fprintf(stderr, "ran %d episodes (%d already done) -> %s\n", summary.ran, summary.skipped,
                s.out.c_str());
   std::fputs(sim::format_report(summary.records, sim::ReportFormat::Markdown).c_str(), stdout);
@@ -143,6 +223,10 @@ void add_run(CLI::App& app) {
       "--max-plans", a->max_plans,
       "stop an episode after this many planning calls (0: no cap; default 40 for Drone Tag)");
   cmd->add_flag("--quiet", a->quiet, "no progress bar");
+  cmd->add_option("--video", a->video,
+                  "record an MP4 while running (episode k of several: FILE-epK.mp4); a trace "
+                  "beside it lets `ropras3 render` replay it");
+  add_record_flags(*cmd, a->record);
   cmd->callback([a] { run(*a); });
 }
 
