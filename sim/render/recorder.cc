@@ -64,6 +64,7 @@ Recorder::Recorder(const mjModel* model, const mjData* data, const RecordOptions
   trace_.world = options.world;
   trace_.fps = options.fps;
   trace_.initial = capture_state(model, data);
+  trace_.site_pos.assign(model->site_pos, model->site_pos + 3 * model->nsite);
   const Framing f = frame_world(model, trace_.initial, options_);
   camera_ = f.camera;
   options_.style.scale = f.scale;

@@ -153,6 +153,7 @@ nlohmann::json to_json(const EpisodeTrace& t) {
           {"world", t.world},
           {"fps", t.fps},
           {"initial", frame_json(t.initial)},
+          {"site_pos", t.site_pos},
           {"overlays", std::move(overlays)},
           {"frames", std::move(frames)}};
 }
@@ -165,6 +166,7 @@ EpisodeTrace trace_from_json(const nlohmann::json& j) {
     t.world = j.at("world").get<std::string>();
     t.fps = j.at("fps").get<double>();
     t.initial = frame_from(j.at("initial"));
+    if (j.contains("site_pos")) t.site_pos = j.at("site_pos").get<std::vector<double>>();
     for (const json& o : j.at("overlays")) t.overlays.push_back(overlay_from(o));
     for (const json& f : j.at("frames")) {
       t.frames.push_back(frame_from(f));
@@ -196,6 +198,15 @@ EpisodeTrace load_trace(const std::string& path) {
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
+}
+
+void apply_sites(mjModel* model, const EpisodeTrace& trace) {
+  if (trace.site_pos.empty()) return;
+  if (trace.site_pos.size() != std::size_t(3 * model->nsite))
+    throw std::invalid_argument("the trace has " + std::to_string(trace.site_pos.size() / 3) +
+                                " sites; the world has " + std::to_string(model->nsite) +
+                                " (a trace of another world?)");
+  for (std::size_t i = 0; i < trace.site_pos.size(); ++i) model->site_pos[i] = trace.site_pos[i];
 }
 
 }  // namespace ropras3::sim

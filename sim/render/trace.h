@@ -26,6 +26,9 @@ struct EpisodeTrace {
   std::string world;  // the MJCF file the episode ran in
   double fps = 30;
   TraceFrame initial;  // the state the camera was framed on
+  // The model's site positions when recorded (3 per site): Light-Dark moves its stripe and
+  // goal sites per episode, so a replay must put them back. Empty in older traces.
+  std::vector<double> site_pos;
   // Distinct overlays in order of first use: overlays change once per step, frames many
   // times per step, so frames share them.
   std::vector<OverlayData> overlays;
@@ -42,6 +45,10 @@ TraceFrame capture_state(const mjModel* model, const mjData* data);
 void restore_state(const mjModel* model, mjData* data, const TraceFrame& frame);
 
 bool same_overlay(const OverlayData& a, const OverlayData& b);
+
+// Writes the trace's recorded site positions into `model` (a private copy the caller owns);
+// throws std::invalid_argument when the site count differs (a trace of another world).
+void apply_sites(mjModel* model, const EpisodeTrace& trace);
 
 nlohmann::json to_json(const EpisodeTrace& trace);
 // Throws std::runtime_error naming the field that is missing or malformed.

@@ -107,6 +107,7 @@ void run_render(RenderArgs& a) {
   std::unique_ptr<mjModel, void (*)(mjModel*)> m(
       mj_loadXML(world.c_str(), nullptr, err.data(), int(err.size())), mj_deleteModel);
   if (!m) throw std::runtime_error(world + ": " + err.data());
+  sim::apply_sites(m.get(), trace);  // the episode's own layout (Light-Dark's stripe and goal)
   auto sink = sim::make_sink(o);
   const int n = sim::replay(m.get(), trace, o, *sink);
   sink->finish();
