@@ -13,9 +13,15 @@ namespace ropras3::planner {
 // 4 +z (up), 5 -z (down). A 2-D robot uses moves 0-3, a 3-D robot 0-5.
 using Move = std::uint8_t;
 inline constexpr int kMaxMoves = 6;
-inline constexpr int move_axis(Move m) { return m / 2; }
-inline constexpr int move_sign(Move m) { return (m % 2 == 0) ? 1 : -1; }
-inline constexpr Move make_move(int axis, int sign) { return Move(2 * axis + (sign > 0 ? 0 : 1)); }
+inline constexpr int move_axis(Move m) {
+  return m / 2;
+}
+inline constexpr int move_sign(Move m) {
+  return (m % 2 == 0) ? 1 : -1;
+}
+inline constexpr Move make_move(int axis, int sign) {
+  return Move(2 * axis + (sign > 0 ? 0 : 1));
+}
 inline Eigen::Vector3d move_delta(Move m, double step) {
   Eigen::Vector3d d = Eigen::Vector3d::Zero();
   d[move_axis(m)] = move_sign(m) * step;

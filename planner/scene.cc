@@ -28,11 +28,16 @@ std::vector<const Region*> Scene::regions_of(RegionKind kind) const {
 
 const char* to_string(RegionKind kind) {
   switch (kind) {
-    case RegionKind::Landmark: return "landmark";
-    case RegionKind::Danger: return "danger";
-    case RegionKind::Goal: return "goal";
-    case RegionKind::Spawn: return "spawn";
-    case RegionKind::Light: return "light";
+    case RegionKind::Landmark:
+      return "landmark";
+    case RegionKind::Danger:
+      return "danger";
+    case RegionKind::Goal:
+      return "goal";
+    case RegionKind::Spawn:
+      return "spawn";
+    case RegionKind::Light:
+      return "light";
   }
   return "?";
 }

@@ -77,7 +77,7 @@ enum class RobotShape { Box, Sphere };
 struct Robot {
   RobotShape shape = RobotShape::Box;
   Eigen::Vector3d half = Eigen::Vector3d::Constant(0.25);  // Box half-extents
-  double radius = 0.25;                                      // Sphere radius
+  double radius = 0.25;                                    // Sphere radius
   int count = 1;         // 1, or 4 for the drone team (drones also avoid each other)
   int dims = 2;          // configuration dimension per robot: 2 (x, y) or 3 (x, y, z)
   double fixed_z = 0.5;  // the height of a 2-D robot's centre

@@ -9,8 +9,12 @@ namespace {
 
 // MuJoCo is C compiled with unwind tables on Debian amd64, so an exception raised here
 // propagates through its frames to our caller, as MuJoCo's own test fixture relies on.
-void raise_error(const char* msg) { throw MujocoError(std::string("MuJoCo error: ") + msg); }
-void raise_warning(const char* msg) { throw MujocoError(std::string("MuJoCo warning: ") + msg); }
+void raise_error(const char* msg) {
+  throw MujocoError(std::string("MuJoCo error: ") + msg);
+}
+void raise_warning(const char* msg) {
+  throw MujocoError(std::string("MuJoCo warning: ") + msg);
+}
 
 }  // namespace
 

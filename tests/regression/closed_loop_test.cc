@@ -38,7 +38,8 @@ void run_gate(const Gate& g) {
     total += rec["total_reward"].get<double>();
   }
   const double mean = total / g.episodes;
-  std::printf("%s: %d/%d successes, mean total reward %.2f\n", g.world, successes, g.episodes, mean);
+  std::printf("%s: %d/%d successes, mean total reward %.2f\n", g.world, successes, g.episodes,
+              mean);
   EXPECT_GE(successes, g.min_successes) << g.world;
   EXPECT_GE(mean, g.min_mean_reward) << g.world;
 }
@@ -46,7 +47,9 @@ void run_gate(const Gate& g) {
 // Measured 2026-12-14 on the 2-core AMD EPYC dev machine:
 //   ropras3 run --world lightdark --sims 200 --particles 500 --episodes 30 --seed 2026
 //   -> 29/30 successes (97 %), mean total reward 91.3 (paper, 0.1 s per plan: 100 %, 97.2)
-TEST(ClosedLoop, LightDarkRopRas3) { run_gate({"lightdark", 30, 200, 2026, 29, 91.3 - 0.05}); }
+TEST(ClosedLoop, LightDarkRopRas3) {
+  run_gate({"lightdark", 30, 200, 2026, 29, 91.3 - 0.05});
+}
 
 }  // namespace
 }  // namespace ropras3::sim

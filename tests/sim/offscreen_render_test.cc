@@ -37,7 +37,8 @@ TEST(OffscreenRender, RedBoxProjectsToFrameCentre) {
   mj_defaultVFS(&vfs);
   ASSERT_EQ(mj_makeEmptyFileVFS(&vfs, "scene.xml", sizeof(kScene)), 0);
   std::memcpy(vfs.filedata[vfs.nfile - 1], kScene, sizeof(kScene));
-  std::unique_ptr<mjModel, ModelDeleter> m(mj_loadXML("scene.xml", &vfs, err.data(), int(err.size())));
+  std::unique_ptr<mjModel, ModelDeleter> m(
+      mj_loadXML("scene.xml", &vfs, err.data(), int(err.size())));
   mj_deleteVFS(&vfs);
   ASSERT_TRUE(m) << err.data();
   mjData* d = mj_makeData(m.get());

@@ -37,7 +37,8 @@ int run_frame(const FrameArgs& a) {
     const auto parent = std::filesystem::path(a.out).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);
     sim::write_png(img, a.out);
-    std::printf("wrote %s (%dx%d) from %s\n", a.out.c_str(), img.width, img.height, a.world.c_str());
+    std::printf("wrote %s (%dx%d) from %s\n", a.out.c_str(), img.width, img.height,
+                a.world.c_str());
   } catch (...) {
     mj_deleteData(d);
     mj_deleteModel(m);
@@ -55,8 +56,12 @@ void add_world_frame(CLI::App& world) {
   CLI::App* cmd = world.add_subcommand("frame", "render one off-screen frame of a world to PNG");
   cmd->add_option("file", args->world, "MJCF world file")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", args->out, "PNG to write")->capture_default_str();
-  cmd->add_option("--width", args->width, "image width")->capture_default_str()->check(CLI::Range(16, 8192));
-  cmd->add_option("--height", args->height, "image height")->capture_default_str()->check(CLI::Range(16, 8192));
+  cmd->add_option("--width", args->width, "image width")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 8192));
+  cmd->add_option("--height", args->height, "image height")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 8192));
   cmd->callback([args] { run_frame(*args); });
 }
 
