@@ -15,7 +15,8 @@ Environment::Environment(const World& world, SettleSettings settle)
 planner::Scene Environment::draw_scene(planner::Rng& rng) {
   scene_ = world_.scene();
   if (scene_.params.scenario != "lightdark") return scene_;
-  const rules::LightDarkEpisode ep = rules::draw_lightdark_episode(scene_.bounds, rng);
+  const rules::LightDarkRules ld = rules::LightDarkRules::from_params(scene_.params);
+  const rules::LightDarkEpisode ep = rules::draw_lightdark_episode(scene_.bounds, rng, ld);
   rules::apply_lightdark_episode(scene_, ep);
   // Move the world's own light and goal sites to the episode's layout in a private copy of
   // the model, so the video shows the episode the agent faces.
@@ -25,10 +26,15 @@ planner::Scene Environment::draw_scene(planner::Rng& rng) {
   for (std::size_t i = 0; i < regions.size(); ++i) {
     const int site = world_.region_site(i);
     if (site < 0) continue;
-    if (regions[i].kind == planner::RegionKind::Light) m->site_pos[3 * site] = ep.light_x;
+    // Sizes too: the world's light_half_width / goal_radius may differ from its sites'.
+    if (regions[i].kind == planner::RegionKind::Light) {
+      m->site_pos[3 * site] = ep.light_x;
+      m->site_size[3 * site] = ld.light_half_width;
+    }
     if (regions[i].kind == planner::RegionKind::Goal) {
       m->site_pos[3 * site] = ep.goal.x();
       m->site_pos[3 * site + 1] = ep.goal.y();
+      m->site_size[3 * site] = ld.goal_radius;
     }
   }
   physics_.use_model(m);

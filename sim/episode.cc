@@ -1,5 +1,7 @@
 #include "sim/episode.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -15,18 +17,37 @@ using nlohmann::json;
 namespace {
 // No wall-clock cap on RRT-Connect: an iteration cap bounds every call instead, since a
 // search that ends by the clock would make the same seed and simulation budget plan
-// differently on a busy machine. 4000 iterations (about 1-2 ms in the maze) keeps a failing
-// query, e.g. towards a target the danger keep-out has cut off, from eating the budget.
-planner::motion::RrtSettings deterministic_rrt() {
+// differently on a busy machine. 4000 iterations (about 1 ms) keeps a failing query, e.g.
+// towards a target the danger keep-out has cut off, from eating the budget. A world tunes its
+// reference planner in <custom>: `rrt_max_iterations`, `rrt_range` (longest tree edge, m) and
+// `rrt_extend` (1: a blocked extension keeps its free part). The maze sets all three: with
+// the default 14 m edges and 4000 iterations about 40 % of its queries failed, with 4 m edges
+// that extend to the wall and 10000 iterations about 7 % (tools: 400 random starts x 10 targets).
+planner::motion::RrtSettings deterministic_rrt(const planner::Scene& scene) {
   planner::motion::RrtSettings s;
   s.max_seconds = 0;
   s.max_iterations = 4000;
+  const auto& extra = scene.params.extra;
+  if (auto it = extra.find("rrt_max_iterations"); it != extra.end()) {
+    if (!(it->second >= 1 && it->second <= 1e7))
+      throw std::invalid_argument(fmt::format(
+          "world <custom> numeric 'rrt_max_iterations' = {}: must lie in [1, 1e7]", it->second));
+    s.max_iterations = int(it->second);
+  }
+  if (auto it = extra.find("rrt_range"); it != extra.end()) {
+    if (!(it->second >= 0))
+      throw std::invalid_argument(fmt::format(
+          "world <custom> numeric 'rrt_range' = {}: must be >= 0 (0: the default)", it->second));
+    s.range = it->second;
+  }
+  if (auto it = extra.find("rrt_extend"); it != extra.end())
+    s.extend_to_collision = it->second != 0;
   return s;
 }
 }  // namespace
 
 WorldPlanning::WorldPlanning(const World& world)
-    : wiring_(planner::solvers::wire_motion(world.scene(), deterministic_rrt())) {}
+    : wiring_(planner::solvers::wire_motion(world.scene(), deterministic_rrt(world.scene()))) {}
 
 std::uint64_t episode_seed(std::uint64_t seed, int k) {
   planner::Rng mix(seed * 0x9e3779b97f4a7c15ULL + std::uint64_t(k) + 1);
@@ -154,8 +175,21 @@ json run_episode(const World& world, const WorldPlanning& planning, const Episod
                             ? std::min(settings.max_steps, scene.params.max_steps)
                             : scene.params.max_steps;
 
+  int max_plans = settings.max_plans;
+  if (max_plans < 0) {
+    const auto it = scene.params.extra.find("max_plans");
+    if (it != scene.params.extra.end() &&
+        !(it->second >= 0 && it->second <= 1e9 && it->second == std::floor(it->second)))
+      throw std::invalid_argument(
+          fmt::format("{}: custom numeric 'max_plans' = {}: must be a whole number >= 0",
+                      world.path(), it->second));
+    max_plans = it == scene.params.extra.end() ? 0 : int(it->second);
+  }
+  record["max_plans"] = max_plans;
+  record["max_steps"] = max_steps;
+
   while (!terminal && steps < max_steps) {
-    if (settings.max_plans > 0 && plans >= settings.max_plans) break;
+    if (max_plans > 0 && plans >= max_plans) break;
     const solvers::Plan plan = solver->plan(belief, settings.budget, plan_seeds());
     ++plans;
     sbmp_calls += plan.stats.sbmp_calls;

@@ -50,8 +50,9 @@ struct EpisodeSettings {
   planner::solvers::Budget budget = planner::solvers::Budget::time(1.0);
   std::size_t particles = 1000;
   int recorded_particles = 32;  // particles kept per step in the record (for rendering)
-  int max_plans = 0;            // > 0: stop after this many planning calls (Drone Tag: 40)
-  int max_steps = 0;            // > 0: stop after this many primitive steps (else the world's)
+  int max_plans = -1;  // > 0: stop after this many planning calls; 0: never; < 0: the world's
+                       // <custom> max_plans if it has one (Drone Tag: 40), else never
+  int max_steps = 0;   // > 0: stop after this many primitive steps (else the world's)
   bool replan_on_reading = true;
   SettleSettings settle;
 };

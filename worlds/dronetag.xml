@@ -31,7 +31,10 @@
     <numeric name="step_reward" data="-0.1"/>
     <numeric name="goal_reward" data="500"/>
     <numeric name="danger_reward" data="0"/>
-    <numeric name="max_steps" data="40"/>
+    <!-- the run ends after 40 planning calls (the paper's "40 planning steps"); max_steps is
+         a backstop on primitive moves -->
+    <numeric name="max_plans" data="40"/>
+    <numeric name="max_steps" data="400"/>
     <numeric name="discount" data="0.99"/>
     <numeric name="sense_radius" data="5"/>
     <numeric name="capture_radius" data="1.5"/>

@@ -29,6 +29,11 @@
     <numeric name="danger_reward" data="-800"/>
     <numeric name="max_steps" data="800"/>
     <numeric name="discount" data="0.99"/>
+    <!-- the reference planner (RRT-Connect) in this maze: 4 m edges that extend up to a wall,
+         10000 iterations (sim/episode.cc explains the choice) -->
+    <numeric name="rrt_range" data="4"/>
+    <numeric name="rrt_extend" data="1"/>
+    <numeric name="rrt_max_iterations" data="10000"/>
   </custom>
   <include file="../models/robot2d.xml"/>
   <worldbody>

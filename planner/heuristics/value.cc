@@ -95,10 +95,11 @@ MovesToGoal lightdark_moves_to_goal(const pomdp::Model& model) {
   const auto& ld = static_cast<const pomdp::LightDarkModel&>(model);
   const Eigen::Vector2d goal = ld.episode().goal;
   const double step = model.params().step_size;
-  return [goal, step](const Eigen::Vector3d& p) {
+  const double radius = pomdp::rules::LightDarkRules::from_params(model.params()).goal_radius;
+  return [goal, step, radius](const Eigen::Vector3d& p) {
     const double manhattan = std::abs(p.x() - goal.x()) + std::abs(p.y() - goal.y());
     // Within the radius the goal is reached; the last move only has to cross its edge.
-    return std::ceil(std::max(0.0, manhattan - pomdp::rules::kLightDarkGoalRadius) / step);
+    return std::ceil(std::max(0.0, manhattan - radius) / step);
   };
 }
 

@@ -10,8 +10,7 @@ LightDarkModel::LightDarkModel(const Scene& scene)
   goals_ = scene_.regions_of(RegionKind::Goal);
   if (lights_.empty()) throw std::invalid_argument("lightdark: the scene has no light* region");
   if (goals_.empty()) throw std::invalid_argument("lightdark: the scene has no goal* region");
-  if (const auto it = scene_.params.extra.find("horizon_reward"); it != scene_.params.extra.end())
-    horizon_reward_ = it->second;
+  horizon_reward_ = rules::LightDarkRules::from_params(scene_.params).timeout_reward;
 }
 
 Eigen::Vector3d LightDarkModel::robot_position(const State& s, int) const {

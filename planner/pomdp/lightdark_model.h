@@ -1,7 +1,7 @@
 // LightDarkModel: the discrete-action Light-Dark of the paper. Noise-free cardinal moves of
 // step_size inside the x-y bounds; a position reading (sd obs_noise) only inside the light
 // stripe; the goal (radius 0.5) ends the episode with goal_reward, and reaching max_steps
-// ends it with horizon_reward (params.extra, default -100 as MAGIC). The episode's layout
+// ends it with timeout_reward (params.extra, default -100 as MAGIC). The episode's layout
 // must have been drawn into the scene (rules::apply_lightdark_episode). State x = (x, y).
 #pragma once
 

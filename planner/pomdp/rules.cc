@@ -103,7 +103,26 @@ Outcome navigation_outcome(const std::vector<const Region*>& goals,
   return out;
 }
 
-LightDarkEpisode draw_lightdark_episode(const Bounds& bounds, Rng& rng) {
+LightDarkRules LightDarkRules::from_params(const TaskParams& params) {
+  LightDarkRules r;
+  auto read = [&](const char* name, double& field, double lo, double hi) {
+    field = extra_or(params, name, field);
+    if (!(field >= lo && field <= hi))
+      throw std::invalid_argument(fmt::format(
+          "Light-Dark: custom numeric '{}' = {}: must lie in [{}, {}]", name, field, lo, hi));
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  read("light_half_width", r.light_half_width, 1e-6, inf);
+  read("goal_radius", r.goal_radius, 1e-6, inf);
+  read("start_sigma", r.start_sigma, 0, inf);
+  read("min_start_goal", r.min_start_goal, 0, inf);
+  read("min_light_offset", r.min_light_offset, 0, inf);
+  read("timeout_reward", r.timeout_reward, -inf, inf);
+  return r;
+}
+
+LightDarkEpisode draw_lightdark_episode(const Bounds& bounds, Rng& rng,
+                                        const LightDarkRules& rules) {
   const Eigen::Vector2d lo = bounds.lo.head<2>(), hi = bounds.hi.head<2>();
   auto uniform_point = [&] {
     return Eigen::Vector2d(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()));
@@ -113,17 +132,19 @@ LightDarkEpisode draw_lightdark_episode(const Bounds& bounds, Rng& rng) {
     e.start_mean = uniform_point();
     e.goal = uniform_point();
     e.light_x = rng.uniform(lo.x(), hi.x());
-    if ((e.start_mean - e.goal).norm() >= 4 && std::abs(e.start_mean.x() - e.light_x) >= 4 &&
-        std::abs(e.goal.x() - e.light_x) >= 4)
+    if ((e.start_mean - e.goal).norm() >= rules.min_start_goal &&
+        std::abs(e.start_mean.x() - e.light_x) >= rules.min_light_offset &&
+        std::abs(e.goal.x() - e.light_x) >= rules.min_light_offset)
       return e;
   }
   throw std::invalid_argument(fmt::format(
-      "Light-Dark: bounds x [{}, {}] y [{}, {}] are too small to place start, goal and light 4 "
-      "apart",
-      lo.x(), hi.x(), lo.y(), hi.y()));
+      "Light-Dark: bounds x [{}, {}] y [{}, {}] are too small to place the start {} from the goal "
+      "and both {} from the light",
+      lo.x(), hi.x(), lo.y(), hi.y(), rules.min_start_goal, rules.min_light_offset));
 }
 
 void apply_lightdark_episode(Scene& scene, const LightDarkEpisode& episode) {
+  const LightDarkRules rules = LightDarkRules::from_params(scene.params);
   std::erase_if(scene.regions, [](const Region& r) {
     return r.kind == RegionKind::Light || r.kind == RegionKind::Goal;
   });
@@ -132,13 +153,13 @@ void apply_lightdark_episode(Scene& scene, const LightDarkEpisode& episode) {
   light.kind = RegionKind::Light;
   light.shape = RegionShape::Box;
   light.center = {episode.light_x, 0.5 * (scene.bounds.lo.y() + scene.bounds.hi.y()), z};
-  light.half = {kLightHalfWidth, 0.5 * (scene.bounds.hi.y() - scene.bounds.lo.y()), 0.5};
+  light.half = {rules.light_half_width, 0.5 * (scene.bounds.hi.y() - scene.bounds.lo.y()), 0.5};
   light.name = "light";
   Region goal;
   goal.kind = RegionKind::Goal;
   goal.shape = RegionShape::Sphere;
   goal.center = {episode.goal.x(), episode.goal.y(), z};
-  goal.half = {kLightDarkGoalRadius, 0, 0};
+  goal.half = {rules.goal_radius, 0, 0};
   goal.name = "goal";
   scene.regions.push_back(light);
   scene.regions.push_back(goal);
@@ -168,12 +189,13 @@ LightDarkEpisode lightdark_episode_of(const Scene& scene) {
 }
 
 Eigen::Vector3d draw_lightdark_start(const Scene& scene, const Eigen::Vector2d& mean, Rng& rng) {
+  const double sd = LightDarkRules::from_params(scene.params).start_sigma;
   Eigen::Vector3d p(mean.x(), mean.y(), scene.robot.fixed_z);
   for (int a = 0; a < 2; ++a) {
     const double lo = scene.bounds.lo[a], hi = scene.bounds.hi[a];
-    double v = rng.normal(mean[a], kLightDarkStartSd);
+    double v = rng.normal(mean[a], sd);
     for (int attempt = 0; attempt < 1000 && (v < lo || v > hi); ++attempt)
-      v = rng.normal(mean[a], kLightDarkStartSd);
+      v = rng.normal(mean[a], sd);
     p[a] = std::clamp(v, lo, hi);
   }
   return p;
@@ -185,7 +207,7 @@ DroneTagRules DroneTagRules::from_scene(const Scene& scene) {
   r.step = scene.params.step_size;
   r.reading_sd = scene.params.obs_noise;
   r.capture_reward = scene.params.goal_reward;
-  r.target_detect = extra_or(scene.params, "target_detect", r.target_detect);
+  r.flee_radius = extra_or(scene.params, "flee_radius", r.flee_radius);
   r.sense_radius = extra_or(scene.params, "sense_radius", r.sense_radius);
   r.capture_radius = extra_or(scene.params, "capture_radius", r.capture_radius);
   return r;
@@ -210,7 +232,7 @@ Eigen::Vector3d target_step(const DroneTagRules& rules, const Eigen::Vector3d& t
                             const std::function<bool(const Eigen::Vector3d&)>& free) {
   Eigen::Vector3d next = target;
   const auto [closest, dist] = closest_drone(drones, target);
-  if (closest >= 0 && dist <= rules.target_detect && dist > 0) {
+  if (closest >= 0 && dist <= rules.flee_radius && dist > 0) {
     next += rules.step * (target - drones[closest]) / dist;
   } else {
     next += move_delta(Move(rng.below(kMaxMoves)), rules.step);

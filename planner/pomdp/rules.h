@@ -61,17 +61,29 @@ Outcome navigation_outcome(const std::vector<const Region*>& goals,
 
 // One episode's layout, drawn as MAGIC's code does, in the scene's x-y bounds (a box of 8 by 8
 // in worlds/lightdark): start mean, goal and light x uniform, redrawn until the start is at
-// least 4 from the goal and both x coordinates at least 4 from the light's.
+// least min_start_goal from the goal and both x coordinates at least min_light_offset from the
+// light's.
 struct LightDarkEpisode {
   Eigen::Vector2d start_mean = Eigen::Vector2d::Zero();
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();
   double light_x = 0;
 };
-inline constexpr double kLightHalfWidth = 0.3;  // |x - x_light| <= 0.3 is lit
-inline constexpr double kLightDarkGoalRadius = 0.5;
-inline constexpr double kLightDarkStartSd = 1.0;
 
-LightDarkEpisode draw_lightdark_episode(const Bounds& bounds, Rng& rng);
+// The scenario's constants; each is read from the world file's <custom> numeric of the same
+// name when present (worlds/lightdark.xml sets all of them), else the default here (MAGIC's).
+struct LightDarkRules {
+  double light_half_width = 0.3;  // |x - x_light| <= this is lit
+  double goal_radius = 0.5;
+  double start_sigma = 1.0;  // per-axis std. dev. of the true start and the initial belief
+  double min_start_goal = 4;
+  double min_light_offset = 4;
+  double timeout_reward = -100;  // paid when max_steps ends the episode
+  // Throws std::invalid_argument naming the entry when a value is out of range.
+  static LightDarkRules from_params(const TaskParams& params);
+};
+
+LightDarkEpisode draw_lightdark_episode(const Bounds& bounds, Rng& rng,
+                                        const LightDarkRules& rules = {});
 // Replaces the scene's light and goal regions by the episode's (a box stripe `light` and a
 // sphere `goal` at the robot's height) and records the layout in params.extra as start_x,
 // start_y, goal_x, goal_y and light_x, so a model built from the scene sees the same episode.
@@ -79,8 +91,8 @@ void apply_lightdark_episode(Scene& scene, const LightDarkEpisode& episode);
 // Reads the layout apply_lightdark_episode recorded; throws std::invalid_argument naming the
 // missing params.extra entry.
 LightDarkEpisode lightdark_episode_of(const Scene& scene);
-// A start position (true start or initial-belief particle): per axis N(mean, 1), redrawn until
-// inside the bounds (the box is 8 wide, so this ends quickly). Returns z = robot.fixed_z.
+// A start position (true start or initial-belief particle): per axis N(mean, start_sigma), redrawn
+// until inside the bounds (the box is 8 wide, so this ends quickly). Returns z = robot.fixed_z.
 Eigen::Vector3d draw_lightdark_start(const Scene& scene, const Eigen::Vector2d& mean, Rng& rng);
 
 // ---- Multi-Drone Tag -----------------------------------------------------------------------
@@ -88,20 +100,20 @@ Eigen::Vector3d draw_lightdark_start(const Scene& scene, const Eigen::Vector2d& 
 struct DroneTagRules {
   Bounds bounds;
   double step = 0.5;            // drones and target
-  double target_detect = 4.0;   // the target flees when a drone is this close
+  double flee_radius = 4.0;     // the target flees when a drone is this close
   double sense_radius = 5.0;    // a drone reads the target's position within this
   double capture_radius = 1.5;  // capture when a drone is this close
   double reading_sd = 0.5;      // std. dev. of the shared target reading, per axis
   double capture_reward = 500;
   // From scene.bounds and params (step_size, obs_noise, goal_reward) and the extra entries
-  // target_detect, sense_radius, capture_radius when present.
+  // flee_radius, sense_radius, capture_radius when present.
   static DroneTagRules from_scene(const Scene& scene);
 };
 
 // Index of the drone closest to the target, and its distance.
 std::pair<int, double> closest_drone(std::span<const Eigen::Vector3d> drones,
                                      const Eigen::Vector3d& target);
-// The target's next position. If a drone is within target_detect it moves `step` straight
+// The target's next position. If a drone is within flee_radius it moves `step` straight
 // away from the closest one; otherwise one of the six cardinal moves at random. Leaving the
 // box in x or y teleports it to the opposite side (it wraps around); z is clamped (the floor
 // and ceiling are not "sides"). `free` (may be empty) rejects positions inside obstacles: the

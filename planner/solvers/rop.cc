@@ -93,11 +93,21 @@ double RefSolver::simulate(int h) {
   const int depth = tree_.history(h).depth;
   stats_.depth_reached = std::max(stats_.depth_reached, depth);
   if (s.terminal) return tree_.record_leaf(h, 0.0);
-  if (depth > depth_) return tree_.record_leaf(h, context_.value->value(s, rng_));
+  if (depth > depth_) {
+    double v = context_.value->value(s, rng_);
+    if (options_.leaf_entropy_weight > 0)
+      v -= options_.leaf_entropy_weight * node_entropy(h) * std::abs(v);
+    return tree_.record_leaf(h, v);
+  }
 
   const int a = select_action(h, s);
   const pomdp::MacroStep ms = model.step_macro(s, tree_.action(a).action, rng_);
-  const double inherited = h == 0 ? root_entropy_ : tree_.history(h).entropy;
+  // A child too small for its own histogram inherits its parent's entropy, except after a
+  // position reading: readings pin the position to about obs_noise (under a step), so such a
+  // history is localised (0) whatever its parent was.
+  const double inherited = ms.last_reading.reading ? 0.0
+                           : h == 0                ? root_entropy_
+                                                   : tree_.history(h).entropy;
   const int hao = tree_.child(a, ms.key, depth + 1, inherited);
   tree_.history(hao).particles.push_back(ms.next);
   const RefTree::Pending pending = tree_.begin_update(a, hao, ms.reward);
@@ -117,9 +127,9 @@ Plan RefSolver::plan(const pomdp::ParticleBelief& belief, const Budget& budget,
   belief_ = &belief;
   tree_.clear();
   const pomdp::Model& model = *context_.model;
-  root_entropy_ = reference_ == Reference::Sbmp && context_.targets->uses_entropy()
-                      ? belief.normalized_entropy(model)
-                      : 0.0;
+  const bool entropy_needed = options_.leaf_entropy_weight > 0 ||
+                              (reference_ == Reference::Sbmp && context_.targets->uses_entropy());
+  root_entropy_ = entropy_needed ? belief.normalized_entropy(model) : 0.0;
   tree_.add_history(0, root_entropy_);
   auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
   while (true) {

@@ -65,6 +65,11 @@ struct SolverOptions {
   double ucb_c = 0;          // POMCP exploration constant; 0: |goal reward| / 4
   int rpomcp_actions = 6;    // R-POMCP: macro actions fixed per node
   int primitive_depth = 40;  // POMCP / Ref-Basic depth, in primitive steps
+  // ROP-RaS3 / Ref-Basic leaves: a leaf's value v becomes v - kappa * H * |v|, H the normalised
+  // entropy of the leaf's history node. 0 (the default) is Algorithm 2's state-only leaf;
+  // > 0 makes a look-ahead that ends localised worth more than one that ends lost, which the
+  // state-only value cannot see (it scores every particle as if its position were known).
+  double leaf_entropy_weight = 0;
 };
 
 // What a solver plans with: all shared, read-only, and outliving the solver.

@@ -109,3 +109,63 @@ TEST(Rules, NavigationOutcomePrefersDangerAndEndsAtTheHorizon) {
 
 }  // namespace
 }  // namespace ropras3::planner::pomdp
+
+namespace ropras3::planner::pomdp {
+namespace {
+
+TEST(LightDarkRules, ReadTheWorldsEntriesAndRefuseBadOnesByName) {
+  TaskParams p;
+  const rules::LightDarkRules d = rules::LightDarkRules::from_params(p);
+  EXPECT_DOUBLE_EQ(d.light_half_width, 0.3);
+  EXPECT_DOUBLE_EQ(d.timeout_reward, -100);
+  p.extra["light_half_width"] = 0.6;
+  p.extra["goal_radius"] = 0.25;
+  p.extra["timeout_reward"] = -7;
+  p.extra["min_start_goal"] = 1;
+  const rules::LightDarkRules r = rules::LightDarkRules::from_params(p);
+  EXPECT_DOUBLE_EQ(r.light_half_width, 0.6);
+  EXPECT_DOUBLE_EQ(r.goal_radius, 0.25);
+  EXPECT_DOUBLE_EQ(r.timeout_reward, -7);
+  EXPECT_DOUBLE_EQ(r.min_start_goal, 1);
+  p.extra["goal_radius"] = -1;
+  try {
+    (void)rules::LightDarkRules::from_params(p);
+    FAIL() << "a negative goal radius was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("goal_radius"), std::string::npos) << e.what();
+  }
+}
+
+TEST(LightDarkRules, TheEpisodeLayoutUsesThem) {
+  Scene s;
+  s.bounds.lo = {0, 0, 0};
+  s.bounds.hi = {8, 8, 1};
+  s.robot.fixed_z = 0.5;
+  s.params.extra["light_half_width"] = 0.7;
+  s.params.extra["goal_radius"] = 0.2;
+  s.params.extra["min_start_goal"] = 6;
+  Rng rng(5);
+  const auto rules = rules::LightDarkRules::from_params(s.params);
+  for (int k = 0; k < 50; ++k) {
+    const auto e = rules::draw_lightdark_episode(s.bounds, rng, rules);
+    EXPECT_GE((e.start_mean - e.goal).norm(), 6);
+  }
+  rules::apply_lightdark_episode(s, rules::draw_lightdark_episode(s.bounds, rng, rules));
+  for (const Region& r : s.regions) {
+    if (r.kind == RegionKind::Light) {
+      EXPECT_DOUBLE_EQ(r.half.x(), 0.7);
+    }
+    if (r.kind == RegionKind::Goal) {
+      EXPECT_DOUBLE_EQ(r.half.x(), 0.2);
+    }
+  }
+}
+
+TEST(DroneTagRules, FleeRadiusComesFromTheWorld) {
+  Scene s;
+  s.params.extra["flee_radius"] = 2.5;
+  EXPECT_DOUBLE_EQ(rules::DroneTagRules::from_scene(s).flee_radius, 2.5);
+}
+
+}  // namespace
+}  // namespace ropras3::planner::pomdp

@@ -88,6 +88,24 @@ TEST(Rop, TreeDeepensAndWideningBoundsRootActions) {
   EXPECT_LE(p.stats.sbmp_seconds, p.stats.total_seconds);
 }
 
+TEST(Rop, LeafEntropyWeightLowersTheValueOfAnUncertainBelief) {
+  // The uniform heuristic ignores entropy, so with one seed both runs grow the same tree and
+  // differ only in their leaf values: a spread belief is worth less once leaves pay for it.
+  const Scene scene = testing::small_maze();
+  const PlannerKit kit = make_kit(scene, "uniform");
+  Rng rng(12);
+  const pomdp::ParticleBelief belief = kit.initial_belief(300, rng);
+  ASSERT_GT(belief.normalized_entropy(kit.model()), 0.05);
+  SolverOptions o = kit.default_options();
+  o.depth = 1;  // leaves short of the goal (a deep tree here ends at the goal, no leaf values)
+  const Plan plain = kit.make_solver("rop", o)->plan(belief, Budget::sims(200), 4);
+  o.leaf_entropy_weight = 0.5;
+  const Plan weighted = kit.make_solver("rop", o)->plan(belief, Budget::sims(200), 4);
+  EXPECT_EQ(plain.stats.tree_nodes, weighted.stats.tree_nodes);
+  EXPECT_EQ(plain.stats.sbmp_calls, weighted.stats.sbmp_calls);
+  EXPECT_LT(weighted.stats.root_value, plain.stats.root_value - 1e-6);
+}
+
 TEST(Rop, HeadsForTheGoalWhenItsPositionIsKnown) {
   // Known position just left of the goal in the open: the chosen macro action moves east/north.
   const Scene scene = testing::small_maze();

@@ -46,7 +46,9 @@ void run_gate(const Gate& g) {
 
 // Measured 2026-12-14 on the 2-core AMD EPYC dev machine:
 //   ropras3 run --world lightdark --sims 200 --particles 500 --episodes 30 --seed 2026
-//   -> 29/30 successes (97 %), mean total reward 91.3 (paper, 0.1 s per plan: 100 %, 97.2)
+//   -> 29/30 successes (97 %), mean total reward 91.3 (paper, 0.1 s per plan: 100 %, 97.2).
+// Re-measured 2026-12-16 after histories with a reading became localised (entropy 0) in the
+// tree: 29/30, 91.35 — the gate stays where it was.
 TEST(ClosedLoop, LightDarkRopRas3) {
   run_gate({"lightdark", 30, 200, 2026, 29, 91.3 - 0.05});
 }

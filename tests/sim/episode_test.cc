@@ -9,6 +9,7 @@
 
 #include "sim/batch.h"
 #include "sim/results.h"
+#include "world_test_util.h"
 
 namespace ropras3::sim {
 namespace {
@@ -110,6 +111,54 @@ TEST(Batch, InterruptedRunResumesWithoutDuplicates) {
   }
   fs::remove(out);
   fs::remove(fresh);
+}
+
+}  // namespace
+}  // namespace ropras3::sim
+
+namespace ropras3::sim {
+namespace {
+using nlohmann::json;
+
+TEST(WorldPlanning, ReadsTheReferencePlannerSettingsFromTheWorld) {
+  const World maze = World::load(testing::world_path("maze2d"));
+  const WorldPlanning planning(maze);
+  const auto& s = planning.motion().settings();
+  EXPECT_EQ(s.max_iterations, 10000);
+  EXPECT_DOUBLE_EQ(s.range, 4.0);
+  EXPECT_TRUE(s.extend_to_collision);
+  EXPECT_LE(s.max_seconds, 0) << "no clock cap: the same seed plans the same";
+  const World plain = World::load(testing::world_path("random3d_1"));
+  const WorldPlanning plain_planning(plain);
+  EXPECT_EQ(plain_planning.motion().settings().max_iterations, 4000);
+}
+
+TEST(WorldPlanning, RefusesABadIterationCapByName) {
+  const World w = World::load(testing::write_temp_world(
+      testing::mini_world("", R"(<numeric name="rrt_max_iterations" data="0"/>)")));
+  try {
+    WorldPlanning p(w);
+    FAIL() << "rrt_max_iterations = 0 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("rrt_max_iterations"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Episode, DroneTagEndsAfterTheWorldsPlanningCalls) {
+  const World world = World::load(testing::world_path("dronetag"));
+  const WorldPlanning planning(world);
+  EpisodeSettings s;
+  s.budget = planner::solvers::Budget::sims(4);
+  s.particles = 100;
+  const json a = run_episode(world, planning, s, 3);
+  EXPECT_EQ(a["max_plans"].get<int>(), 40) << "worlds/dronetag.xml: max_plans";
+  EXPECT_LE(a["plans"].get<int>(), 40);
+  if (a["outcome"] != "captured") {
+    EXPECT_EQ(a["plans"].get<int>(), 40);
+  }
+  EXPECT_GT(a["steps"].get<int>(), 40) << "macro actions of several steps per planning call";
+  s.max_plans = 3;  // an explicit cap wins over the world's
+  EXPECT_LE(run_episode(world, planning, s, 3)["plans"].get<int>(), 3);
 }
 
 }  // namespace

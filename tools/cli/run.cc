@@ -164,10 +164,8 @@ int run(RunArgs a) {
     s.episode.budget = planner::solvers::Budget::time(a.budget > 0 ? a.budget
                                                       : lightdark  ? 0.1
                                                                    : 1.0);
-  // Drone Tag ends after 40 planning calls (the paper); the world file may say otherwise.
-  s.episode.max_plans = a.max_plans >= 0                             ? a.max_plans
-                        : stem.find("dronetag") != std::string::npos ? 40
-                                                                     : 0;
+  // Unset (-1): the world file's max_plans (Drone Tag: 40 planning calls, as the paper).
+  s.episode.max_plans = a.max_plans;
   s.episodes = a.episodes;
   s.seed = a.seed;
   s.jobs = a.jobs > 0 ? a.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
@@ -219,9 +217,9 @@ void add_run(CLI::App& app) {
   cmd->add_option("--particles", a->particles, "belief particles")->capture_default_str();
   cmd->add_option("--epsilon", a->epsilon, "epsilon-exploration of the sampling heuristic")
       ->capture_default_str();
-  cmd->add_option(
-      "--max-plans", a->max_plans,
-      "stop an episode after this many planning calls (0: no cap; default 40 for Drone Tag)");
+  cmd->add_option("--max-plans", a->max_plans,
+                  "stop an episode after this many planning calls (0: no cap; default: the world's "
+                  "max_plans, 40 in Drone Tag, else none)");
   cmd->add_flag("--quiet", a->quiet, "no progress bar");
   cmd->add_option("--video", a->video,
                   "record an MP4 while running (episode k of several: FILE-epK.mp4); a trace "
