@@ -12,46 +12,12 @@
 #include "planner/pomdp/rules.h"
 #include "planner/random.h"
 #include "planner/scene.h"
+#include "planner/scene_builder.h"
 #include "planner/solvers/free_space.h"
 
 namespace ropras3::bench {
 
 using namespace ropras3::planner;
-
-inline Region make_region(RegionKind kind, Eigen::Vector3d c, Eigen::Vector3d half,
-                          RegionShape shape = RegionShape::Box) {
-  Region r;
-  r.kind = kind;
-  r.shape = shape;
-  r.center = c;
-  r.half = half;
-  r.name = to_string(kind);
-  return r;
-}
-
-inline Box make_box(Eigen::Vector3d c, Eigen::Vector3d half) {
-  Box b;
-  b.center = c;
-  b.half = half;
-  return b;
-}
-
-inline Scene lightdark_scene(std::uint64_t seed) {
-  Scene s;
-  s.bounds.hi = {8, 8, 1};
-  s.robot.dims = 2;
-  s.robot.fixed_z = 0.5;
-  s.robot.half = {0.1, 0.1, 0.1};
-  s.params.scenario = "lightdark";
-  s.params.step_size = 0.5;
-  s.params.slip_prob = 0;
-  s.params.obs_noise = 0.1;
-  s.params.goal_reward = 100;
-  s.params.max_steps = 60;
-  Rng rng(seed);
-  pomdp::rules::apply_lightdark_episode(s, pomdp::rules::draw_lightdark_episode(s.bounds, rng));
-  return s;
-}
 
 inline Scene maze2d_scene() {
   Scene s;

@@ -71,17 +71,9 @@ bool Environment::in_bounds(const Eigen::Vector3d& p) const {
 
 State Environment::read_state() const {
   State s = state_;
-  const int n = model_->robots();
-  const bool team = model_->name() == "dronetag";
-  for (int r = 0; r < n; ++r) {
-    const Eigen::Vector3d p = physics_.position(r);
-    const int dims = team ? 3 : model_->robot_dims();
-    for (int a = 0; a < dims; ++a) s.x[std::size_t(3 * r * team + a)] = p[a];
-  }
-  if (team) {
-    const Eigen::Vector3d t = physics_.target();
-    for (int a = 0; a < 3; ++a) s.x[std::size_t(3 * n + a)] = t[a];
-  }
+  for (int r = 0; r < model_->robots(); ++r) model_->set_robot_position(s, r, physics_.position(r));
+  if (const auto* tag = dynamic_cast<const planner::pomdp::DroneTagModel*>(model_))
+    tag->set_target_position(s, physics_.target());
   return s;
 }
 

@@ -313,24 +313,28 @@ LaneMask SimdChecker::team_invalid(std::span<const double> a, std::span<const do
   return bad;
 }
 
-bool SimdChecker::team_motion_valid(std::span<const double> a, std::span<const double> b,
-                                    double resolution, std::uint64_t* states) const {
+int SimdChecker::team_segments(std::span<const double> a, std::span<const double> b,
+                               double resolution, const char* who, Candidates* cand) const {
   const int count = robot_.count;
   check_team_size(a.size(), count);
   check_team_size(b.size(), count);
   if (!(resolution > 0))
-    throw std::invalid_argument(
-        fmt::format("team_motion_valid: resolution = {} must be > 0", resolution));
+    throw std::invalid_argument(fmt::format("{}: resolution = {} must be > 0", who, resolution));
   if (count > kMaxTeam)
     throw std::invalid_argument(
         fmt::format("scene.robot.count = {}: teams of at most {} robots", count, kMaxTeam));
-  const int n = int(std::ceil(config_distance(a, b) / resolution));
-  std::array<Candidates, kMaxTeam> cand;
   for (int r = 0; r < count; ++r) {
     const Vector3d ar(a[3 * r], a[3 * r + 1], a[3 * r + 2]);
     const Vector3d br(b[3 * r], b[3 * r + 1], b[3 * r + 2]);
     gather(ar.cwiseMin(br), ar.cwiseMax(br), cand[r]);
   }
+  return int(std::ceil(config_distance(a, b) / resolution));
+}
+
+bool SimdChecker::team_motion_valid(std::span<const double> a, std::span<const double> b,
+                                    double resolution, std::uint64_t* states) const {
+  std::array<Candidates, kMaxTeam> cand;
+  const int n = team_segments(a, b, resolution, "team_motion_valid", cand.data());
   const int stride = (n + kLanes) / kLanes;
   const Lanes first = kLaneIndex * double(stride) + double(stride - 1);
   for (int j = 0; j < stride; ++j) {
@@ -343,23 +347,9 @@ bool SimdChecker::team_motion_valid(std::span<const double> a, std::span<const d
 
 int SimdChecker::team_valid_prefix(std::span<const double> a, std::span<const double> b,
                                    double resolution, int* segments, std::uint64_t* states) const {
-  const int count = robot_.count;
-  check_team_size(a.size(), count);
-  check_team_size(b.size(), count);
-  if (!(resolution > 0))
-    throw std::invalid_argument(
-        fmt::format("team_valid_prefix: resolution = {} must be > 0", resolution));
-  if (count > kMaxTeam)
-    throw std::invalid_argument(
-        fmt::format("scene.robot.count = {}: teams of at most {} robots", count, kMaxTeam));
-  const int n = int(std::ceil(config_distance(a, b) / resolution));
-  *segments = n;
   std::array<Candidates, kMaxTeam> cand;
-  for (int r = 0; r < count; ++r) {
-    const Vector3d ar(a[3 * r], a[3 * r + 1], a[3 * r + 2]);
-    const Vector3d br(b[3 * r], b[3 * r + 1], b[3 * r + 2]);
-    gather(ar.cwiseMin(br), ar.cwiseMax(br), cand[r]);
-  }
+  const int n = team_segments(a, b, resolution, "team_valid_prefix", cand.data());
+  *segments = n;
   for (int base = 0; base <= n; base += kLanes) {
     const Lanes idx = kernel::vmin(kLaneIndex + double(base), Lanes(double(n)));
     if (states) *states += kLanes;

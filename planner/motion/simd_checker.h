@@ -86,6 +86,11 @@ class SimdChecker {
   LaneMask out_of_bounds(const kernel::P3<Lanes>& p) const;
   LaneMask team_invalid(std::span<const double> a, std::span<const double> b, int n,
                         const Lanes& idx, const Candidates* cand) const;
+  // The checks shared by the team motion queries (sizes, resolution, team size; `who` names
+  // the query in errors); gathers each robot's obstacle candidates over its swept box and
+  // returns the number of resolution steps from a to b.
+  int team_segments(std::span<const double> a, std::span<const double> b, double resolution,
+                    const char* who, Candidates* cand) const;
   template <bool kBoxRobot>
   LaneMask hits(const kernel::P3<Lanes>& p, const Candidates& cand, bool any_exit) const;
   void add_cull(int kind, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);

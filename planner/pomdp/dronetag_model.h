@@ -24,6 +24,12 @@ class DroneTagModel final : public Model {
   int state_dims() const override { return 3 * robots() + 3; }
   Eigen::Vector3d robot_position(const State& s, int r) const override;
   Eigen::Vector3d target_position(const State& s) const;
+  void set_robot_position(State& s, int r, const Eigen::Vector3d& p) const override {
+    for (int a = 0; a < 3; ++a) s.x[std::size_t(3 * r + a)] = p[a];
+  }
+  void set_target_position(State& s, const Eigen::Vector3d& p) const {
+    for (int a = 0; a < 3; ++a) s.x[std::size_t(3 * robots() + a)] = p[a];
+  }
   Eigen::Vector3d uncertain_position(const State& s) const override { return target_position(s); }
   Step step(const State& s, std::span<const Move> joint, Rng& rng) const override;
   Step arrive(const State& next, Rng& rng) const override;

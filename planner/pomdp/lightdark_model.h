@@ -20,6 +20,10 @@ class LightDarkModel final : public Model {
   std::string name() const override { return "lightdark"; }
   int state_dims() const override { return 2; }
   Eigen::Vector3d robot_position(const State& s, int r) const override;
+  void set_robot_position(State& s, int, const Eigen::Vector3d& p) const override {
+    s.x[0] = p.x();
+    s.x[1] = p.y();
+  }
   Eigen::Vector3d uncertain_position(const State& s) const override { return robot_position(s, 0); }
   Step step(const State& s, std::span<const Move> joint, Rng& rng) const override;
   Step arrive(const State& next, Rng& rng) const override;

@@ -62,6 +62,9 @@ class Model {
 
   // Robot r's configuration (z = robot.fixed_z for 2-D robots).
   virtual Eigen::Vector3d robot_position(const State& s, int r) const = 0;
+  // Writes robot r's configuration into s (the inverse of robot_position; a 2-D robot's z is
+  // ignored): how the environment turns MuJoCo's bodies into a State without knowing its layout.
+  virtual void set_robot_position(State& s, int r, const Eigen::Vector3d& p) const = 0;
   // The part of the state the agent is unsure of, for entropy and summaries: the robot's
   // position, or the target's for Drone Tag.
   virtual Eigen::Vector3d uncertain_position(const State& s) const = 0;

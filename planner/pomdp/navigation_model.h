@@ -18,6 +18,9 @@ class NavigationModel final : public Model {
   std::string name() const override { return "navigation"; }
   int state_dims() const override { return robot_dims(); }
   Eigen::Vector3d robot_position(const State& s, int r) const override;
+  void set_robot_position(State& s, int, const Eigen::Vector3d& p) const override {
+    set_position(s, p);
+  }
   Eigen::Vector3d uncertain_position(const State& s) const override { return robot_position(s, 0); }
   Step step(const State& s, std::span<const Move> joint, Rng& rng) const override;
   Step arrive(const State& next, Rng& rng) const override;

@@ -139,54 +139,42 @@ CameraPreset auto_preset(WorldKind kind) {
   return CameraPreset::Wide;
 }
 
+// Half extents along the world axes of a geom or site of MuJoCo type `type` and size `s`,
+// oriented by r. `fallback` > 0 stands for types without a box-like size (meshes, height
+// fields: their bounding radius); sites always have one.
+static Eigen::Vector3d shape_half(int type, const mjtNum* s, const Eigen::Matrix3d& r,
+                                  double fallback) {
+  switch (type) {
+    case mjGEOM_PLANE:
+      return world_half(r, {s[0], s[1], 0});
+    case mjGEOM_SPHERE:
+      return Eigen::Vector3d::Constant(s[0]);
+    case mjGEOM_CAPSULE:
+      return world_half(r, {0, 0, s[1]}).array() + s[0];
+    case mjGEOM_CYLINDER:
+      return world_half(r, {s[0], s[0], s[1]});
+    case mjGEOM_BOX:
+    case mjGEOM_ELLIPSOID:
+      return world_half(r, {s[0], s[1], s[2]});
+    default:
+      return fallback > 0 ? Eigen::Vector3d::Constant(fallback) : world_half(r, {s[0], s[1], s[2]});
+  }
+}
+
 Extent world_extent(const mjModel* m, const mjData* d) {
   Grow g;
   for (int i = 0; i < m->ngeom; ++i) {
     // Only what never moves frames the view; robots and targets move inside it.
     if (m->body_weldid[m->geom_bodyid[i]] != 0) continue;
-    const Eigen::Map<const Eigen::Vector3d> c(d->geom_xpos + 3 * i);
-    const Eigen::Matrix3d r = rot_of(d->geom_xmat + 9 * i);
     const mjtNum* s = m->geom_size + 3 * i;
-    switch (m->geom_type[i]) {
-      case mjGEOM_PLANE:
-        if (s[0] > 0 && s[1] > 0) g.add(c, world_half(r, {s[0], s[1], 0}));
-        break;
-      case mjGEOM_SPHERE:
-        g.add(c, Eigen::Vector3d::Constant(s[0]));
-        break;
-      case mjGEOM_CAPSULE:
-        g.add(c, world_half(r, {0, 0, s[1]}).array() + s[0]);
-        break;
-      case mjGEOM_CYLINDER:
-        g.add(c, world_half(r, {s[0], s[0], s[1]}));
-        break;
-      case mjGEOM_BOX:
-      case mjGEOM_ELLIPSOID:
-        g.add(c, world_half(r, {s[0], s[1], s[2]}));
-        break;
-      default:
-        g.add(c, Eigen::Vector3d::Constant(m->geom_rbound[i]));
-        break;
-    }
+    // An infinite plane (size 0) frames nothing.
+    if (m->geom_type[i] == mjGEOM_PLANE && !(s[0] > 0 && s[1] > 0)) continue;
+    const Eigen::Map<const Eigen::Vector3d> c(d->geom_xpos + 3 * i);
+    g.add(c, shape_half(m->geom_type[i], s, rot_of(d->geom_xmat + 9 * i), m->geom_rbound[i]));
   }
   for (int i = 0; i < m->nsite; ++i) {
     const Eigen::Map<const Eigen::Vector3d> c(d->site_xpos + 3 * i);
-    const Eigen::Matrix3d r = rot_of(d->site_xmat + 9 * i);
-    const mjtNum* s = m->site_size + 3 * i;
-    switch (m->site_type[i]) {
-      case mjGEOM_SPHERE:
-        g.add(c, Eigen::Vector3d::Constant(s[0]));
-        break;
-      case mjGEOM_CAPSULE:
-        g.add(c, world_half(r, {0, 0, s[1]}).array() + s[0]);
-        break;
-      case mjGEOM_CYLINDER:
-        g.add(c, world_half(r, {s[0], s[0], s[1]}));
-        break;
-      default:
-        g.add(c, world_half(r, {s[0], s[1], s[2]}));
-        break;
-    }
+    g.add(c, shape_half(m->site_type[i], m->site_size + 3 * i, rot_of(d->site_xmat + 9 * i), 0));
   }
   if (!g.any) {
     const Eigen::Map<const Eigen::Vector3d> c(m->stat.center);

@@ -8,26 +8,9 @@
 #include "planner/pomdp/model.h"
 #include "planner/pomdp/rules.h"
 #include "planner/scene.h"
+#include "planner/scene_builder.h"
 
 namespace ropras3::planner::testing {
-
-inline Region region(RegionKind kind, Eigen::Vector3d c, Eigen::Vector3d half,
-                     RegionShape shape = RegionShape::Box) {
-  Region r;
-  r.kind = kind;
-  r.shape = shape;
-  r.center = c;
-  r.half = half;
-  r.name = to_string(kind);
-  return r;
-}
-
-inline Box box(Eigen::Vector3d c, Eigen::Vector3d half) {
-  Box b;
-  b.center = c;
-  b.half = half;
-  return b;
-}
 
 // Valid: inside the bounds and outside every box grown by margin; a step checks its two ends
 // and its midpoint (boxes in these scenes are at least a step thick).
@@ -62,13 +45,13 @@ inline Scene small_maze() {
   s.params.scenario = "navigation";
   s.params.step_size = 1.0;
   s.params.max_steps = 200;
-  s.boxes.push_back(box({10, 6.5, 0.5}, {0.5, 7, 0.5}));
-  s.regions.push_back(region(RegionKind::Landmark, {8, 15, 0.5}, {1.6, 1.6, 0.5}));
-  s.regions.push_back(region(RegionKind::Danger, {13, 8, 0.5}, {1.6, 2.6, 0.5}));
-  s.regions.push_back(region(RegionKind::Goal, {18, 18, 0.5}, {1.1, 1.1, 0.5}));
-  Region sp1 = region(RegionKind::Spawn, {3, 3, 0.5}, {0.6, 0.6, 0.5});
+  s.boxes.push_back(make_box({10, 6.5, 0.5}, {0.5, 7, 0.5}));
+  s.regions.push_back(make_region(RegionKind::Landmark, {8, 15, 0.5}, {1.6, 1.6, 0.5}));
+  s.regions.push_back(make_region(RegionKind::Danger, {13, 8, 0.5}, {1.6, 2.6, 0.5}));
+  s.regions.push_back(make_region(RegionKind::Goal, {18, 18, 0.5}, {1.1, 1.1, 0.5}));
+  Region sp1 = make_region(RegionKind::Spawn, {3, 3, 0.5}, {0.6, 0.6, 0.5});
   sp1.name = "spawn0";
-  Region sp2 = region(RegionKind::Spawn, {3, 12, 0.5}, {0.6, 0.6, 0.5});
+  Region sp2 = make_region(RegionKind::Spawn, {3, 12, 0.5}, {0.6, 0.6, 0.5});
   sp2.name = "spawn1";
   s.regions.push_back(sp1);
   s.regions.push_back(sp2);
@@ -84,31 +67,18 @@ inline Scene small_3d() {
   s.params.scenario = "navigation";
   s.params.step_size = 1.0;
   s.params.max_steps = 200;
-  s.boxes.push_back(box({6, 4, 2}, {0.5, 3, 2}));
-  s.boxes.push_back(box({4, 9, 2}, {2, 0.5, 2}));
-  s.regions.push_back(region(RegionKind::Landmark, {3, 3, 1}, {1.1, 1.1, 1.1}));
-  s.regions.push_back(region(RegionKind::Danger, {9, 9, 2}, {1.1, 1.1, 2.1}));
-  s.regions.push_back(region(RegionKind::Goal, {11, 2, 2}, {1.1, 1.1, 1.1}));
-  s.regions.push_back(region(RegionKind::Spawn, {2, 6, 2}, {0.1, 0.1, 0.1}));
+  s.boxes.push_back(make_box({6, 4, 2}, {0.5, 3, 2}));
+  s.boxes.push_back(make_box({4, 9, 2}, {2, 0.5, 2}));
+  s.regions.push_back(make_region(RegionKind::Landmark, {3, 3, 1}, {1.1, 1.1, 1.1}));
+  s.regions.push_back(make_region(RegionKind::Danger, {9, 9, 2}, {1.1, 1.1, 2.1}));
+  s.regions.push_back(make_region(RegionKind::Goal, {11, 2, 2}, {1.1, 1.1, 1.1}));
+  s.regions.push_back(make_region(RegionKind::Spawn, {2, 6, 2}, {0.1, 0.1, 0.1}));
   return s;
 }
 
 // Light-Dark in [0, 8]^2 with an episode drawn from `seed`.
 inline Scene lightdark(std::uint64_t seed = 7) {
-  Scene s;
-  s.bounds.lo = {0, 0, 0};
-  s.bounds.hi = {8, 8, 1};
-  s.robot.dims = 2;
-  s.robot.fixed_z = 0.5;
-  s.params.scenario = "lightdark";
-  s.params.step_size = 0.5;
-  s.params.slip_prob = 0;
-  s.params.obs_noise = 0.1;
-  s.params.goal_reward = 100;
-  s.params.max_steps = 60;
-  Rng rng(seed);
-  pomdp::rules::apply_lightdark_episode(s, pomdp::rules::draw_lightdark_episode(s.bounds, rng));
-  return s;
+  return lightdark_scene(seed);
 }
 
 // Drone Tag arena 30 x 30 x 4, four drones, no pillars.

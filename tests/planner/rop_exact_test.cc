@@ -30,6 +30,9 @@ class Corridor final : public pomdp::Model {
   std::string name() const override { return "corridor"; }
   int state_dims() const override { return 1; }
   Eigen::Vector3d robot_position(const State& s, int) const override { return {s.x[0], 0, 0}; }
+  void set_robot_position(State& s, int, const Eigen::Vector3d& p) const override {
+    s.x[0] = p.x();
+  }
   Eigen::Vector3d uncertain_position(const State& s) const override { return {s.x[0], 0, 0}; }
   static bool lit(double x) { return x == 0 || x == 3; }
   pomdp::Step step(const State& s, std::span<const Move> joint, Rng& rng) const override {
@@ -155,7 +158,7 @@ struct Fixture {
   Fixture() {
     scene.bounds.hi = {4, 1, 1};
     scene.params.discount = kGamma;
-    scene.regions.push_back(testing::region(RegionKind::Goal, {4, 0, 0}, {0.1, 0.1, 0.1}));
+    scene.regions.push_back(make_region(RegionKind::Goal, {4, 0, 0}, {0.1, 0.1, 0.1}));
     model = std::make_unique<Corridor>(scene);
     pomdp::FreeSpace free;
     free.valid = [](const Eigen::Vector3d&) { return true; };
