@@ -23,7 +23,8 @@ namespace {
 // `rrt_extend` (1: a blocked extension keeps its free part). The maze sets all three: with
 // the default 14 m edges and 4000 iterations about 40 % of its queries failed, with 4 m edges
 // that extend to the wall and 10000 iterations about 7 % (tools: 400 random starts x 10 targets).
-planner::motion::RrtSettings deterministic_rrt(const planner::Scene& scene) {
+planner::motion::RrtSettings deterministic_rrt(const planner::Scene& scene,
+                                               const std::string& path) {
   planner::motion::RrtSettings s;
   s.max_seconds = 0;
   s.max_iterations = 4000;
@@ -31,13 +32,13 @@ planner::motion::RrtSettings deterministic_rrt(const planner::Scene& scene) {
   if (auto it = extra.find("rrt_max_iterations"); it != extra.end()) {
     if (!(it->second >= 1 && it->second <= 1e7))
       throw std::invalid_argument(fmt::format(
-          "world <custom> numeric 'rrt_max_iterations' = {}: must lie in [1, 1e7]", it->second));
+          "{}: custom numeric 'rrt_max_iterations' = {}: must lie in [1, 1e7]", path, it->second));
     s.max_iterations = int(it->second);
   }
   if (auto it = extra.find("rrt_range"); it != extra.end()) {
     if (!(it->second >= 0))
       throw std::invalid_argument(fmt::format(
-          "world <custom> numeric 'rrt_range' = {}: must be >= 0 (0: the default)", it->second));
+          "{}: custom numeric 'rrt_range' = {}: must be >= 0 (0: the default)", path, it->second));
     s.range = it->second;
   }
   if (auto it = extra.find("rrt_extend"); it != extra.end())
@@ -47,7 +48,8 @@ planner::motion::RrtSettings deterministic_rrt(const planner::Scene& scene) {
 }  // namespace
 
 WorldPlanning::WorldPlanning(const World& world)
-    : wiring_(planner::solvers::wire_motion(world.scene(), deterministic_rrt(world.scene()))) {}
+    : wiring_(planner::solvers::wire_motion(world.scene(),
+                                            deterministic_rrt(world.scene(), world.path()))) {}
 
 std::uint64_t episode_seed(std::uint64_t seed, int k) {
   planner::Rng mix(seed * 0x9e3779b97f4a7c15ULL + std::uint64_t(k) + 1);

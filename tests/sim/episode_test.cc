@@ -134,13 +134,15 @@ TEST(WorldPlanning, ReadsTheReferencePlannerSettingsFromTheWorld) {
 }
 
 TEST(WorldPlanning, RefusesABadIterationCapByName) {
-  const World w = World::load(testing::write_temp_world(
-      testing::mini_world("", R"(<numeric name="rrt_max_iterations" data="0"/>)")));
+  const std::string path = testing::write_temp_world(
+      testing::mini_world("", R"(<numeric name="rrt_max_iterations" data="0"/>)"));
+  const World w = World::load(path);
   try {
     WorldPlanning p(w);
     FAIL() << "rrt_max_iterations = 0 was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("rrt_max_iterations"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
 }
 
