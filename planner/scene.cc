@@ -1,9 +1,23 @@
 #include "planner/scene.h"
 
+#include <fmt/format.h>
+
 #include <Eigen/Dense>
 #include <cmath>
+#include <stdexcept>
 
 namespace ropras3::planner {
+
+double TaskParams::extra_or(const std::string& name, double fallback, double lo, double hi,
+                            bool whole) const {
+  const auto it = extra.find(name);
+  if (it == extra.end()) return fallback;
+  const double v = it->second;
+  if (!(v >= lo && v <= hi) || (whole && v != std::floor(v)))
+    throw std::invalid_argument(fmt::format("custom numeric '{}' = {}: must be {}in [{}, {}]", name,
+                                            v, whole ? "a whole number " : "", lo, hi));
+  return v;
+}
 
 bool Region::contains(const Eigen::Vector3d& p) const {
   const Eigen::Vector3d local = rot.transpose() * (p - center);

@@ -96,6 +96,12 @@ struct TaskParams {
   int max_steps = 800;                  // horizon in primitive steps
   double discount = 0.99;
   std::map<std::string, double> extra;  // scenario-specific entries, by name
+
+  // extra[name] if present, else fallback. A present value outside [lo, hi] (or, with
+  // whole = true, not a whole number) throws std::invalid_argument naming the entry, so every
+  // optional world entry is checked by one rule wherever it is read.
+  double extra_or(const std::string& name, double fallback, double lo, double hi,
+                  bool whole = false) const;
 };
 
 struct Scene {

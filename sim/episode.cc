@@ -14,42 +14,40 @@ namespace pomdp = planner::pomdp;
 namespace solvers = planner::solvers;
 using nlohmann::json;
 
-namespace {
 // No wall-clock cap on RRT-Connect: an iteration cap bounds every call instead, since a
 // search that ends by the clock would make the same seed and simulation budget plan
 // differently on a busy machine. 4000 iterations (about 1 ms) keeps a failing query, e.g.
 // towards a target the danger keep-out has cut off, from eating the budget. A world tunes its
 // reference planner in <custom>: `rrt_max_iterations`, `rrt_range` (longest tree edge, m) and
-// `rrt_extend` (1: a blocked extension keeps its free part). The maze sets all three: with
-// the default 14 m edges and 4000 iterations about 40 % of its queries failed, with 4 m edges
-// that extend to the wall and 10000 iterations about 7 % (tools: 400 random starts x 10 targets).
-planner::motion::RrtSettings deterministic_rrt(const planner::Scene& scene,
-                                               const std::string& path) {
+// `rrt_extend` (1: a blocked extension keeps its free part). The maze sets all three;
+// `ropras3 world reference worlds/maze2d.xml` measures its failure rate with and without them.
+planner::motion::RrtSettings reference_rrt_settings(const planner::Scene& scene) {
   planner::motion::RrtSettings s;
   s.max_seconds = 0;
-  s.max_iterations = 4000;
-  const auto& extra = scene.params.extra;
-  if (auto it = extra.find("rrt_max_iterations"); it != extra.end()) {
-    if (!(it->second >= 1 && it->second <= 1e7))
-      throw std::invalid_argument(fmt::format(
-          "{}: custom numeric 'rrt_max_iterations' = {}: must lie in [1, 1e7]", path, it->second));
-    s.max_iterations = int(it->second);
-  }
-  if (auto it = extra.find("rrt_range"); it != extra.end()) {
-    if (!(it->second >= 0))
-      throw std::invalid_argument(fmt::format(
-          "{}: custom numeric 'rrt_range' = {}: must be >= 0 (0: the default)", path, it->second));
-    s.range = it->second;
-  }
-  if (auto it = extra.find("rrt_extend"); it != extra.end())
-    s.extend_to_collision = it->second != 0;
+  const planner::TaskParams& p = scene.params;
+  s.max_iterations = int(p.extra_or("rrt_max_iterations", 4000, 1, 1e7, true));
+  s.range = p.extra_or("rrt_range", s.range, 0, std::numeric_limits<double>::infinity());
+  s.extend_to_collision = p.extra_or("rrt_extend", 0, 0, 1, true) != 0;
   return s;
 }
-}  // namespace
+
+// A world entry out of range surfaces as std::invalid_argument naming the entry; callers see
+// the world file's name in front of it.
+template <class F>
+auto naming_world(const World& world, F&& f) {
+  try {
+    return f();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(world.path() + ": " + e.what());
+  }
+}
+
+planner::motion::RrtSettings reference_rrt_settings(const World& world) {
+  return naming_world(world, [&] { return reference_rrt_settings(world.scene()); });
+}
 
 WorldPlanning::WorldPlanning(const World& world)
-    : wiring_(planner::solvers::wire_motion(world.scene(),
-                                            deterministic_rrt(world.scene(), world.path()))) {}
+    : wiring_(planner::solvers::wire_motion(world.scene(), reference_rrt_settings(world))) {}
 
 std::uint64_t episode_seed(std::uint64_t seed, int k) {
   planner::Rng mix(seed * 0x9e3779b97f4a7c15ULL + std::uint64_t(k) + 1);
@@ -130,8 +128,9 @@ std::string outcome_of(const pomdp::Model& model, const pomdp::State& s, double 
 
 }  // namespace
 
-json run_episode(const World& world, const WorldPlanning& planning, const EpisodeSettings& settings,
-                 std::uint64_t seed, const EpisodeHooks& hooks) {
+static json episode_body(const World& world, const WorldPlanning& planning,
+                         const EpisodeSettings& settings, std::uint64_t seed,
+                         const EpisodeHooks& hooks) {
   const auto wall_start = std::chrono::steady_clock::now();
   // Independent streams: the world's randomness (layout, start, slips, readings), the
   // agent's (belief updates, recording) and the planner's seeds never share draws, so
@@ -177,16 +176,9 @@ json run_episode(const World& world, const WorldPlanning& planning, const Episod
                             ? std::min(settings.max_steps, scene.params.max_steps)
                             : scene.params.max_steps;
 
-  int max_plans = settings.max_plans;
-  if (max_plans < 0) {
-    const auto it = scene.params.extra.find("max_plans");
-    if (it != scene.params.extra.end() &&
-        !(it->second >= 0 && it->second <= 1e9 && it->second == std::floor(it->second)))
-      throw std::invalid_argument(
-          fmt::format("{}: custom numeric 'max_plans' = {}: must be a whole number >= 0",
-                      world.path(), it->second));
-    max_plans = it == scene.params.extra.end() ? 0 : int(it->second);
-  }
+  const int max_plans = settings.max_plans >= 0
+                            ? settings.max_plans
+                            : int(scene.params.extra_or("max_plans", 0, 0, 1e9, true));
   record["max_plans"] = max_plans;
   record["max_steps"] = max_steps;
 
@@ -258,6 +250,11 @@ json run_episode(const World& world, const WorldPlanning& planning, const Episod
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   record["trajectory"] = std::move(trajectory);
   return record;
+}
+
+json run_episode(const World& world, const WorldPlanning& planning, const EpisodeSettings& settings,
+                 std::uint64_t seed, const EpisodeHooks& hooks) {
+  return naming_world(world, [&] { return episode_body(world, planning, settings, seed, hooks); });
 }
 
 }  // namespace ropras3::sim

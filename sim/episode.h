@@ -32,6 +32,13 @@ namespace ropras3::sim {
 // What the agent plans with in one world, built once and shared by every episode thread:
 // the motion core's checks for the generative model and its RRT-Connect as the reference
 // policy's SBMP (planning around danger zones), from solvers::wire_motion.
+// The reference planner's RRT-Connect settings for a world: no clock cap (an iteration cap
+// instead, so a seed replans alike on a busy machine), tuned by the world's optional <custom>
+// entries rrt_max_iterations, rrt_range and rrt_extend. Throws naming the file and entry.
+planner::motion::RrtSettings reference_rrt_settings(const World& world);
+// The same read off a scene (errors name the entry only).
+planner::motion::RrtSettings reference_rrt_settings(const planner::Scene& scene);
+
 class WorldPlanning {
  public:
   explicit WorldPlanning(const World& world);

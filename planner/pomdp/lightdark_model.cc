@@ -5,12 +5,13 @@
 namespace ropras3::planner::pomdp {
 
 LightDarkModel::LightDarkModel(const Scene& scene)
-    : Model(scene), episode_(rules::lightdark_episode_of(scene)) {
+    : Model(scene),
+      episode_(rules::lightdark_episode_of(scene)),
+      rules_(rules::LightDarkRules::from_params(scene.params)) {
   lights_ = scene_.regions_of(RegionKind::Light);
   goals_ = scene_.regions_of(RegionKind::Goal);
   if (lights_.empty()) throw std::invalid_argument("lightdark: the scene has no light* region");
   if (goals_.empty()) throw std::invalid_argument("lightdark: the scene has no goal* region");
-  horizon_reward_ = rules::LightDarkRules::from_params(scene_.params).timeout_reward;
 }
 
 Eigen::Vector3d LightDarkModel::robot_position(const State& s, int) const {
@@ -33,7 +34,7 @@ Step LightDarkModel::arrive(const State& next, Rng& rng) const {
   Step st;
   st.next = next;
   const auto out = rules::navigation_outcome(goals_, {}, robot_position(next, 0), true,
-                                             scene_.params, next.t, horizon_reward_);
+                                             scene_.params, next.t, rules_.timeout_reward);
   st.reward = out.reward;
   st.next.terminal = out.terminal;
   st.obs.terminal = out.terminal;
@@ -59,7 +60,8 @@ double LightDarkModel::log_likelihood(const Observation& o, const State& next) c
 }
 
 State LightDarkModel::sample_initial(Rng& rng) const {
-  const Eigen::Vector3d p = rules::draw_lightdark_start(scene_, episode_.start_mean, rng);
+  const Eigen::Vector3d p =
+      rules::draw_lightdark_start(scene_, episode_.start_mean, rules_.start_sigma, rng);
   State s;
   s.x[0] = p.x();
   s.x[1] = p.y();

@@ -28,16 +28,16 @@ class LightDarkModel final : public Model {
   Step step(const State& s, std::span<const Move> joint, Rng& rng) const override;
   Step arrive(const State& next, Rng& rng) const override;
   double log_likelihood(const Observation& o, const State& next) const override;
-  // Per axis N(start mean, 1) inside the bounds (rules::draw_lightdark_start).
+  // Per axis N(start mean, start_sigma) inside the bounds (rules::draw_lightdark_start).
   State sample_initial(Rng& rng) const override;
 
   bool lit(const Eigen::Vector3d& p) const { return rules::in_any(lights_, p, true); }
   const rules::LightDarkEpisode& episode() const { return episode_; }
-  double horizon_reward() const { return horizon_reward_; }
+  double horizon_reward() const { return rules_.timeout_reward; }
 
  private:
   rules::LightDarkEpisode episode_;
-  double horizon_reward_ = -100;
+  rules::LightDarkRules rules_;  // read once from the scene's params
   std::vector<const Region*> lights_, goals_;
 };
 

@@ -17,11 +17,6 @@ Eigen::Vector3d planar_point(const Region& r, const Eigen::Vector3d& p, bool pla
   return q;
 }
 
-double extra_or(const TaskParams& params, const char* name, double fallback) {
-  const auto it = params.extra.find(name);
-  return it == params.extra.end() ? fallback : it->second;
-}
-
 }  // namespace
 
 bool in_any(const std::vector<const Region*>& regions, const Eigen::Vector3d& p, bool planar) {
@@ -105,13 +100,10 @@ Outcome navigation_outcome(const std::vector<const Region*>& goals,
 
 LightDarkRules LightDarkRules::from_params(const TaskParams& params) {
   LightDarkRules r;
-  auto read = [&](const char* name, double& field, double lo, double hi) {
-    field = extra_or(params, name, field);
-    if (!(field >= lo && field <= hi))
-      throw std::invalid_argument(fmt::format(
-          "Light-Dark: custom numeric '{}' = {}: must lie in [{}, {}]", name, field, lo, hi));
-  };
   const double inf = std::numeric_limits<double>::infinity();
+  auto read = [&](const char* name, double& field, double lo, double hi) {
+    field = params.extra_or(name, field, lo, hi);
+  };
   read("light_half_width", r.light_half_width, 1e-6, inf);
   read("goal_radius", r.goal_radius, 1e-6, inf);
   read("start_sigma", r.start_sigma, 0, inf);
@@ -188,8 +180,8 @@ LightDarkEpisode lightdark_episode_of(const Scene& scene) {
   return e;
 }
 
-Eigen::Vector3d draw_lightdark_start(const Scene& scene, const Eigen::Vector2d& mean, Rng& rng) {
-  const double sd = LightDarkRules::from_params(scene.params).start_sigma;
+Eigen::Vector3d draw_lightdark_start(const Scene& scene, const Eigen::Vector2d& mean, double sd,
+                                     Rng& rng) {
   Eigen::Vector3d p(mean.x(), mean.y(), scene.robot.fixed_z);
   for (int a = 0; a < 2; ++a) {
     const double lo = scene.bounds.lo[a], hi = scene.bounds.hi[a];
@@ -207,9 +199,10 @@ DroneTagRules DroneTagRules::from_scene(const Scene& scene) {
   r.step = scene.params.step_size;
   r.reading_sd = scene.params.obs_noise;
   r.capture_reward = scene.params.goal_reward;
-  r.flee_radius = extra_or(scene.params, "flee_radius", r.flee_radius);
-  r.sense_radius = extra_or(scene.params, "sense_radius", r.sense_radius);
-  r.capture_radius = extra_or(scene.params, "capture_radius", r.capture_radius);
+  const double inf = std::numeric_limits<double>::infinity();
+  r.flee_radius = scene.params.extra_or("flee_radius", r.flee_radius, 0, inf);
+  r.sense_radius = scene.params.extra_or("sense_radius", r.sense_radius, 0, inf);
+  r.capture_radius = scene.params.extra_or("capture_radius", r.capture_radius, 0, inf);
   return r;
 }
 

@@ -91,9 +91,10 @@ void apply_lightdark_episode(Scene& scene, const LightDarkEpisode& episode);
 // Reads the layout apply_lightdark_episode recorded; throws std::invalid_argument naming the
 // missing params.extra entry.
 LightDarkEpisode lightdark_episode_of(const Scene& scene);
-// A start position (true start or initial-belief particle): per axis N(mean, start_sigma), redrawn
+// A start position (true start or initial-belief particle): per axis N(mean, sigma), redrawn
 // until inside the bounds (the box is 8 wide, so this ends quickly). Returns z = robot.fixed_z.
-Eigen::Vector3d draw_lightdark_start(const Scene& scene, const Eigen::Vector2d& mean, Rng& rng);
+Eigen::Vector3d draw_lightdark_start(const Scene& scene, const Eigen::Vector2d& mean, double sigma,
+                                     Rng& rng);
 
 // ---- Multi-Drone Tag -----------------------------------------------------------------------
 

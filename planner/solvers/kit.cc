@@ -64,18 +64,10 @@ SolverOptions PlannerKit::default_options() const {
     o.primitive_depth = 20;
   }
   // World-file overrides (<custom> numerics), so a scenario is tuned without recompiling.
-  const auto& extra = model_->scene().params.extra;
-  auto read = [&](const char* name, auto& field, double lo, double hi) {
-    const auto it = extra.find(name);
-    if (it == extra.end()) return;
-    if (!(it->second >= lo && it->second <= hi))
-      throw std::invalid_argument(fmt::format(
-          "world <custom> numeric '{}' = {}: must lie in [{}, {}]", name, it->second, lo, hi));
-    field = static_cast<std::remove_reference_t<decltype(field)>>(it->second);
-  };
-  read("tree_depth", o.depth, 1, 1000);
-  read("max_macro_steps", o.max_macro_steps, 1, 10000);
-  read("leaf_entropy_weight", o.leaf_entropy_weight, 0, 1);
+  const TaskParams& p = model_->scene().params;
+  o.depth = int(p.extra_or("tree_depth", o.depth, 1, 1000, true));
+  o.max_macro_steps = int(p.extra_or("max_macro_steps", o.max_macro_steps, 1, 10000, true));
+  o.leaf_entropy_weight = p.extra_or("leaf_entropy_weight", o.leaf_entropy_weight, 0, 1);
   return o;
 }
 

@@ -165,3 +165,27 @@ TEST(Episode, DroneTagEndsAfterTheWorldsPlanningCalls) {
 
 }  // namespace
 }  // namespace ropras3::sim
+
+namespace ropras3::sim {
+namespace {
+
+TEST(WorldPlanning, ABadWorldEntryNamesTheFileWhenAnEpisodeStarts) {
+  const std::string path = testing::write_temp_world(
+      testing::mini_world("", R"(<numeric name="max_plans" data="2.5"/>)"));
+  const World w = World::load(path);
+  const WorldPlanning planning(w);
+  EpisodeSettings s;
+  s.budget = planner::solvers::Budget::sims(2);
+  s.particles = 20;
+  try {
+    (void)run_episode(w, planning, s, 1);
+    FAIL() << "max_plans = 2.5 was accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(path), std::string::npos) << m;
+    EXPECT_NE(m.find("max_plans"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace ropras3::sim

@@ -8,8 +8,9 @@ namespace ropras3::cli {
 
 // `ropras3 world …`: one registration per verb.
 void add_world_frame(CLI::App& world);
-void add_world_inspect(CLI::App& world);  // world_inspect.cc
-void add_world_gen(CLI::App& world);      // world_gen.cc
+void add_world_inspect(CLI::App& world);    // world_inspect.cc
+void add_world_gen(CLI::App& world);        // world_gen.cc
+void add_world_reference(CLI::App& world);  // world_reference.cc
 
 // Top-level verbs.
 void add_report(CLI::App& app);
