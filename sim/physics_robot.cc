@@ -38,6 +38,7 @@ void PhysicsRobots::place(std::span<const Eigen::Vector3d> robots) {
     command(int(r), robots[r]);
   }
   mj_forward(m, data_);
+  setpoints_ = positions();  // exactly the placed positions, with a 2-D robot's own height
 }
 
 void PhysicsRobots::set_target(const Eigen::Vector3d& target) {
@@ -102,7 +103,12 @@ std::vector<bool> PhysicsRobots::move(std::span<const planner::Move> joint, doub
                                       const SubstepCallback& on_substep,
                                       const std::vector<bool>& hold) {
   const std::size_t n = world_.robots().size();
-  std::vector<Eigen::Vector3d> start = positions(), goal = start;
+  // Waypoints step from the last setpoint, not from where the body came to rest: a settled
+  // robot stops within position_tolerance of its waypoint, and stepping from there would
+  // add those residuals up (about 0.1 m over a hundred moves in one direction), walking the
+  // robot off the lattice the model and the landmarks' readings assume.
+  if (setpoints_.size() != n) setpoints_ = positions();
+  std::vector<Eigen::Vector3d> start = setpoints_, goal = start;
   for (std::size_t r = 0; r < n && r < joint.size(); ++r) {
     if (r < hold.size() && hold[r]) continue;
     goal[r] += planner::move_delta(joint[r], step);
@@ -125,6 +131,8 @@ std::vector<bool> PhysicsRobots::move(std::span<const planner::Move> joint, doub
       }
     settle(back, on_substep);
   }
+  for (std::size_t r = 0; r < n; ++r)
+    if (!blocked[r]) setpoints_[r] = goal[r];
   return blocked;
 }
 

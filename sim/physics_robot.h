@@ -54,7 +54,8 @@ class PhysicsRobots {
   Eigen::Vector3d position(int r) const;
   std::vector<Eigen::Vector3d> positions() const;
 
-  // Make one joint primitive move (one Move per robot) of `step` metres; robots with
+  // Make one joint primitive move (one Move per robot) of `step` metres from each robot's
+  // setpoint (where place() put it, moved by every unblocked move since); robots with
   // hold[r] set stay where they are. Returns, per robot, whether contacts blocked it (it was
   // then driven back to its start).
   std::vector<bool> move(std::span<const planner::Move> joint, double step,
@@ -73,6 +74,8 @@ class PhysicsRobots {
   const mjModel* model_;
   SettleSettings settle_;
   mjData* data_ = nullptr;
+  // Per robot, the waypoint it holds: placed, then moved by each move that was not blocked.
+  std::vector<Eigen::Vector3d> setpoints_;
 };
 
 }  // namespace ropras3::sim

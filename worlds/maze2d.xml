@@ -1,9 +1,12 @@
-<!-- Maze2D (SCENARIOS.md): a 50 x 50 m maze on a 1 m lattice. Lattice points (spawn + whole steps)
-     are cell centres (k + 0.5); walls (0.2 m thick, 1 m high) lie on cell boundaries, so the 0.25 m
-     robot box has 0.15 m clearance in every free cell and a move across a wall is blocked. Three long
-     dividers make a serpentine: the shortest danger-free path from either spawn to the goal is well
-     over 100 moves (checked by the tests); landmarks (position readings) sit in alcoves off the route
-     and danger zones (terminal, -800) narrow it. -->
+<!-- Maze2D (SCENARIOS.md), written by tools/worlds/maze2d.py: edit the script, not this file.
+     A 50 x 50 m maze of corridors three cells wide on a 1 m lattice: lattice points (spawn + whole
+     steps) are cell centres (k + 0.5), walls are 1 m blocks on whole metres, so the 0.25 m robot box
+     has 0.25 m clearance in a free cell and a move into a block is blocked. The lower half mirrors
+     the upper one, and the initial belief is split over the two spawns, so the agent cannot tell
+     north from south until a landmark reads its position. The shortest danger-free route from
+     either spawn is 140 moves (the tests check at least 100). Each half has five landmarks:
+     two on the route's corners and three in alcoves one or two steps off it; two danger zones
+     (terminal, -800) per half close a dead end beyond a turn and one lane of a corridor. -->
 <mujoco model="maze2d">
   <option timestep="0.002"/>
   <visual>
@@ -29,11 +32,12 @@
     <numeric name="danger_reward" data="-800"/>
     <numeric name="max_steps" data="800"/>
     <numeric name="discount" data="0.99"/>
-    <!-- the reference planner (RRT-Connect) in this maze: 4 m edges that extend up to a wall,
-         10000 iterations (sim/episode.cc explains the choice) -->
+    <!-- the reference planner (RRT-Connect) in these corridors: 4 m edges that extend up to a wall
+         and 30000 iterations; `ropras3 world reference worlds/maze2d.xml` measures 0.6 % failed
+         queries with them and 56 % with the defaults (sim/episode.cc explains the entries) -->
     <numeric name="rrt_range" data="4"/>
     <numeric name="rrt_extend" data="1"/>
-    <numeric name="rrt_max_iterations" data="10000"/>
+    <numeric name="rrt_max_iterations" data="30000"/>
   </custom>
   <include file="../models/robot2d.xml"/>
   <worldbody>
@@ -44,46 +48,50 @@
     <geom name="wall1" type="box" pos="25 50 0.5" size="25.1 0.1 0.5" material="obstacle"/>
     <geom name="wall2" type="box" pos="0 25 0.5" size="0.1 25.1 0.5" material="obstacle"/>
     <geom name="wall3" type="box" pos="50 25 0.5" size="0.1 25.1 0.5" material="obstacle"/>
-    <geom name="wall4" type="box" pos="12 20 0.5" size="0.1 20.1 0.5" material="obstacle"/>
-    <geom name="wall5" type="box" pos="25 30 0.5" size="0.1 20.1 0.5" material="obstacle"/>
-    <geom name="wall6" type="box" pos="38 20 0.5" size="0.1 20.1 0.5" material="obstacle"/>
-    <geom name="wall7" type="box" pos="8 20 0.5" size="4.1 0.1 0.5" material="obstacle"/>
-    <geom name="wall8" type="box" pos="4 34 0.5" size="4.1 0.1 0.5" material="obstacle"/>
-    <geom name="wall9" type="box" pos="6.5 27 0.5" size="2.6 0.1 0.5" material="obstacle"/>
-    <geom name="wall10" type="box" pos="15.5 30 0.5" size="3.6 0.1 0.5" material="obstacle"/>
-    <geom name="wall11" type="box" pos="21 14 0.5" size="4.1 0.1 0.5" material="obstacle"/>
-    <geom name="wall12" type="box" pos="14 22 0.5" size="2.1 0.1 0.5" material="obstacle"/>
-    <geom name="wall13" type="box" pos="22.5 40 0.5" size="2.6 0.1 0.5" material="obstacle"/>
-    <geom name="wall14" type="box" pos="27.5 22 0.5" size="2.6 0.1 0.5" material="obstacle"/>
-    <geom name="wall15" type="box" pos="35.5 30 0.5" size="2.6 0.1 0.5" material="obstacle"/>
-    <geom name="wall16" type="box" pos="30.5 36 0.5" size="2.6 0.1 0.5" material="obstacle"/>
-    <geom name="wall17" type="box" pos="34 10 0.5" size="4.1 0.1 0.5" material="obstacle"/>
-    <geom name="wall18" type="box" pos="42 4.5 0.5" size="0.1 4.6 0.5" material="obstacle"/>
-    <geom name="wall19" type="box" pos="44.5 9 0.5" size="2.6 0.1 0.5" material="obstacle"/>
-    <geom name="wall20" type="box" pos="41.5 30 0.5" size="3.6 0.1 0.5" material="obstacle"/>
-    <geom name="wall21" type="box" pos="47 18 0.5" size="3.1 0.1 0.5" material="obstacle"/>
-    <geom name="wall22" type="box" pos="39.5 24 0.5" size="1.6 0.1 0.5" material="obstacle"/>
-    <site name="landmark0" type="box" pos="6 46 0.5" size="1 1 0.5" rgba="0.85 0.2 0.85 0.55"/>
-    <site name="landmark1" type="box" pos="1 14 0.5" size="1 1 0.5" rgba="0.85 0.2 0.85 0.55"/>
-    <site name="landmark2" type="box" pos="18 2 0.5" size="1 1 0.5" rgba="0.85 0.2 0.85 0.55"/>
-    <site name="landmark3" type="box" pos="23 33 0.5" size="1 1 0.5" rgba="0.85 0.2 0.85 0.55"/>
-    <site name="landmark4" type="box" pos="31 48 0.5" size="1 1 0.5" rgba="0.85 0.2 0.85 0.55"/>
-    <site name="landmark5" type="box" pos="36 16 0.5" size="1 1 0.5" rgba="0.85 0.2 0.85 0.55"/>
-    <site name="landmark6" type="box" pos="44 46 0.5" size="1 1 0.5" rgba="0.85 0.2 0.85 0.55"/>
-    <site name="landmark7" type="box" pos="48 25 0.5" size="1 1 0.5" rgba="0.85 0.2 0.85 0.55"/>
-    <site name="landmark8" type="box" pos="40 3 0.5" size="1 1 0.5" rgba="0.85 0.2 0.85 0.55"/>
-    <site name="danger0" type="box" pos="14 45 0.5" size="1 1 0.5" rgba="0.9 0.22 0.22 0.55"/>
-    <site name="danger1" type="box" pos="18 28.5 0.5" size="4 0.5 0.5" rgba="0.9 0.22 0.22 0.55"/>
-    <site name="danger2" type="box" pos="23 5 0.5" size="1 1 0.5" rgba="0.9 0.22 0.22 0.55"/>
-    <site name="danger3" type="box" pos="31.5 20.5 0.5" size="4.5 0.5 0.5" rgba="0.9 0.22 0.22 0.55"/>
-    <site name="danger4" type="box" pos="44 11 0.5" size="2 1 0.5" rgba="0.9 0.22 0.22 0.55"/>
-    <site name="danger5" type="box" pos="46 36 0.5" size="2 0.5 0.5" rgba="0.9 0.22 0.22 0.55"/>
-    <site name="danger6" type="box" pos="3.5 38 0.5" size="0.5 2 0.5" rgba="0.9 0.22 0.22 0.55"/>
-    <site name="spawn0" type="sphere" pos="2.5 30.5 0.5" size="0.35" rgba="1 0.6 0.2 0.6"/>
-    <site name="spawn1" type="sphere" pos="9.5 12.5 0.5" size="0.35" rgba="1 0.6 0.2 0.6"/>
-    <site name="goal0" type="sphere" pos="45.5 4.5 0.5" size="0.5" rgba="0.15 0.85 0.2 0.75"/>
+    <geom name="block0" type="box" pos="25 0.5 0.5" size="25 0.5 0.5" material="obstacle"/>
+    <geom name="block1" type="box" pos="0.5 25.5 0.5" size="0.5 24.5 0.5" material="obstacle"/>
+    <geom name="block2" type="box" pos="7.5 1.5 0.5" size="2.5 0.5 0.5" material="obstacle"/>
+    <geom name="block3" type="box" pos="31 1.5 0.5" size="19 0.5 0.5" material="obstacle"/>
+    <geom name="block4" type="box" pos="49 12 0.5" size="1 10 0.5" material="obstacle"/>
+    <geom name="block5" type="box" pos="23 5.5 0.5" size="22 0.5 0.5" material="obstacle"/>
+    <geom name="block6" type="box" pos="12.5 7 0.5" size="11.5 1 0.5" material="obstacle"/>
+    <geom name="block7" type="box" pos="35.5 7 0.5" size="9.5 1 0.5" material="obstacle"/>
+    <geom name="block8" type="box" pos="3 25 0.5" size="2 14 0.5" material="obstacle"/>
+    <geom name="block9" type="box" pos="28 12.5 0.5" size="20 1.5 0.5" material="obstacle"/>
+    <geom name="block10" type="box" pos="14.5 25 0.5" size="9.5 8 0.5" material="obstacle"/>
+    <geom name="block11" type="box" pos="35.5 19.5 0.5" size="9.5 2.5 0.5" material="obstacle"/>
+    <geom name="block12" type="box" pos="25 25 0.5" size="1 6 0.5" material="obstacle"/>
+    <geom name="block13" type="box" pos="34 27.5 0.5" size="8 5.5 0.5" material="obstacle"/>
+    <geom name="block14" type="box" pos="49.5 36 0.5" size="0.5 14 0.5" material="obstacle"/>
+    <geom name="block15" type="box" pos="43.5 30.5 0.5" size="1.5 2.5 0.5" material="obstacle"/>
+    <geom name="block16" type="box" pos="48.5 39 0.5" size="0.5 11 0.5" material="obstacle"/>
+    <geom name="block17" type="box" pos="28 37.5 0.5" size="20 1.5 0.5" material="obstacle"/>
+    <geom name="block18" type="box" pos="12.5 43.5 0.5" size="11.5 1.5 0.5" material="obstacle"/>
+    <geom name="block19" type="box" pos="35.5 43.5 0.5" size="9.5 1.5 0.5" material="obstacle"/>
+    <geom name="block20" type="box" pos="25 44.5 0.5" size="1 0.5 0.5" material="obstacle"/>
+    <geom name="block21" type="box" pos="7.5 49 0.5" size="2.5 1 0.5" material="obstacle"/>
+    <geom name="block22" type="box" pos="30 49 0.5" size="18 1 0.5" material="obstacle"/>
+    <geom name="block23" type="box" pos="3 49.5 0.5" size="2 0.5 0.5" material="obstacle"/>
+    <geom name="block24" type="box" pos="11 49.5 0.5" size="1 0.5 0.5" material="obstacle"/>
+    <site name="landmark0" type="box" pos="11 48.5 0.5" size="1 0.5 0.5" rgba="0.85 0.2 0.85 0.55"/>
+    <site name="landmark1" type="box" pos="11 1.5 0.5" size="1 0.5 0.5" rgba="0.85 0.2 0.85 0.55"/>
+    <site name="landmark2" type="box" pos="46.5 46.5 0.5" size="1.5 1.5 0.5" rgba="0.85 0.2 0.85 0.55"/>
+    <site name="landmark3" type="box" pos="46.5 3.5 0.5" size="1.5 1.5 0.5" rgba="0.85 0.2 0.85 0.55"/>
+    <site name="landmark4" type="box" pos="25 43 0.5" size="1 1 0.5" rgba="0.85 0.2 0.85 0.55"/>
+    <site name="landmark5" type="box" pos="25 7 0.5" size="1 1 0.5" rgba="0.85 0.2 0.85 0.55"/>
+    <site name="landmark6" type="box" pos="6.5 40.5 0.5" size="1.5 1.5 0.5" rgba="0.85 0.2 0.85 0.55"/>
+    <site name="landmark7" type="box" pos="6.5 9.5 0.5" size="1.5 1.5 0.5" rgba="0.85 0.2 0.85 0.55"/>
+    <site name="landmark8" type="box" pos="25 32 0.5" size="1 1 0.5" rgba="0.85 0.2 0.85 0.55"/>
+    <site name="landmark9" type="box" pos="25 18 0.5" size="1 1 0.5" rgba="0.85 0.2 0.85 0.55"/>
+    <site name="danger0" type="box" pos="2 40.5 0.5" size="1 1.5 0.5" rgba="0.9 0.22 0.22 0.55"/>
+    <site name="danger1" type="box" pos="2 9.5 0.5" size="1 1.5 0.5" rgba="0.9 0.22 0.22 0.55"/>
+    <site name="danger2" type="box" pos="25 35.5 0.5" size="3 0.5 0.5" rgba="0.9 0.22 0.22 0.55"/>
+    <site name="danger3" type="box" pos="25 14.5 0.5" size="3 0.5 0.5" rgba="0.9 0.22 0.22 0.55"/>
+    <site name="spawn0" type="sphere" pos="2.5 46.5 0.5" size="0.35" rgba="1 0.6 0.2 0.6"/>
+    <site name="spawn1" type="sphere" pos="2.5 3.5 0.5" size="0.35" rgba="1 0.6 0.2 0.6"/>
+    <site name="goal0" type="box" pos="45.5 25 0.5" size="0.5 1 0.5" rgba="0.15 0.85 0.2 0.75"/>
   </worldbody>
   <keyframe>
-    <key name="home" qpos="2.5 30.5" ctrl="2.5 30.5"/>
+    <key name="home" qpos="2.5 46.5" ctrl="2.5 46.5"/>
   </keyframe>
 </mujoco>

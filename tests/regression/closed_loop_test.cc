@@ -7,9 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
-#include "sim/episode.h"
+#include "sim/batch.h"
 
 namespace ropras3::sim {
 namespace {
@@ -18,22 +19,32 @@ struct Gate {
   const char* world;
   int episodes;
   int sims;
+  std::size_t particles;
   std::uint64_t seed;
   int min_successes;
   double min_mean_reward;
 };
 
+// Runs the gate's episodes through run_batch, the code path of `ropras3 run`, so the command
+// written beside each gate reproduces it. Two jobs: the episodes do not depend on the thread
+// that runs them, only on their seeds.
 void run_gate(const Gate& g) {
-  const World world = World::load(std::string(ROPRAS3_SOURCE_DIR) + "/worlds/" + g.world + ".xml");
-  const WorldPlanning planning(world);
-  EpisodeSettings s;
-  s.planner = "rop";
-  s.budget = planner::solvers::Budget::sims(g.sims);
-  s.particles = 500;
+  BatchSettings b;
+  b.world = std::string(ROPRAS3_SOURCE_DIR) + "/worlds/" + g.world + ".xml";
+  b.episode.planner = "rop";
+  b.episode.budget = planner::solvers::Budget::sims(g.sims);
+  b.episode.particles = g.particles;
+  b.episodes = g.episodes;
+  b.seed = g.seed;
+  b.jobs = 2;
+  b.progress = false;
+  b.out = ::testing::TempDir() + "ropras3-gate-" + g.world + ".jsonl";
+  std::filesystem::remove(b.out);  // a fresh run, never a resumed one
+  const BatchSummary summary = run_batch(b);
+  ASSERT_EQ(summary.ran, g.episodes) << g.world;
   int successes = 0;
   double total = 0;
-  for (int k = 0; k < g.episodes; ++k) {
-    const auto rec = run_episode(world, planning, s, episode_seed(g.seed, k));
+  for (const auto& rec : summary.records) {
     successes += rec["success"].get<bool>() ? 1 : 0;
     total += rec["total_reward"].get<double>();
   }
@@ -42,6 +53,7 @@ void run_gate(const Gate& g) {
               mean);
   EXPECT_GE(successes, g.min_successes) << g.world;
   EXPECT_GE(mean, g.min_mean_reward) << g.world;
+  std::filesystem::remove(b.out);
 }
 
 // Measured 2026-12-14 on the 2-core AMD EPYC dev machine:
@@ -50,7 +62,16 @@ void run_gate(const Gate& g) {
 // Re-measured 2026-12-16 after histories with a reading became localised (entropy 0) in the
 // tree: 29/30, 91.35 — the gate stays where it was.
 TEST(ClosedLoop, LightDarkRopRas3) {
-  run_gate({"lightdark", 30, 200, 2026, 29, 91.3 - 0.05});
+  run_gate({"lightdark", 30, 200, 500, 2026, 29, 91.3 - 0.05});
+}
+
+// Measured 2026-12-16 on the 2-core AMD EPYC dev machine, on the corridor maze (worlds/maze2d.xml
+// from tools/worlds/maze2d.py), with moves stepping from the robot's setpoint:
+//   ropras3 run --world maze2d --sims 200 --episodes 10 --seed 2026      (1000 particles)
+//   -> 7/10 successes (70 %), mean total reward 289.7, 303 steps (paper, 1 s per plan: 100 %,
+//   761). The three failures end in a danger zone. About 6 CPU-minutes, 3 min on 2 jobs.
+TEST(ClosedLoop, Maze2dRopRas3) {
+  run_gate({"maze2d", 10, 200, 1000, 2026, 7, 289.7 - 0.05});
 }
 
 }  // namespace

@@ -149,6 +149,45 @@ TEST_P(EnvironmentAgreement, RegionsAndReadingsAgreeWithMujocoSites) {
   }
 }
 
+// Many moves the same way, with the model stepped on its own alongside: MuJoCo must stay on
+// the model's lattice, not drift by the settle residual of every move (a robot stepping from
+// where it came to rest would end about 0.1 m short after the 40 moves here, which puts the
+// true robot between lattice cells and skews the readings the belief is weighed by).
+TEST(EnvironmentLattice, ALongWalkStaysOnTheModelsLattice) {
+  const World world = World::load(world_path("maze2d"));
+  const WorldPlanning planning(world);
+  planner::Rng rng(3);
+  Environment env(world);
+  planner::Scene scene = env.draw_scene(rng);
+  scene.params.slip_prob = 0;
+  env.scene().params.slip_prob = 0;
+  const planner::solvers::PlannerKit kit(scene, planning.free(), planning.sbmp());
+  const pomdp::Model& model = kit.model();
+  env.reset(model, rng);
+  pomdp::State ours = env.state();
+  planner::Rng model_rng(1);
+  // Both spawns open onto a corridor that runs east for 44 cells; walk 40 of them, then
+  // bump the corridor's side wall (blocked) and walk 10 back.
+  std::vector<planner::Move> plan(40, planner::make_move(0, +1));
+  plan.push_back(planner::make_move(1, +1));
+  plan.push_back(planner::make_move(1, +1));
+  plan.push_back(planner::make_move(1, +1));
+  plan.insert(plan.end(), 10, planner::make_move(0, -1));
+  int blocked = 0;
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    const std::vector<planner::Move> joint{plan[k]};
+    ours = model.transition(ours, joint, model_rng);
+    const TrueStep truth = env.step(joint, rng);
+    blocked += truth.blocked[0] ? 1 : 0;
+    const Eigen::Vector3d want = model.robot_position(ours, 0);
+    const Eigen::Vector3d got = model.robot_position(truth.state, 0);
+    ASSERT_LT((want - got).norm(), kTolerance)
+        << "move " << k << ": the model's lattice " << want.transpose() << ", MuJoCo "
+        << got.transpose();
+  }
+  EXPECT_GE(blocked, 1) << "the walk should bump the corridor wall";
+}
+
 INSTANTIATE_TEST_SUITE_P(Worlds, EnvironmentAgreement,
                          ::testing::Values("lightdark", "maze2d", "random3d_1", "dronetag",
                                            "dronetag_pillars"));

@@ -124,7 +124,7 @@ TEST(WorldPlanning, ReadsTheReferencePlannerSettingsFromTheWorld) {
   const World maze = World::load(testing::world_path("maze2d"));
   const WorldPlanning planning(maze);
   const auto& s = planning.motion().settings();
-  EXPECT_EQ(s.max_iterations, 10000);
+  EXPECT_EQ(s.max_iterations, 30000);
   EXPECT_DOUBLE_EQ(s.range, 4.0);
   EXPECT_TRUE(s.extend_to_collision);
   EXPECT_LE(s.max_seconds, 0) << "no clock cap: the same seed plans the same";
