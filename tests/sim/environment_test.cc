@@ -49,17 +49,38 @@ bool in_site(const mjModel* m, const mjData* d, int site, const Eigen::Vector3d&
 
 class EnvironmentAgreement : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(EnvironmentAgreement, MovesLandWhereTheModelSaysWithSlipOff) {
-  const World world = World::load(world_path(GetParam()));
-  const WorldPlanning planning(world);
-  planner::Rng rng(11);
-  Environment env(world);
+// One world's environment and planner kit with the slip turned off in both, reset with `seed`.
+planner::Scene slip_free_scene(Environment& env, planner::Rng& rng) {
   planner::Scene scene = env.draw_scene(rng);
   scene.params.slip_prob = 0;
   env.scene().params.slip_prob = 0;
-  const planner::solvers::PlannerKit kit(scene, planning.free(), planning.sbmp());
-  const pomdp::Model& model = kit.model();
-  env.reset(model, rng);
+  return scene;
+}
+struct SlipFreeWorld {
+  SlipFreeWorld(const std::string& name, std::uint64_t seed)
+      : world(World::load(world_path(name))),
+        planning(world),
+        rng(seed),
+        env(world),
+        scene(slip_free_scene(env, rng)),
+        kit(scene, planning.free(), planning.sbmp()) {
+    env.reset(kit.model(), rng);
+  }
+  World world;
+  WorldPlanning planning;
+  planner::Rng rng;
+  Environment env;
+  planner::Scene scene;
+  planner::solvers::PlannerKit kit;
+};
+
+TEST_P(EnvironmentAgreement, MovesLandWhereTheModelSaysWithSlipOff) {
+  SlipFreeWorld w(GetParam(), 11);
+  const World& world = w.world;
+  Environment& env = w.env;
+  planner::Rng& rng = w.rng;
+  const planner::Scene& scene = w.scene;
+  const pomdp::Model& model = w.kit.model();
   int moved = 0, blocked = 0;
   for (int k = 0; k < 60; ++k) {
     const pomdp::State before = env.state();
@@ -154,16 +175,10 @@ TEST_P(EnvironmentAgreement, RegionsAndReadingsAgreeWithMujocoSites) {
 // where it came to rest would end about 0.1 m short after the 40 moves here, which puts the
 // true robot between lattice cells and skews the readings the belief is weighed by).
 TEST(EnvironmentLattice, ALongWalkStaysOnTheModelsLattice) {
-  const World world = World::load(world_path("maze2d"));
-  const WorldPlanning planning(world);
-  planner::Rng rng(3);
-  Environment env(world);
-  planner::Scene scene = env.draw_scene(rng);
-  scene.params.slip_prob = 0;
-  env.scene().params.slip_prob = 0;
-  const planner::solvers::PlannerKit kit(scene, planning.free(), planning.sbmp());
-  const pomdp::Model& model = kit.model();
-  env.reset(model, rng);
+  SlipFreeWorld w("maze2d", 3);
+  Environment& env = w.env;
+  planner::Rng& rng = w.rng;
+  const pomdp::Model& model = w.kit.model();
   pomdp::State ours = env.state();
   planner::Rng model_rng(1);
   // Both spawns open onto a corridor that runs east for 44 cells; walk 40 of them, then
