@@ -1,8 +1,9 @@
 include(GoogleTest)
 # One test program per folder: tests/planner (no MuJoCo), tests/sim, tests/regression
 # (closed-loop success-rate gates, CTest label `regression`). Files are globbed, so a new
-# *_test.cc needs no edit here.
-function(ropras3_test_program name folder libs label)
+# *_test.cc needs no edit here. `cost` orders a parallel ctest run (highest first): the
+# closed-loop gates take minutes, so they start first instead of running alone at the end.
+function(ropras3_test_program name folder libs label cost)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cc)
   if(NOT srcs)
     return()
@@ -11,9 +12,9 @@ function(ropras3_test_program name folder libs label)
   target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gmock ropras3_options)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ROPRAS3_SOURCE_DIR="${ROPRAS3_SOURCE_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} COST ${cost} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-ropras3_test_program(planner_tests planner "ropras3_planner;GTest::gtest_main" unit)
-ropras3_test_program(sim_tests sim "ropras3_sim;GTest::gtest_main" unit)
-ropras3_test_program(regression_tests regression "ropras3_sim;GTest::gtest_main" regression)
+ropras3_test_program(planner_tests planner "ropras3_planner;GTest::gtest_main" unit 1)
+ropras3_test_program(sim_tests sim "ropras3_sim;GTest::gtest_main" unit 1)
+ropras3_test_program(regression_tests regression "ropras3_sim;GTest::gtest_main" regression 1000)
