@@ -105,7 +105,7 @@ std::vector<bool> PhysicsRobots::move(std::span<const planner::Move> joint, doub
   const std::size_t n = world_.robots().size();
   // Waypoints step from the last setpoint, not from where the body came to rest: a settled
   // robot stops within position_tolerance of its waypoint, and stepping from there would
-  // add those residuals up (about 0.1 m over a hundred moves in one direction), walking the
+  // add those residuals up (about 0.1 m over forty moves in one direction), walking the
   // robot off the lattice the model and the landmarks' readings assume.
   if (setpoints_.size() != n) setpoints_ = positions();
   std::vector<Eigen::Vector3d> start = setpoints_, goal = start;
