@@ -69,7 +69,8 @@ TEST(ClosedLoop, LightDarkRopRas3) {
 // from tools/worlds/maze2d.py), with moves stepping from the robot's setpoint:
 //   ropras3 run --world maze2d --sims 200 --episodes 10 --seed 2026      (1000 particles)
 //   -> 7/10 successes (70 %), mean total reward 289.7, 303 steps (paper, 1 s per plan: 100 %,
-//   761). The three failures end in a danger zone. About 6 CPU-minutes, 3 min on 2 jobs.
+//   761). The three failures end in a danger zone. The episodes took 362 s in all; the gate
+//   took 228 s and 282 s in two fresh-machine ctest runs beside the other tests.
 TEST(ClosedLoop, Maze2dRopRas3) {
   run_gate({"maze2d", 10, 200, 1000, 2026, 7, 289.7 - 0.05});
 }

@@ -89,7 +89,7 @@ HEADER = """<!-- Maze2D (SCENARIOS.md), written by tools/worlds/maze2d.py: edit 
     <numeric name="max_steps" data="800"/>
     <numeric name="discount" data="0.99"/>
     <!-- the reference planner (RRT-Connect) in these corridors: 4 m edges that extend up to a wall
-         and 30000 iterations; `ropras3 world reference worlds/maze2d.xml` measures 0.6 % failed
+         and 30000 iterations; `ropras3 world reference worlds/maze2d.xml` measures 0.8 % failed
          queries with them and 56 % with the defaults (sim/episode.cc explains the entries) -->
     <numeric name="rrt_range" data="4"/>
     <numeric name="rrt_extend" data="1"/>
