@@ -16,15 +16,18 @@ using nlohmann::json;
 json batch_identity(const BatchSettings& s) {
   json budget = s.episode.budget.simulations > 0 ? json{{"sims", s.episode.budget.simulations}}
                                                  : json{{"seconds", s.episode.budget.seconds}};
-  return {{"world", s.world},
-          {"planner", s.episode.planner},
-          {"heuristic", s.episode.heuristic.empty() ? std::string("default") : s.episode.heuristic},
-          {"budget", budget},
-          {"seed", s.seed}};
+  json id = {
+      {"world", s.world},
+      {"planner", s.episode.planner},
+      {"heuristic", s.episode.heuristic.empty() ? std::string("default") : s.episode.heuristic},
+      {"budget", budget},
+      {"seed", s.seed}};
+  if (!s.overrides.empty()) id["set"] = s.overrides;
+  return id;
 }
 
 BatchSummary run_batch(const BatchSettings& s, const HooksFor& hooks_for) {
-  const World world = World::load(s.world);
+  const World world = World::load(s.world, s.overrides);
   const WorldPlanning planning(world);
   ResultsFile results(s.out, batch_identity(s));
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -13,6 +14,8 @@ namespace ropras3::sim {
 
 struct BatchSettings {
   std::string world;  // path of the MJCF file
+  // Optional <custom> entries set for this run (World::load's overrides; `ropras3 run --set`).
+  std::map<std::string, double> overrides;
   EpisodeSettings episode;
   int episodes = 1;
   std::uint64_t seed = 1;

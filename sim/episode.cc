@@ -108,6 +108,7 @@ json plan_record(const solvers::Plan& plan) {
           {"sbmp_failures", s.sbmp_failures},
           {"sbmp_seconds", s.sbmp_seconds},
           {"seconds", s.total_seconds},
+          {"wall_seconds", s.wall_seconds},
           {"value", s.root_value}};
 }
 
@@ -179,8 +180,13 @@ static json episode_body(const World& world, const WorldPlanning& planning,
   const int max_plans = settings.max_plans >= 0
                             ? settings.max_plans
                             : int(scene.params.extra_or("max_plans", 0, 0, 1e9, true));
+  const bool replan_on_reading =
+      settings.replan_on_reading >= 0
+          ? settings.replan_on_reading != 0
+          : scene.params.extra_or("replan_on_reading", 1, 0, 1, true) != 0;
   record["max_plans"] = max_plans;
   record["max_steps"] = max_steps;
+  record["replan_on_reading"] = replan_on_reading;
 
   while (!terminal && steps < max_steps) {
     if (max_plans > 0 && plans >= max_plans) break;
@@ -231,7 +237,7 @@ static json episode_body(const World& world, const WorldPlanning& planning,
       step["obs"] = obs;
       if (hooks.on_step) hooks.on_step(env.model(), const_cast<mjData*>(env.data()), step);
       trajectory.push_back(std::move(step));
-      if (settings.replan_on_reading && truth.obs.reading) break;
+      if (replan_on_reading && truth.obs.reading) break;
     }
   }
   const std::string outcome = outcome_of(model, env.state(), last_reward, terminal);

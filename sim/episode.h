@@ -3,10 +3,12 @@
 //   initial belief → plan a macro action with the budget → execute it primitive by primitive
 //   in MuJoCo, updating the belief after every observation → replan → … until termination.
 //
-// Replanning rule: the agent replans when its macro action is used up, and early when a step
-// brought a sensor reading (a landmark or light reading, or the drones sensing the target):
-// a reading changes the belief by more than the plan assumed, so the rest of the macro action
-// was chosen for a belief the agent no longer holds.
+// Replanning rule: the agent replans when its macro action is used up, and (unless the world's
+// `replan_on_reading` is 0) early when a step brought a sensor reading (a landmark or light
+// reading): a reading changes the belief by more than the plan assumed, so the rest of the
+// macro action was chosen for a belief the agent no longer holds. Drone Tag sets it to 0: its
+// run is 40 planning calls of macro actions, and with the target in range every step brings a
+// reading, so replanning on readings would spend the calls one step at a time.
 //
 // Everything is recorded per step (true state, commanded and actual moves, observation,
 // reward, belief summary with a sample of particles, planner statistics), so an episode can be
@@ -60,7 +62,7 @@ struct EpisodeSettings {
   int max_plans = -1;  // > 0: stop after this many planning calls; 0: never; < 0: the world's
                        // <custom> max_plans if it has one (Drone Tag: 40), else never
   int max_steps = 0;   // > 0: stop after this many primitive steps (else the world's)
-  bool replan_on_reading = true;
+  int replan_on_reading = -1;  // 1 or 0; < 0: the world's <custom> replan_on_reading, else 1
   SettleSettings settle;
 };
 

@@ -21,7 +21,8 @@ using nlohmann::json;
 namespace {
 
 // The fields that make two records part of the same run.
-constexpr const char* kIdentityFields[] = {"world", "planner", "heuristic", "budget", "seed"};
+constexpr const char* kIdentityFields[] = {"world",  "planner", "heuristic",
+                                           "budget", "seed",    "set"};
 
 std::string describe_mismatch(const json& have, const json& want) {
   for (const char* f : kIdentityFields) {
@@ -103,7 +104,8 @@ ResultsFile::ResultsFile(std::string path, json identity)
 }
 
 void ResultsFile::append(json record) {
-  for (const char* f : kIdentityFields) record[f] = identity_.value(f, json());
+  for (const char* f : kIdentityFields)
+    if (identity_.contains(f)) record[f] = identity_[f];
   const std::string line = record.dump() + "\n";
   std::lock_guard lock(mutex_);
   const int fd = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0644);
@@ -148,7 +150,10 @@ std::string budget_text(const json& b) {
 std::string format_report(const std::vector<json>& records, ReportFormat format) {
   std::map<std::tuple<std::string, std::string, std::string, std::string>, Row> rows;
   for (const json& r : records) {
-    const std::string world = fs::path(r.value("world", "?")).stem().string();
+    // Overridden entries (run --set) are part of the row's name: never merged with a plain run.
+    std::string world = fs::path(r.value("world", "?")).stem().string();
+    if (r.contains("set") && r["set"].is_object())
+      for (const auto& [k, v] : r["set"].items()) world += fmt::format(" {}={}", k, v.dump());
     const std::string budget = budget_text(r.value("budget", json()));
     Row& row = rows[{world, r.value("planner", "?"), r.value("heuristic", "-"), budget}];
     row.world = world;

@@ -82,7 +82,7 @@ RobotHandle read_robot(const mjModel* m, const std::string& path, const std::str
 
 }  // namespace
 
-World World::load(const std::string& path) {
+World World::load(const std::string& path, const std::map<std::string, double>& overrides) {
   install_mujoco_handlers();
   if (!std::filesystem::is_regular_file(path)) refuse(path, "file", "cannot be read");
   std::array<char, 1024> err{};
@@ -130,6 +130,18 @@ World World::load(const std::string& path) {
   opt.robot_dims = w.robots_.front().dims();
   opt.robot_fixed_z = w.robots_.front().home.z();
   w.scene_ = extract_scene(m, opt, &w.region_sites_);
+  static const char* const kTaskFields[] = {
+      "scenario",    "bounds",      "step_size",     "slip_prob", "obs_noise",
+      "step_reward", "goal_reward", "danger_reward", "max_steps", "discount"};
+  for (const auto& [name, value] : overrides) {
+    for (const char* f : kTaskFields)
+      if (name == f)
+        refuse(path, fmt::format("--set {}", name),
+               "is a task parameter: edit the world file to change the task");
+    if (!std::isfinite(value))
+      refuse(path, fmt::format("--set {}", name), fmt::format("{} is not a finite number", value));
+    w.scene_.params.extra[name] = value;
+  }
 
   const std::string& scenario = w.scene_.params.scenario;
   if ((scenario == "dronetag") != has_drones)

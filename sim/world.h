@@ -9,6 +9,7 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -41,7 +42,12 @@ struct RobotHandle {
 class World {
  public:
   // Load, compile and check `path`. Throws WorldError (file, element, problem).
-  static World load(const std::string& path);
+  //
+  // `overrides` set optional <custom> entries (scene().params.extra: planner and scenario
+  // knobs such as tree_depth or progressive_widening) as if the file had them, so a run can
+  // vary one without a copy of the world; the task's own parameters (step_size, slip_prob,
+  // rewards, noise, horizon, discount, bounds, scenario) are refused: edit the file for those.
+  static World load(const std::string& path, const std::map<std::string, double>& overrides = {});
 
   const mjModel* model() const { return model_.get(); }
   std::shared_ptr<const mjModel> shared_model() const { return model_; }

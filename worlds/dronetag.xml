@@ -34,6 +34,9 @@
     <!-- the run ends after 40 planning calls (the paper's "40 planning steps"); max_steps is
          a backstop on primitive moves -->
     <numeric name="max_plans" data="40"/>
+    <!-- a run is 40 macro actions: with the target in range every step brings a reading, so
+         replanning on readings would spend the 40 calls one step at a time -->
+    <numeric name="replan_on_reading" data="0"/>
     <numeric name="max_steps" data="400"/>
     <numeric name="discount" data="0.99"/>
     <numeric name="sense_radius" data="5"/>

@@ -25,7 +25,7 @@ bool in_goal(const std::vector<const Region*>& goals, const Eigen::Vector3d& p, 
 }  // namespace
 
 DistanceField::DistanceField(const Scene& scene, const Eigen::Vector3d& anchor,
-                             const MoveValid& move_valid) {
+                             const MoveValid& move_valid, const MoveValid& fill_valid) {
   step_ = scene.params.step_size;
   if (!(step_ > 0))
     throw std::invalid_argument(
@@ -66,23 +66,41 @@ DistanceField::DistanceField(const Scene& scene, const Eigen::Vector3d& anchor,
 
   // BFS backwards from the goals: a node u gets d+1 when the move u -> v is valid and v has d.
   // Moves are checked in the direction the robot would travel (from u towards the goal).
+  // Every node reached, by distance: the second pass (fill_valid) starts from all of them.
+  std::vector<std::vector<Eigen::Vector3i>> by_distance;
   std::vector<Eigen::Vector3i> next;
-  for (std::int32_t d = 0; !frontier.empty(); ++d) {
-    next.clear();
-    for (const Eigen::Vector3i& v : frontier) {
+  auto expand = [&](const std::vector<Eigen::Vector3i>& from, std::int32_t d,
+                    const MoveValid& valid, std::vector<Eigen::Vector3i>& out) {
+    for (const Eigen::Vector3i& v : from) {
       for (int m = 0; m < 2 * axes; ++m) {
         Eigen::Vector3i u = v;
         u[move_axis(Move(m))] += move_sign(Move(m));
         if ((u.array() < 0).any() || (u.array() >= n_.array()).any()) continue;
         std::int32_t& du = moves_[index(u)];
         if (du >= 0) continue;
-        if (!move_valid(position(u), position(v))) continue;
+        if (!valid(position(u), position(v))) continue;
         du = d + 1;
-        next.push_back(u);
+        out.push_back(u);
       }
     }
+  };
+  for (std::int32_t d = 0; !frontier.empty(); ++d) {
+    next.clear();
+    expand(frontier, d, move_valid, next);
     reachable_ += frontier.size();
+    if (fill_valid) by_distance.push_back(frontier);
     frontier.swap(next);
+  }
+  if (!fill_valid) return;
+  // Second pass, unit costs in order of distance: nodes the first pass reached keep their
+  // distance; the rest may be reached from any of them (or from each other).
+  for (std::size_t d = 0; d < by_distance.size(); ++d) {
+    next.clear();
+    expand(by_distance[d], std::int32_t(d), fill_valid, next);
+    if (next.empty()) continue;
+    reachable_ += next.size();
+    if (d + 1 >= by_distance.size()) by_distance.emplace_back();
+    by_distance[d + 1].insert(by_distance[d + 1].end(), next.begin(), next.end());
   }
 }
 

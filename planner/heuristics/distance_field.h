@@ -24,7 +24,14 @@ class DistanceField {
   // BFS from every lattice node inside a goal region; edges are primitive moves for which
   // move_valid(from, to) holds (and whose ends are in bounds). Throws std::invalid_argument on
   // a non-positive step size, an anchor outside the bounds or an empty lattice.
-  DistanceField(const Scene& scene, const Eigen::Vector3d& anchor, const MoveValid& move_valid);
+  //
+  // fill_valid (optional) gives the nodes move_valid leaves unreached a distance of their own:
+  // a second pass continues the search into them along moves fill_valid allows, in order of
+  // distance. The kit passes the keep-out space (danger zones grown by a step) as move_valid
+  // and the danger-free space as fill_valid, so a cell in the keep-out band beside a danger
+  // zone is worth its moves out of the band and on to the goal instead of "unreachable".
+  DistanceField(const Scene& scene, const Eigen::Vector3d& anchor, const MoveValid& move_valid,
+                const MoveValid& fill_valid = {});
 
   // Moves from the lattice node nearest p to the nearest goal; +infinity if unreachable.
   // Points outside the bounds are clamped to the nearest lattice node inside them.

@@ -131,6 +131,50 @@ double normalized_entropy(const Model& model, std::span<const State> particles,
   return std::clamp(h / hmax, 0.0, 1.0);
 }
 
+double Uncertainty::operator()(const Model& model, std::span<const State> particles,
+                               std::span<const double> weights) const {
+  const std::size_t n = particles.size();
+  if (n < 2) return 0;
+  if (measure == Measure::Entropy) return normalized_entropy(model, particles, weights, 0);
+  const int axes = model.robot_dims() == 2 && model.robots() == 1 ? 2 : 3;
+  std::vector<Eigen::Vector3d> p(n);
+  std::vector<double> w(n, 1.0 / double(n));
+  double total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    p[i] = model.uncertain_position(particles[i]);
+    if (!weights.empty()) w[i] = weights[i];
+    total += w[i];
+  }
+  if (!(total > 0)) return 0;
+  // Coordinate-wise weighted median: the first value whose cumulative weight reaches half.
+  Eigen::Vector3d median = Eigen::Vector3d::Zero();
+  std::vector<std::size_t> order(n);
+  for (int a = 0; a < axes; ++a) {
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t i, std::size_t j) { return p[i][a] < p[j][a]; });
+    double acc = 0;
+    for (std::size_t i : order) {
+      acc += w[i];
+      if (acc >= 0.5 * total) {
+        median[a] = p[i][a];
+        break;
+      }
+    }
+  }
+  double mean_distance = 0;
+  for (std::size_t i = 0; i < n; ++i) mean_distance += w[i] * (p[i] - median).head(axes).norm();
+  mean_distance /= total;
+  return radius > 0 ? std::min(1.0, mean_distance / radius) : (mean_distance > 0 ? 1.0 : 0.0);
+}
+
+Uncertainty Uncertainty::for_params(const TaskParams& params) {
+  Uncertainty u;
+  u.radius = params.extra_or("localisation_radius", 2 * params.step_size, 1e-9,
+                             std::numeric_limits<double>::infinity());
+  return u;
+}
+
 double ParticleBelief::normalized_entropy(const Model& model, double cell) const {
   return pomdp::normalized_entropy(model, particles_, weights_, cell);
 }
@@ -146,6 +190,7 @@ BeliefSummary ParticleBelief::summary(const Model& model) const {
   }
   s.spread = (m2 - s.mean.cwiseProduct(s.mean)).cwiseMax(0.0).cwiseSqrt();
   s.entropy = normalized_entropy(model);
+  s.uncertainty = Uncertainty::for_params(model.params())(model, particles_, weights_);
   s.ess = effective_sample_size();
   return s;
 }

@@ -28,6 +28,7 @@ struct BeliefSummary {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();    // of Model::uncertain_position
   Eigen::Vector3d spread = Eigen::Vector3d::Zero();  // per-axis standard deviation
   double entropy = 0;                                // normalised, in [0, 1]
+  double uncertainty = 0;                            // Uncertainty{} (spread), in [0, 1]
   double ess = 0;                                    // effective sample size
   double terminal_mass = 0;                          // weight of terminal particles
 };
@@ -83,5 +84,27 @@ class ParticleBelief {
 // as ParticleBelief::normalized_entropy; used for the particles of tree nodes too.
 double normalized_entropy(const Model& model, std::span<const State> particles,
                           std::span<const double> weights, double cell);
+
+// How unsure a particle set is of Model::uncertain_position, in [0, 1]: the H of the entropy
+// sampling heuristic (goal targets with probability 1 - H) and of the leaf entropy weight.
+//
+//  Spread (the default): the weighted mean distance of the particles from their coordinate-wise
+//    weighted median, divided by `radius` and capped at 1. A belief inside one landmark-sized
+//    patch is near 0; one split between two spawns 40 m apart is 1, and so is one smeared over
+//    a hall. A few far outliers add only their share of the mass times their distance.
+//  Entropy: the normalised histogram entropy above (log(min(particles, cells)) as its scale).
+//    Kept for comparison: it calls two distant equal modes 0.1 (one bit against ~7 nats),
+//    which sends nine proposals in ten to the goal while the agent does not know which way
+//    the goal is.
+struct Uncertainty {
+  enum class Measure { Spread, Entropy };
+  Measure measure = Measure::Spread;
+  double radius = 2.0;  // Spread: the distance counted as fully unsure (default: 2 steps)
+  double operator()(const Model& model, std::span<const State> particles,
+                    std::span<const double> weights = {}) const;
+  // The default for a scene: Spread with radius = the world's `localisation_radius`
+  // (params.extra), else twice the step size.
+  static Uncertainty for_params(const TaskParams& params);
+};
 
 }  // namespace ropras3::planner::pomdp

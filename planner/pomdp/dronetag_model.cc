@@ -139,7 +139,7 @@ ObsKey DroneTagModel::key(const Observation& o) const {
   if (!o.reading) return h;
   const int off = 3 * robots();
   for (int a = 0; a < 3; ++a)
-    h = mix_key(h, std::uint64_t(std::llround(o.v[off + a] / obs_resolution_)));
+    h = mix_key(h, std::uint64_t(std::llround((o.v[off + a] - key_origin_[a]) / obs_resolution_)));
   return h;
 }
 

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "planner/pomdp/dronetag_model.h"
@@ -12,18 +14,27 @@
 namespace ropras3::planner::pomdp {
 
 Model::Model(const Scene& scene) : scene_(scene) {
-  const auto it = scene_.params.extra.find("obs_resolution");
-  obs_resolution_ = it != scene_.params.extra.end() ? it->second : scene_.params.step_size;
-  if (!(obs_resolution_ > 0))
-    throw std::invalid_argument(
-        fmt::format("params: obs_resolution must be positive, got {}", obs_resolution_));
+  // Readings of one place should share a tree branch: a cell of at least the step, and at
+  // least four reading deviations wide, so that noise alone seldom moves a reading into the
+  // next cell (Drone Tag: sigma 0.5 gives 2 m cells).
+  const double fallback = std::max(scene_.params.step_size, 4 * scene_.params.obs_noise);
+  obs_resolution_ = scene_.params.extra_or("obs_resolution", fallback, 1e-9,
+                                           std::numeric_limits<double>::infinity());
+  // Cells are centred on the lattice the robot moves on (spawn + whole steps), so a reading of
+  // a lattice point falls in the middle of its cell, not on a boundary between two.
+  // `obs_key_lattice` 0 keys on the absolute grid instead (the old behaviour, for ablations).
+  const auto spawns = scene_.regions_of(RegionKind::Spawn);
+  if (!spawns.empty() && scene_.params.extra_or("obs_key_lattice", 1, 0, 1, true) != 0)
+    key_origin_ = spawns.front()->center;
 }
 
 ObsKey Model::key(const Observation& o) const {
   ObsKey h = o.terminal ? 0x7e3a11ULL : 0x51ULL;
   if (!o.reading) return h;
-  for (int i = 0; i < o.n; ++i)
-    h = mix_key(h, std::uint64_t(std::llround(o.v[i] / obs_resolution_)));
+  for (int i = 0; i < o.n; ++i) {
+    const double origin = i < 3 ? key_origin_[i] : 0.0;
+    h = mix_key(h, std::uint64_t(std::llround((o.v[i] - origin) / obs_resolution_)));
+  }
   return h;
 }
 

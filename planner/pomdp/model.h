@@ -47,7 +47,8 @@ struct MacroStep {
 
 class Model {
  public:
-  // Reads obs_resolution from params.extra (default: the step size).
+  // Reads obs_resolution from params.extra (default: the larger of the step size and four
+  // reading deviations, obs_noise).
   explicit Model(const Scene& scene);
   virtual ~Model() = default;
   Model(const Model&) = delete;
@@ -92,9 +93,12 @@ class Model {
   // A draw from the initial belief (also the environment's true start where it has none).
   virtual State sample_initial(Rng& rng) const = 0;
   // The tree's label for one observation: equal for observations the planner treats as the
-  // same (readings are rounded to obs_resolution()).
+  // same. Readings are binned in cells of obs_resolution() centred on the move lattice
+  // (key_origin(): the first spawn region's centre, else the origin), so the noisy readings of
+  // one lattice point share one key.
   virtual ObsKey key(const Observation& o) const;
   double obs_resolution() const { return obs_resolution_; }
+  const Eigen::Vector3d& key_origin() const { return key_origin_; }
 
   // Runs a macro action until its end or a terminal state. The macro observation is the
   // last reading received (rounded) and whether the run ended terminal: a long macro action
@@ -111,6 +115,7 @@ class Model {
  protected:
   Scene scene_;  // a copy: the model owns what it reads
   double obs_resolution_ = 1.0;
+  Eigen::Vector3d key_origin_ = Eigen::Vector3d::Zero();
 };
 
 // The model for scene.params.scenario ("lightdark", "navigation", "dronetag"). Throws

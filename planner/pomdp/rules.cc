@@ -230,14 +230,19 @@ Eigen::Vector3d target_step(const DroneTagRules& rules, const Eigen::Vector3d& t
   } else {
     next += move_delta(Move(rng.below(kMaxMoves)), rules.step);
   }
-  for (int a = 0; a < 2; ++a) {
-    const double lo = rules.bounds.lo[a], hi = rules.bounds.hi[a], span = hi - lo;
-    if (next[a] > hi) next[a] = lo + std::fmod(next[a] - hi, span);
-    if (next[a] < lo) next[a] = hi - std::fmod(lo - next[a], span);
-  }
-  next.z() = std::clamp(next.z(), rules.bounds.lo.z(), rules.bounds.hi.z());
+  next = teleport(rules, next);
   if (free && !free(next)) return target;
   return next;
+}
+
+Eigen::Vector3d teleport(const DroneTagRules& rules, Eigen::Vector3d p) {
+  for (int a = 0; a < 2; ++a) {
+    const double lo = rules.bounds.lo[a], hi = rules.bounds.hi[a], span = hi - lo;
+    if (p[a] > hi) p[a] = lo + std::fmod(p[a] - hi, span);
+    if (p[a] < lo) p[a] = hi - std::fmod(lo - p[a], span);
+  }
+  p.z() = std::clamp(p.z(), rules.bounds.lo.z(), rules.bounds.hi.z());
+  return p;
 }
 
 bool target_captured(const DroneTagRules& rules, std::span<const Eigen::Vector3d> drones,

@@ -122,6 +122,9 @@ std::pair<int, double> closest_drone(std::span<const Eigen::Vector3d> drones,
 Eigen::Vector3d target_step(const DroneTagRules& rules, const Eigen::Vector3d& target,
                             std::span<const Eigen::Vector3d> drones, Rng& rng,
                             const std::function<bool(const Eigen::Vector3d&)>& free = {});
+// Where the target is after moving to p: leaving the box in x or y teleports it to the
+// opposite side (it wraps around), z is clamped. The part of target_step after the move.
+Eigen::Vector3d teleport(const DroneTagRules& rules, Eigen::Vector3d p);
 bool target_captured(const DroneTagRules& rules, std::span<const Eigen::Vector3d> drones,
                      const Eigen::Vector3d& target);
 bool target_sensed(const DroneTagRules& rules, std::span<const Eigen::Vector3d> drones,

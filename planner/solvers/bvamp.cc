@@ -1,7 +1,8 @@
 #include "planner/solvers/bvamp.h"
 
-#include <chrono>
 #include <stdexcept>
+
+#include "planner/cpu_clock.h"
 
 namespace ropras3::planner::solvers {
 namespace {
@@ -19,16 +20,18 @@ BvampSolver::BvampSolver(const SolverContext& context, const SolverOptions& opti
       sampler_(*context.model, *context.targets, context.sbmp, options.max_macro_steps) {}
 
 Plan BvampSolver::plan(const pomdp::ParticleBelief& belief, const Budget&, std::uint64_t seed) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const PlanClock clock;
   Rng rng(seed);
   Plan out;
   const double entropy =
-      context_.targets->uses_entropy() ? belief.normalized_entropy(*context_.model) : 0.0;
+      context_.targets->uses_entropy()
+          ? context_.uncertainty(*context_.model, belief.particles(), belief.weights())
+          : 0.0;
   out.action = sampler_.sample(belief.sample(rng), entropy, rng, out.stats);
   out.stats.simulations = 0;
   out.stats.root_actions = 1;
-  out.stats.total_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.stats.total_seconds = clock.cpu();
+  out.stats.wall_seconds = clock.wall();
   return out;
 }
 

@@ -28,6 +28,9 @@ struct KitOptions {
   // Danger zones are keep-out space for the distance field and the sampling heuristic (see
   // keepout.h; give the SBMP keepout_scene(scene) too).
   bool keepout_danger = true;
+  // The entropy heuristic's measure of a belief's uncertainty (pomdp::Uncertainty; its radius
+  // comes from the world's localisation_radius, default two steps).
+  pomdp::Uncertainty::Measure uncertainty = pomdp::Uncertainty::Measure::Spread;
 };
 
 class PlannerKit {

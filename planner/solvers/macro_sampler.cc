@@ -1,7 +1,8 @@
 #include "planner/solvers/macro_sampler.h"
 
 #include <algorithm>
-#include <chrono>
+
+#include "planner/cpu_clock.h"
 
 namespace ropras3::planner::solvers {
 
@@ -25,10 +26,9 @@ MacroAction MacroSampler::sample(const pomdp::State& s, double entropy, Rng& rng
   std::vector<std::vector<Move>> paths(static_cast<std::size_t>(n));
   std::size_t longest = 0;
   for (int i = 0; i < n; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = thread_cpu_seconds();
     SbmpResult r = sbmp_(model_.robot_position(s, i), goals[i], rng, max_steps_);
-    stats.sbmp_seconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stats.sbmp_seconds += thread_cpu_seconds() - t0;
     ++stats.sbmp_calls;
     if (!r.solved) ++stats.sbmp_failures;
     auto& p = paths[i];

@@ -4,8 +4,9 @@
 //
 // A team's macro action is as long as its longest robot path (capped at max_steps); a robot
 // whose path is shorter then moves back and forth by its last move's axis around its target
-// (the vocabulary has no "stay"). An SBMP failure, or a path of no moves, gives that robot one
-// random primitive move instead, so every call returns a usable macro action.
+// (the vocabulary has no "stay"). An SBMP failure, or a path of no moves (the robot already at
+// its target: not a failure), gives that robot one random primitive move instead, so every
+// call returns a usable macro action.
 #pragma once
 
 #include <vector>

@@ -19,10 +19,22 @@ namespace ropras3::planner::solvers {
 
 // The planner must be a single-robot one (create_single, or create for one robot).
 pomdp::FreeSpace motion_free_space(std::shared_ptr<const motion::MotionPlanner> planner);
-// solved is false when RRT-Connect failed or fashioned no move.
+// solved is false when RRT-Connect failed, or fashioned no move while short of the goal; a
+// start already at the goal is solved with no moves.
 PlanFn rrt_plan_fn(std::shared_ptr<const motion::MotionPlanner> planner);
 
-// Both of the above for a scene, the SBMP planning on keepout_scene(scene).
+// A PlanFn that also plans from starts inside the keep-out band: the reference planner plans
+// on keepout_scene, where a particle beside a danger zone is in collision, so RRT-Connect
+// would refuse it and the reference policy fall back to a random move just where a careful
+// one matters most. Such a start first takes the shortest lattice walk (at most 6 moves, each
+// valid in `model_space` and never entering a danger zone) to a point the reference planner
+// accepts, then plans from there; the walk's moves come first in the macro action.
+PlanFn band_escape_plan_fn(std::shared_ptr<const motion::MotionPlanner> reference,
+                           std::shared_ptr<const motion::MotionPlanner> model_space,
+                           const Scene& scene);
+
+// Both of the above for a scene, the SBMP planning on keepout_scene(scene) and escaping its
+// band (band_escape_plan_fn).
 struct MotionWiring {
   std::shared_ptr<const motion::MotionPlanner> model_space;
   std::shared_ptr<const motion::MotionPlanner> reference;

@@ -41,7 +41,9 @@ struct RefHistoryNode {
   double V = 0;
   std::vector<int> actions;
   std::vector<pomdp::State> particles;
-  double entropy = 0;  // inherited from the parent until the node has particles of its own
+  double entropy = 0;  // uncertainty, inherited from the parent until the node has particles
+                       // of its own
+  std::size_t entropy_particles = 0;  // particles when `entropy` was last computed from them
 };
 
 class RefTree {

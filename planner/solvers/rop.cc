@@ -1,16 +1,20 @@
 #include "planner/solvers/rop.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
+
+#include "planner/cpu_clock.h"
 
 namespace ropras3::planner::solvers {
 namespace {
 
-// Nodes with fewer particles than this take their parent's entropy: a handful of particles
-// says little about the spread of the belief they sample.
+// Nodes with fewer particles than this take their parent's uncertainty: a handful of
+// particles says little about the spread of the belief they sample.
 constexpr std::size_t kEntropyParticles = 16;
+// A node's uncertainty is recomputed once its particles have grown by this factor since the
+// last computation (every visit adds one), which keeps the cost linear in the visits.
+constexpr double kEntropyRegrowth = 1.25;
 
 MacroAction random_primitive(const pomdp::Model& model, Rng& rng) {
   MacroAction a;
@@ -42,8 +46,11 @@ RefSolver::RefSolver(const SolverContext& context, const SolverOptions& options,
 double RefSolver::node_entropy(int h) {
   if (h == 0) return root_entropy_;
   RefHistoryNode& n = tree_.history(h);
-  if (n.particles.size() >= kEntropyParticles)
-    n.entropy = pomdp::normalized_entropy(*context_.model, n.particles, {}, 0);
+  const std::size_t k = n.particles.size();
+  if (k >= kEntropyParticles && double(k) >= kEntropyRegrowth * double(n.entropy_particles)) {
+    n.entropy = context_.uncertainty(*context_.model, n.particles);
+    n.entropy_particles = k;
+  }
   return n.entropy;
 }
 
@@ -55,7 +62,7 @@ int RefSolver::select_action(int h, const pomdp::State& s) {
                                std::pow(double(std::max<std::int64_t>(n, 1)), options_.pw_alpha));
   // Ref-Basic's reference is a finite uniform distribution: sample it every time (an equal
   // proposal reuses its child, so the children are the distinct primitive actions drawn).
-  if (reference_ == Reference::UniformPrimitive || double(children) < cap) {
+  if (reference_ == Reference::UniformPrimitive || !options_.widening || double(children) < cap) {
     MacroAction a;
     if (reference_ == Reference::Sbmp) {
       const double entropy = context_.targets->uses_entropy() ? node_entropy(h) : 0.0;
@@ -117,8 +124,7 @@ double RefSolver::simulate(int h) {
 
 Plan RefSolver::plan(const pomdp::ParticleBelief& belief, const Budget& budget,
                      std::uint64_t seed) {
-  using clock = std::chrono::steady_clock;
-  const auto t0 = clock::now();
+  const PlanClock clock;
   if (belief.size() == 0) throw std::invalid_argument("solver: the belief has no particles");
   if (budget.seconds <= 0 && budget.simulations <= 0)
     throw std::invalid_argument("solver: the budget needs seconds > 0 or simulations > 0");
@@ -129,12 +135,12 @@ Plan RefSolver::plan(const pomdp::ParticleBelief& belief, const Budget& budget,
   const pomdp::Model& model = *context_.model;
   const bool entropy_needed = options_.leaf_entropy_weight > 0 ||
                               (reference_ == Reference::Sbmp && context_.targets->uses_entropy());
-  root_entropy_ = entropy_needed ? belief.normalized_entropy(model) : 0.0;
+  root_entropy_ =
+      entropy_needed ? context_.uncertainty(model, belief.particles(), belief.weights()) : 0.0;
   tree_.add_history(0, root_entropy_);
-  auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
   while (true) {
     if (budget.simulations > 0 && stats_.simulations >= budget.simulations) break;
-    if (budget.seconds > 0 && elapsed() >= budget.seconds) break;
+    if (budget.seconds > 0 && clock.cpu() >= budget.seconds) break;
     simulate(0);
     ++stats_.simulations;
   }
@@ -157,7 +163,8 @@ Plan RefSolver::plan(const pomdp::ParticleBelief& belief, const Budget& budget,
   stats_.tree_nodes = std::int64_t(tree_.history_count() + tree_.action_count());
   stats_.root_actions = int(root.actions.size());
   stats_.root_value = root.V;
-  stats_.total_seconds = elapsed();
+  stats_.total_seconds = clock.cpu();
+  stats_.wall_seconds = clock.wall();
   out.stats = stats_;
   belief_ = nullptr;
   return out;

@@ -21,8 +21,9 @@
 
 namespace ropras3::planner::solvers {
 
-// Stop after `seconds` of wall time or after `simulations` simulations, whichever is set (if
-// both are, the first reached). Only a simulation budget is reproducible.
+// Stop after `seconds` of the planning thread's CPU time (planner/cpu_clock.h) or after
+// `simulations` simulations, whichever is set (if both are, the first reached). Only a
+// simulation budget is reproducible; a time budget is what the paper compares planners by.
 struct Budget {
   double seconds = 0;
   std::int64_t simulations = 0;
@@ -37,9 +38,10 @@ struct PlanStats {
   int root_actions = 0;         // distinct macro actions at the root
   std::int64_t sbmp_calls = 0;
   std::int64_t sbmp_failures = 0;
-  double sbmp_seconds = 0;
-  double total_seconds = 0;
-  double root_value = 0;  // the solver's value estimate of the belief
+  double sbmp_seconds = 0;   // CPU seconds inside SBMP calls
+  double total_seconds = 0;  // CPU seconds of the planning call (what the budget limits)
+  double wall_seconds = 0;   // wall time of the planning call
+  double root_value = 0;     // the solver's value estimate of the belief
 };
 
 struct Plan {
@@ -60,8 +62,13 @@ struct SolverOptions {
   double eta = 0.2;          // temperature (ROP-RaS3, Ref-Basic)
   int depth = 8;             // D: history nodes deeper than D are leaves (macro levels)
   int max_macro_steps = 10;  // cap on a macro action's primitive steps
-  double pw_beta = 6;        // action progressive widening: at most
-  double pw_alpha = 0.05;    //   ceil(beta * N^alpha) macro actions at a node visited N times
+  // Action progressive widening (ours, not in the paper): at most ceil(beta * N^alpha) macro
+  // actions at a node visited N times, an existing one drawn by its reference weight at the
+  // cap. Off, every visit samples the reference policy afresh, as Algorithm 2 is written (an
+  // equal proposal still reuses its node).
+  bool widening = true;
+  double pw_beta = 6;
+  double pw_alpha = 0.05;
   double ucb_c = 0;          // POMCP exploration constant; 0: |goal reward| / 4
   int rpomcp_actions = 6;    // R-POMCP: macro actions fixed per node
   int primitive_depth = 40;  // POMCP / Ref-Basic depth, in primitive steps
@@ -78,6 +85,8 @@ struct SolverContext {
   PlanFn sbmp;
   std::shared_ptr<const heuristics::ValueHeuristic> value;
   std::shared_ptr<const heuristics::TargetSampler> targets;
+  // How unsure a node's particles are (the entropy heuristic's H, the leaf entropy weight's H).
+  pomdp::Uncertainty uncertainty;
 };
 
 class Solver {

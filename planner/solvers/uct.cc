@@ -1,9 +1,10 @@
 #include "planner/solvers/uct.h"
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include "planner/cpu_clock.h"
 
 namespace ropras3::planner::solvers {
 
@@ -47,13 +48,16 @@ void UctSolver::expand(int h, const pomdp::State& s) {
     histories_[h].first_untried = rng_.below(primitive_.size());
     return;
   }
-  const double entropy =
-      context_.targets->uses_entropy() && histories_[h].particles.size() >= 16
-          ? pomdp::normalized_entropy(*context_.model, histories_[h].particles, {}, 0)
-          : 0.5;
+  HistoryNode& hn = histories_[h];
+  if (context_.targets->uses_entropy() && h != 0 && hn.particles.size() >= 16)
+    hn.entropy = context_.uncertainty(*context_.model, hn.particles);
+  const double entropy = hn.entropy;
   for (int i = 0; i < options_.rpomcp_actions; ++i) {
     const auto& ps = histories_[h].particles;
-    const pomdp::State& from = (i == 0 || ps.empty()) ? s : ps[rng_.below(ps.size())];
+    const pomdp::State from = i == 0       ? s
+                              : h == 0     ? belief_->sample(rng_)
+                              : ps.empty() ? s
+                                           : ps[rng_.below(ps.size())];
     add(sampler_->sample(from, entropy, rng_, stats_));
   }
 }
@@ -102,6 +106,7 @@ double UctSolver::simulate(int h, const pomdp::State& s) {
   if (child < 0) {
     HistoryNode hn;
     hn.depth = depth + 1;
+    hn.entropy = histories_[h].entropy;
     histories_.push_back(std::move(hn));
     child = int(histories_.size()) - 1;
     action_nodes_[a].children.emplace_back(ms.key, child);
@@ -118,18 +123,20 @@ double UctSolver::simulate(int h, const pomdp::State& s) {
 
 Plan UctSolver::plan(const pomdp::ParticleBelief& belief, const Budget& budget,
                      std::uint64_t seed) {
-  using clock = std::chrono::steady_clock;
-  const auto t0 = clock::now();
+  const PlanClock clock;
   if (budget.seconds <= 0 && budget.simulations <= 0)
     throw std::invalid_argument("solver: the budget needs seconds > 0 or simulations > 0");
   rng_ = Rng(seed);
   stats_ = {};
   histories_.assign(1, HistoryNode{});
   action_nodes_.clear();
-  auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
+  belief_ = &belief;
+  if (actions_ == Actions::SbmpMacro && context_.targets->uses_entropy())
+    histories_[0].entropy =
+        context_.uncertainty(*context_.model, belief.particles(), belief.weights());
   while (true) {
     if (budget.simulations > 0 && stats_.simulations >= budget.simulations) break;
-    if (budget.seconds > 0 && elapsed() >= budget.seconds) break;
+    if (budget.seconds > 0 && clock.cpu() >= budget.seconds) break;
     simulate(0, belief.sample(rng_));
     ++stats_.simulations;
   }
@@ -147,8 +154,10 @@ Plan UctSolver::plan(const pomdp::ParticleBelief& belief, const Budget& budget,
   stats_.tree_nodes = std::int64_t(histories_.size() + action_nodes_.size());
   stats_.root_actions = int(histories_[0].actions.size());
   stats_.root_value = action_nodes_[best].q;
-  stats_.total_seconds = elapsed();
+  stats_.total_seconds = clock.cpu();
+  stats_.wall_seconds = clock.wall();
   out.stats = stats_;
+  belief_ = nullptr;
   return out;
 }
 

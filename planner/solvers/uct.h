@@ -2,8 +2,10 @@
 // tried once, in turn from a random one, then UCB1; a node's action nodes are created as they
 // are first tried, so Drone Tag's 6^4 joint actions cost nothing until used), the value heuristic
 // standing in for the random rollout at new nodes and at the depth limit. "rpomcp": R-POMCP, the
-// same search over a fixed set of rpomcp_actions SBMP macro actions sampled (from the node's
-// particles, by the sampling heuristic) when a history node is first expanded.
+// same search over a fixed set of rpomcp_actions SBMP macro actions sampled when a history
+// node is first expanded: each from a particle of the node (the root: drawn from the belief;
+// the first one is the particle that reached the node), with the sampling heuristic told the
+// node's uncertainty as ROP-RaS3's is (a node with fewer than 16 particles takes its parent's).
 #pragma once
 
 #include <optional>
@@ -35,6 +37,7 @@ class UctSolver final : public Solver {
     std::uint64_t first_untried = 0;  // POMCP: primitive actions are added from here, in turn
     std::vector<int> actions;
     std::vector<pomdp::State> particles;
+    double entropy = 0;  // uncertainty, the parent's until the node has 16 particles
   };
   double simulate(int h, const pomdp::State& s);
   void expand(int h, const pomdp::State& s);
@@ -51,6 +54,7 @@ class UctSolver final : public Solver {
   std::vector<MacroAction> primitive_;
   Rng rng_;
   PlanStats stats_;
+  const pomdp::ParticleBelief* belief_ = nullptr;  // during plan()
 };
 
 }  // namespace ropras3::planner::solvers

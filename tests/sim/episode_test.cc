@@ -32,6 +32,7 @@ json strip_timing(json traj) {
   for (auto& step : traj)
     if (step.contains("plan")) {
       step["plan"].erase("seconds");
+      step["plan"].erase("wall_seconds");
       step["plan"].erase("sbmp_seconds");
     }
   return traj;
@@ -73,6 +74,53 @@ TEST(Episode, Maze2dClosesTheLoop) {
   EXPECT_NE(start, end);
   const json b = run_episode(world, planning, s, 7);
   EXPECT_EQ(strip_timing(a["trajectory"]), strip_timing(b["trajectory"]));
+}
+
+// Steps from each plan to the next (the last plan: to the episode's end), and whether a
+// reading arrived before a macro action's last step.
+struct MacroRuns {
+  std::vector<int> planned, executed;
+  bool reading_mid_macro = false;
+};
+MacroRuns macro_runs(const json& rec) {
+  MacroRuns r;
+  const json& traj = rec["trajectory"];
+  for (std::size_t i = 0; i < traj.size(); ++i) {
+    if (!traj[i].contains("plan")) continue;
+    const auto& p = traj[i]["plan"];
+    const int len = int(p["macro"].get<std::string>().size()) / p["robots"].get<int>();
+    std::size_t j = i + 1;
+    while (j < traj.size() && !traj[j].contains("plan")) ++j;
+    r.planned.push_back(len);
+    r.executed.push_back(int(j - i));
+    for (std::size_t k = i; k < j && int(k - i) < len - 1; ++k)
+      if (traj[k]["obs"]["reading"].get<bool>()) r.reading_mid_macro = true;
+  }
+  return r;
+}
+
+// Drone Tag's world says replan_on_reading 0: a run is 40 macro actions, each executed whole
+// even when the drones sense the target midway (every step then brings a reading). With the
+// rule forced on, the same episode replans at the first reading.
+TEST(Episode, DroneTagExecutesWholeMacroActionsDespiteReadings) {
+  const World world = World::load(world_path("dronetag"));
+  const WorldPlanning planning(world);
+  EpisodeSettings s = small(30);
+  s.max_plans = 12;
+  const std::uint64_t seed = 7437057917263961963ULL;  // senses the target at plan 2, captures at 5
+  const json a = run_episode(world, planning, s, seed);
+  EXPECT_FALSE(a["replan_on_reading"].get<bool>());
+  const MacroRuns ra = macro_runs(a);
+  ASSERT_TRUE(ra.reading_mid_macro) << "the seed should sense the target within a macro action";
+  for (std::size_t i = 0; i + 1 < ra.planned.size(); ++i)
+    EXPECT_EQ(ra.executed[i], ra.planned[i]) << "plan " << i;
+  s.replan_on_reading = 1;
+  const json b = run_episode(world, planning, s, seed);
+  EXPECT_TRUE(b["replan_on_reading"].get<bool>());
+  const MacroRuns rb = macro_runs(b);
+  bool cut = false;
+  for (std::size_t i = 0; i + 1 < rb.planned.size(); ++i) cut |= rb.executed[i] < rb.planned[i];
+  EXPECT_TRUE(cut) << "replanning on readings cuts a macro action short";
 }
 
 TEST(Batch, InterruptedRunResumesWithoutDuplicates) {

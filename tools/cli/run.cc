@@ -54,6 +54,7 @@ struct RunArgs {
   std::size_t particles = 1000;
   double epsilon = 0;
   int max_plans = -1;
+  std::vector<std::string> set;  // NAME=VALUE world entries
   bool quiet = false;
   std::string video;  // MP4 (or, with --frames, unused): episode k goes to NAME-epK.mp4 when > 1
   RecordFlags record;
@@ -152,6 +153,24 @@ int run(RunArgs a) {
 
   sim::BatchSettings s;
   s.world = resolve_world(a.world);
+  for (const std::string& kv : a.set) {
+    const auto eq = kv.find('=');
+    double v = 0;
+    std::size_t used = 0;
+    bool ok = eq != std::string::npos && eq > 0;
+    if (ok) {
+      try {
+        v = std::stod(kv.substr(eq + 1), &used);
+      } catch (const std::exception&) {
+        ok = false;
+      }
+      ok = ok && used == kv.size() - eq - 1;
+    }
+    if (!ok)
+      throw std::invalid_argument(
+          fmt::format("--set {}: expected NAME=NUMBER, e.g. --set progressive_widening=0", kv));
+    s.overrides[kv.substr(0, eq)] = v;
+  }
   const std::string stem = fs::path(s.world).stem().string();
   const bool lightdark = stem.find("lightdark") != std::string::npos;
   s.episode.planner = a.planner;
@@ -199,8 +218,10 @@ void add_run(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--heuristic", a->heuristic,
                   "uniform | distance | entropy | drone (default: entropy; drone for Drone Tag)");
-  cmd->add_option("--budget", a->budget,
-                  "planning time per call, seconds (default 0.1 Light-Dark, 1 elsewhere)")
+  cmd->add_option(
+         "--budget", a->budget,
+         "planning time per call: CPU seconds of the planning thread (default 0.1 Light-Dark, 1 "
+         "elsewhere)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--sims", a->sims,
                   "simulations per planning call instead of a time budget (reproducible)")
@@ -220,6 +241,10 @@ void add_run(CLI::App& app) {
   cmd->add_option("--max-plans", a->max_plans,
                   "stop an episode after this many planning calls (0: no cap; default: the world's "
                   "max_plans, 40 in Drone Tag, else none)");
+  cmd->add_option("--set", a->set,
+                  "NAME=VALUE: set an optional <custom> entry of the world for this run (planner "
+                  "and scenario knobs, worlds/README.md), as if the file had it; repeatable. "
+                  "Recorded with the results");
   cmd->add_flag("--quiet", a->quiet, "no progress bar");
   cmd->add_option("--video", a->video,
                   "record an MP4 while running (episode k of several: FILE-epK.mp4); a trace "
