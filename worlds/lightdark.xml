@@ -1,7 +1,13 @@
-<!-- Light-Dark (SCENARIOS.md): an open 8 x 8 m box, a light stripe where the robot gets position
+<!-- Light-Dark (SCENARIOS.md): an open plane, a light stripe where the robot gets position
      readings (sigma 0.1), a goal of radius 0.5 and a start mean with sigma 1. The sites give a default
-     layout; the environment draws light0's x, goal0 and spawn0 per episode by the rules of
-     SCENARIOS.md (parameters below). No motion noise; 60 steps, then timeout_reward. -->
+     layout; the environment draws light0's x, goal0 and spawn0 per episode in the 8 x 8 m draw box
+     (draw_*) by the rules of SCENARIOS.md (parameters below). As in MAGIC's LightDark, whose agent
+     moves freely, nothing stops a move at the box's edge: `bounds` lie 8 m beyond it on every side,
+     too far to localise against within the 60 steps (reaching a corner of them, which fixes both x
+     and y, and coming back to the goal takes the whole horizon or more), so only the light reads the
+     position (the goal's feedback, which ends the episode, is the other clue). The floor and the
+     light stripe cover `bounds` (the stripe is lit at every y there, as MAGIC's light is). No motion
+     noise; 60 steps, then timeout_reward. -->
 <mujoco model="lightdark">
   <option timestep="0.002"/>
   <visual>
@@ -18,7 +24,11 @@
   </asset>
   <custom>
     <text name="scenario" data="lightdark"/>
-    <numeric name="bounds" data="0 0 0 8 8 1"/>
+    <numeric name="bounds" data="-8 -8 0 16 16 1"/>
+    <numeric name="draw_xlo" data="0"/>
+    <numeric name="draw_ylo" data="0"/>
+    <numeric name="draw_xhi" data="8"/>
+    <numeric name="draw_yhi" data="8"/>
     <numeric name="step_size" data="0.5"/>
     <numeric name="slip_prob" data="0"/>
     <numeric name="obs_noise" data="0.1"/>
@@ -37,8 +47,8 @@
   <include file="../models/robot2d.xml"/>
   <worldbody>
     <light name="sun" directional="true" pos="4 4 12" dir="-0.2 -0.3 -1" diffuse="0.6 0.6 0.6" castshadow="true"/>
-    <geom name="floor" type="plane" pos="4 4 0" size="4 4 0.1" material="floor"/>
-    <site name="light0" type="box" pos="6 4 0.5" size="0.3 4 0.5" rgba="0.85 0.2 0.85 0.55"/>
+    <geom name="floor" type="plane" pos="4 4 0" size="12 12 0.1" material="floor"/>
+    <site name="light0" type="box" pos="6 4 0.5" size="0.3 12 0.5" rgba="0.85 0.2 0.85 0.55"/>
     <site name="goal0" type="sphere" pos="1.5 6.5 0.5" size="0.5" rgba="0.15 0.85 0.2 0.75"/>
     <site name="spawn0" type="sphere" pos="1.5 2.5 0.5" size="1" rgba="1 0.6 0.2 0.35"/>
   </worldbody>

@@ -110,12 +110,36 @@ LightDarkRules LightDarkRules::from_params(const TaskParams& params) {
   read("min_start_goal", r.min_start_goal, 0, inf);
   read("min_light_offset", r.min_light_offset, 0, inf);
   read("timeout_reward", r.timeout_reward, -inf, inf);
+  const char* const box[4] = {"draw_xlo", "draw_ylo", "draw_xhi", "draw_yhi"};
+  const int given = int(std::count_if(std::begin(box), std::end(box),
+                                      [&](const char* n) { return params.extra.count(n) > 0; }));
+  if (given > 0) {
+    for (const char* n : box)
+      if (!params.extra.count(n))
+        throw std::invalid_argument(
+            fmt::format("custom numeric '{}': missing (the Light-Dark draw box needs all four of "
+                        "draw_xlo, draw_ylo, draw_xhi, draw_yhi)",
+                        n));
+    Bounds b;
+    b.lo = {params.extra.at(box[0]), params.extra.at(box[1]), 0};
+    b.hi = {params.extra.at(box[2]), params.extra.at(box[3]), 0};
+    if (!(b.lo.x() < b.hi.x() && b.lo.y() < b.hi.y()))
+      throw std::invalid_argument("custom numeric 'draw_xlo' .. 'draw_yhi': lo must be below hi");
+    r.draw_box = b;
+  }
   return r;
 }
 
 LightDarkEpisode draw_lightdark_episode(const Bounds& bounds, Rng& rng,
                                         const LightDarkRules& rules) {
-  const Eigen::Vector2d lo = bounds.lo.head<2>(), hi = bounds.hi.head<2>();
+  const Bounds& box = rules.draw_box ? *rules.draw_box : bounds;
+  const Eigen::Vector2d lo = box.lo.head<2>(), hi = box.hi.head<2>();
+  if ((lo.array() < bounds.lo.head<2>().array()).any() ||
+      (hi.array() > bounds.hi.head<2>().array()).any())
+    throw std::invalid_argument(fmt::format(
+        "Light-Dark: the draw box x [{}, {}] y [{}, {}] (draw_xlo .. draw_yhi) must lie inside "
+        "the bounds",
+        lo.x(), hi.x(), lo.y(), hi.y()));
   auto uniform_point = [&] {
     return Eigen::Vector2d(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()));
   };
@@ -129,10 +153,11 @@ LightDarkEpisode draw_lightdark_episode(const Bounds& bounds, Rng& rng,
         std::abs(e.goal.x() - e.light_x) >= rules.min_light_offset)
       return e;
   }
-  throw std::invalid_argument(fmt::format(
-      "Light-Dark: bounds x [{}, {}] y [{}, {}] are too small to place the start {} from the goal "
-      "and both {} from the light",
-      lo.x(), hi.x(), lo.y(), hi.y(), rules.min_start_goal, rules.min_light_offset));
+  throw std::invalid_argument(
+      fmt::format("Light-Dark: the draw box x [{}, {}] y [{}, {}] is too small to place the start "
+                  "{} from the goal "
+                  "and both {} from the light",
+                  lo.x(), hi.x(), lo.y(), hi.y(), rules.min_start_goal, rules.min_light_offset));
 }
 
 void apply_lightdark_episode(Scene& scene, const LightDarkEpisode& episode) {

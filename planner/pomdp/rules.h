@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -59,10 +60,10 @@ Outcome navigation_outcome(const std::vector<const Region*>& goals,
 
 // ---- Light-Dark ----------------------------------------------------------------------------
 
-// One episode's layout, drawn as MAGIC's code does, in the scene's x-y bounds (a box of 8 by 8
-// in worlds/lightdark): start mean, goal and light x uniform, redrawn until the start is at
-// least min_start_goal from the goal and both x coordinates at least min_light_offset from the
-// light's.
+// One episode's layout, drawn as MAGIC's code does, in the rules' draw box (8 by 8 in
+// worlds/lightdark), else the scene's x-y bounds: start mean, goal and light x uniform, redrawn
+// until the start is at least min_start_goal from the goal and both x coordinates at least
+// min_light_offset from the light's.
 struct LightDarkEpisode {
   Eigen::Vector2d start_mean = Eigen::Vector2d::Zero();
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();
@@ -78,6 +79,10 @@ struct LightDarkRules {
   double min_start_goal = 4;
   double min_light_offset = 4;
   double timeout_reward = -100;  // paid when max_steps ends the episode
+  // The box episodes are drawn in, x-y: the world's draw_xlo, draw_ylo, draw_xhi, draw_yhi
+  // (all four or none). MAGIC draws in its 8 x 8 box but lets the agent move freely, so a world
+  // may put `bounds`, which stop moves, far outside it. Unset: the scene's bounds.
+  std::optional<Bounds> draw_box;
   // Throws std::invalid_argument naming the entry when a value is out of range.
   static LightDarkRules from_params(const TaskParams& params);
 };

@@ -161,6 +161,72 @@ TEST(LightDarkRules, TheEpisodeLayoutUsesThem) {
   }
 }
 
+// MAGIC draws its episodes in an 8 x 8 box but lets the agent move freely: a world gives the
+// draw box (draw_xlo .. draw_yhi) apart from the bounds that stop moves.
+TEST(LightDarkRules, EpisodesAreDrawnInTheDrawBoxNotTheBounds) {
+  Scene s;
+  s.bounds.lo = {-8, -8, 0};
+  s.bounds.hi = {16, 16, 1};
+  s.robot.fixed_z = 0.5;
+  s.params.extra["draw_xlo"] = 0;
+  s.params.extra["draw_ylo"] = 0;
+  s.params.extra["draw_xhi"] = 8;
+  s.params.extra["draw_yhi"] = 8;
+  const auto rules = rules::LightDarkRules::from_params(s.params);
+  ASSERT_TRUE(rules.draw_box.has_value());
+  Rng rng(9);
+  auto in_box = [](const Eigen::Vector2d& p) {
+    return (p.array() >= 0).all() && (p.array() <= 8).all();
+  };
+  for (int k = 0; k < 200; ++k) {
+    const auto e = rules::draw_lightdark_episode(s.bounds, rng, rules);
+    EXPECT_TRUE(in_box(e.start_mean)) << e.start_mean.transpose();
+    EXPECT_TRUE(in_box(e.goal)) << e.goal.transpose();
+    EXPECT_TRUE(e.light_x >= 0 && e.light_x <= 8) << e.light_x;
+  }
+  // Without the entries the bounds are the draw box (the layouts spread over all of them).
+  Scene plain = s;
+  for (const char* n : {"draw_xlo", "draw_ylo", "draw_xhi", "draw_yhi"})
+    plain.params.extra.erase(n);
+  const auto wide = rules::LightDarkRules::from_params(plain.params);
+  EXPECT_FALSE(wide.draw_box.has_value());
+  bool outside = false;
+  for (int k = 0; k < 200 && !outside; ++k)
+    outside = !in_box(rules::draw_lightdark_episode(plain.bounds, rng, wide).goal);
+  EXPECT_TRUE(outside);
+  // The lit stripe covers the bounds in y, as MAGIC's light is lit at every y.
+  rules::apply_lightdark_episode(s, rules::draw_lightdark_episode(s.bounds, rng, rules));
+  const Region& light = *s.regions_of(RegionKind::Light).front();
+  const double lx = rules::lightdark_episode_of(s).light_x;
+  EXPECT_TRUE(light.contains({lx, -7.5, 0.5}));
+  EXPECT_TRUE(light.contains({lx, 15.5, 0.5}));
+}
+
+TEST(LightDarkRules, ADrawBoxNeedsAllFourEntriesInsideTheBounds) {
+  TaskParams p;
+  p.extra["draw_xlo"] = 0;
+  p.extra["draw_ylo"] = 0;
+  p.extra["draw_xhi"] = 8;
+  try {
+    (void)rules::LightDarkRules::from_params(p);
+    FAIL() << "three of the four draw entries were accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("draw_yhi"), std::string::npos) << e.what();
+  }
+  p.extra["draw_yhi"] = -1;
+  EXPECT_THROW((void)rules::LightDarkRules::from_params(p), std::invalid_argument);
+  p.extra["draw_yhi"] = 8;
+  Bounds small;
+  small.hi = {6, 6, 1};
+  Rng rng(1);
+  try {
+    (void)rules::draw_lightdark_episode(small, rng, rules::LightDarkRules::from_params(p));
+    FAIL() << "a draw box reaching outside the bounds was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("draw_xlo"), std::string::npos) << e.what();
+  }
+}
+
 TEST(DroneTagRules, FleeRadiusComesFromTheWorld) {
   Scene s;
   s.params.extra["flee_radius"] = 2.5;

@@ -61,8 +61,14 @@ void run_gate(const Gate& g) {
 //   -> 29/30 successes (97 %), mean total reward 91.3 (paper, 0.1 s per plan: 100 %, 97.2).
 // Re-measured 2026-12-16 after histories with a reading became localised (entropy 0) in the
 // tree: 29/30, 91.35 — the gate stays where it was.
+// Re-set 2026-12-17 for a deliberate task change (issue 13): the world's bounds stopped moves at
+// the 8 x 8 box's edge, and the agent localised against the edges (in these 30 episodes it never
+// entered the light and bumped an edge 39 times). Now moves are free as in MAGIC's Light-Dark
+// (bounds 8 m beyond the draw box, draw_xlo .. draw_yhi) and the same command gives 25/30 (83 %),
+// mean total reward 63.54, 31 steps: one episode enters the light, the others search for the
+// goal by its feedback, and the five failures are timeouts whose start lay 1.8-3.2 from its mean.
 TEST(ClosedLoop, LightDarkRopRas3) {
-  run_gate({"lightdark", 30, 200, 500, 2026, 29, 91.3 - 0.05});
+  run_gate({"lightdark", 30, 200, 500, 2026, 25, 63.5 - 0.05});
 }
 
 // Measured 2026-12-16 on the 2-core AMD EPYC dev machine, on the corridor maze (worlds/maze2d.xml

@@ -4,9 +4,13 @@
 
 #include <cmath>
 #include <memory>
+#include <span>
 
 #include "planner/heuristics/distance_field.h"
 #include "planner/motion/scalar_checker.h"
+#include "planner/pomdp/lightdark_model.h"
+#include "planner/pomdp/rules.h"
+#include "sim/environment.h"
 #include "sim/world.h"
 #include "world_test_util.h"
 
@@ -103,6 +107,33 @@ TEST(MazeWorld, EverySpawnNeedsAtLeast100MovesAndLandmarksAreReachable) {
   EXPECT_TRUE(offset.isApprox(offset.array().round().matrix()));
   EXPECT_GE(s.regions_of(RegionKind::Landmark).size(), 6u);
   EXPECT_GE(s.regions_of(RegionKind::Danger).size(), 4u);
+}
+
+// Light-Dark as MAGIC's: episodes are drawn in the 8 x 8 box, but a move past its edge is not
+// stopped (the bounds lie 8 m beyond it), so the box's edge cannot stand in for the light.
+TEST(LightDarkWorld, EpisodesAreDrawnInTheBoxAndMovesLeaveIt) {
+  const World w = World::load(testing::world_path("lightdark"));
+  Environment env(w);
+  planner::Rng rng(4);
+  for (int k = 0; k < 20; ++k) {
+    const planner::Scene scene = env.draw_scene(rng);
+    const auto e = planner::pomdp::rules::lightdark_episode_of(scene);
+    for (double v : {e.start_mean.x(), e.start_mean.y(), e.goal.x(), e.goal.y(), e.light_x}) {
+      EXPECT_GE(v, 0);
+      EXPECT_LE(v, 8);
+    }
+  }
+  const planner::pomdp::LightDarkModel model(env.scene());
+  planner::pomdp::State s;
+  s.x[0] = 0.2;
+  s.x[1] = 4;
+  const planner::Move west = planner::make_move(0, -1);
+  planner::Rng step_rng(1);
+  EXPECT_NEAR(model.step(s, std::span(&west, 1), step_rng).next.x[0], -0.3, 1e-12)
+      << "a move past the draw box's edge goes through";
+  s.x[0] = w.scene().bounds.lo.x() + 0.2;
+  EXPECT_NEAR(model.step(s, std::span(&west, 1), step_rng).next.x[0], s.x[0], 1e-12)
+      << "the bounds stop it";
 }
 
 TEST(Random3dWorlds, GoalIsReachableAndFarFromTheCentreSpawn) {
