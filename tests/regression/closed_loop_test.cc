@@ -71,14 +71,15 @@ TEST(ClosedLoop, LightDarkRopRas3) {
   run_gate({"lightdark", 30, 200, 500, 2026, 25, 63.5 - 0.05});
 }
 
-// Measured 2026-12-16 on the 2-core AMD EPYC dev machine, on the corridor maze (worlds/maze2d.xml
-// from tools/worlds/maze2d.py), with moves stepping from the robot's setpoint:
-//   ropras3 run --world maze2d --sims 200 --episodes 10 --seed 2026      (1000 particles)
+// Measured 2026-12-16 on the 2-core AMD EPYC dev machine, on the corridor maze (then
+// worlds/maze2d.xml, now worlds/maze2d_corridors.xml unchanged, from `tools/worlds/maze2d.py
+// --layout corridors`), with moves stepping from the robot's setpoint:
+//   ropras3 run --world maze2d_corridors --sims 200 --episodes 10 --seed 2026   (1000 particles)
 //   -> 7/10 successes (70 %), mean total reward 289.7, 303 steps (paper, 1 s per plan: 100 %,
 //   761). The three failures end in a danger zone. The episodes took 362 s in all; the gate
 //   took 228 s and 282 s in two fresh-machine ctest runs beside the other tests.
-TEST(ClosedLoop, Maze2dRopRas3) {
-  run_gate({"maze2d", 10, 200, 1000, 2026, 7, 289.7 - 0.05});
+TEST(ClosedLoop, Maze2dCorridorsRopRas3) {
+  run_gate({"maze2d_corridors", 10, 200, 1000, 2026, 7, 289.7 - 0.05});
 }
 
 }  // namespace

@@ -77,9 +77,9 @@ TEST_P(CommittedWorld, HomeAndSpawnsAreFree) {
 
 INSTANTIATE_TEST_SUITE_P(All, CommittedWorld, ::testing::ValuesIn(testing::committed_worlds()));
 
-// Moves along the lattice from `anchor` to the nearest goal, avoiding obstacles and dangers.
-double moves_to_goal(const World& world, const Eigen::Vector3d& anchor) {
-  const planner::Scene& s = world.scene();
+// Moves along the lattice from `anchor` to the nearest goal of `s`, avoiding obstacles and
+// dangers, by the planner's own collision checker.
+double moves_to_goal(const planner::Scene& s, const Eigen::Vector3d& anchor) {
   const planner::motion::ScalarChecker checker(s);
   const auto dangers = s.regions_of(RegionKind::Danger);
   const planner::heuristics::DistanceField field(
@@ -90,23 +90,53 @@ double moves_to_goal(const World& world, const Eigen::Vector3d& anchor) {
       });
   return field.moves_to_goal(anchor);
 }
+double moves_to_goal(const World& world, const Eigen::Vector3d& anchor) {
+  return moves_to_goal(world.scene(), anchor);
+}
 
-TEST(MazeWorld, EverySpawnNeedsAtLeast100MovesAndLandmarksAreReachable) {
-  const World w = World::load(testing::world_path("maze2d"));
+// Both mazes: the paper's Figure 1(b) (maze2d) and the corridor maze (maze2d_corridors).
+class MazeWorld : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MazeWorld, EverySpawnNeedsAtLeast100MovesAndReachesEveryLandmark) {
+  const World w = World::load(testing::world_path(GetParam()));
   const planner::Scene& s = w.scene();
   const auto spawns = s.regions_of(RegionKind::Spawn);
+  const auto landmarks = s.regions_of(RegionKind::Landmark);
   ASSERT_EQ(spawns.size(), 2u);
+  EXPECT_GE(landmarks.size(), 6u);
+  EXPECT_GE(s.regions_of(RegionKind::Danger).size(), 4u);
   for (const planner::Region* sp : spawns) {
     const Eigen::Vector3d anchor(sp->center.x(), sp->center.y(), s.robot.fixed_z);
-    const double moves = moves_to_goal(w, anchor);
-    EXPECT_TRUE(std::isfinite(moves)) << sp->name;
+    const double moves = moves_to_goal(s, anchor);
+    EXPECT_TRUE(std::isfinite(moves)) << sp->name << ": the goal must be reachable";
     EXPECT_GE(moves, 100) << sp->name;
+    for (const planner::Region* lm : landmarks) {
+      EXPECT_FALSE(lm->contains(anchor)) << sp->name << " lies in " << lm->name;
+      // The landmark as the only goal: reachable from this spawn without entering a danger.
+      planner::Scene to_landmark = s;
+      std::erase_if(to_landmark.regions,
+                    [](const planner::Region& r) { return r.kind == RegionKind::Goal; });
+      planner::Region goal = *lm;
+      goal.kind = RegionKind::Goal;
+      to_landmark.regions.push_back(goal);
+      EXPECT_TRUE(std::isfinite(moves_to_goal(to_landmark, anchor)))
+          << lm->name << " cannot be reached from " << sp->name;
+    }
   }
   // Spawns share one lattice: their offset is a whole number of steps.
   const Eigen::Vector3d offset = (spawns[0]->center - spawns[1]->center) / s.params.step_size;
   EXPECT_TRUE(offset.isApprox(offset.array().round().matrix()));
-  EXPECT_GE(s.regions_of(RegionKind::Landmark).size(), 6u);
-  EXPECT_GE(s.regions_of(RegionKind::Danger).size(), 4u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Both, MazeWorld, ::testing::Values("maze2d", "maze2d_corridors"));
+
+// The paper's maze carries no planner tuning: the planner's defaults (and what a helper derives
+// from the scene) must do.
+TEST(FigureMaze, HasNoPlannerTuning) {
+  const World w = World::load(testing::world_path("maze2d"));
+  for (const char* name : {"rrt_range", "rrt_extend", "rrt_max_iterations", "tree_depth",
+                           "max_macro_steps", "leaf_entropy_weight", "max_plans"})
+    EXPECT_EQ(w.scene().params.extra.count(name), 0u) << name;
 }
 
 // Light-Dark as MAGIC's: episodes are drawn in the 8 x 8 box, but a move past its edge is not

@@ -175,7 +175,7 @@ TEST_P(EnvironmentAgreement, RegionsAndReadingsAgreeWithMujocoSites) {
 // where it came to rest would end about 0.1 m short after the 40 moves here, which puts the
 // true robot between lattice cells and skews the readings the belief is weighed by).
 TEST(EnvironmentLattice, ALongWalkStaysOnTheModelsLattice) {
-  SlipFreeWorld w("maze2d", 3);
+  SlipFreeWorld w("maze2d_corridors", 3);
   Environment& env = w.env;
   planner::Rng& rng = w.rng;
   const pomdp::Model& model = w.kit.model();
@@ -204,8 +204,8 @@ TEST(EnvironmentLattice, ALongWalkStaysOnTheModelsLattice) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, EnvironmentAgreement,
-                         ::testing::Values("lightdark", "maze2d", "random3d_1", "dronetag",
-                                           "dronetag_pillars"));
+                         ::testing::Values("lightdark", "maze2d", "maze2d_corridors", "random3d_1",
+                                           "dronetag", "dronetag_pillars"));
 
 }  // namespace
 }  // namespace ropras3::sim

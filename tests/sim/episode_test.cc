@@ -121,7 +121,7 @@ namespace {
 using nlohmann::json;
 
 TEST(WorldPlanning, ReadsTheReferencePlannerSettingsFromTheWorld) {
-  const World maze = World::load(testing::world_path("maze2d"));
+  const World maze = World::load(testing::world_path("maze2d_corridors"));
   const WorldPlanning planning(maze);
   const auto& s = planning.motion().settings();
   EXPECT_EQ(s.max_iterations, 30000);

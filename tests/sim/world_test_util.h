@@ -15,9 +15,9 @@ inline std::string world_path(const std::string& name) {
 }
 
 inline const std::vector<std::string>& committed_worlds() {
-  static const std::vector<std::string> names = {"lightdark",  "maze2d",          "random3d_1",
-                                                 "random3d_2", "random3d_3",      "random3d_4",
-                                                 "dronetag",   "dronetag_pillars"};
+  static const std::vector<std::string> names = {"lightdark",  "maze2d",     "maze2d_corridors",
+                                                 "random3d_1", "random3d_2", "random3d_3",
+                                                 "random3d_4", "dronetag",   "dronetag_pillars"};
   return names;
 }
 
