@@ -56,9 +56,12 @@ PlannerKit::PlannerKit(const Scene& scene, pomdp::FreeSpace free, PlanFn sbmp, K
       context_.value = std::make_shared<heuristics::CaptureValue>(m);
   } else {
     auto distance = std::make_shared<heuristics::GoalDistanceValue>(m, moves, horizon_reward);
-    if (options.rollout)
+    // The world (or run --set) may ask for the rollout: leaf_rollout_steps > 0.
+    const int rollout_steps = int(m.params().extra_or(
+        "leaf_rollout_steps", options.rollout ? options.rollout_steps : 0, 0, 100000, true));
+    if (rollout_steps > 0)
       context_.value =
-          std::make_shared<heuristics::RolloutValue>(m, moves, distance, options.rollout_steps);
+          std::make_shared<heuristics::RolloutValue>(m, moves, distance, rollout_steps);
     else
       context_.value = distance;
   }
