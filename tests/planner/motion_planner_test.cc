@@ -89,6 +89,7 @@ TEST(MotionPlanner, MazePathsAndMacroActionsAreValid) {
 }
 
 TEST(MotionPlanner, GrownRobotMakesEdgesValidAtFinerResolution) {
+  int solved = 0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     const Problem p = random3d_problem(400, seed);
     RrtSettings settings;
@@ -99,9 +100,12 @@ TEST(MotionPlanner, GrownRobotMakesEdgesValidAtFinerResolution) {
     Rng rng(seed);
     const PlanResult r = planner->plan(p.start, p.goal, rng, 100);
     if (!r.solved) continue;  // random scenes are not solvable by construction
+    ++solved;
     expect_path_valid(r, p.scene, p.start, p.goal, 0.2 / 7);
     expect_macro_valid(r, p.scene, p.start, 0.2, 100);
   }
+  // The checks above ran on real paths (all four are solved today).
+  EXPECT_GE(solved, 3);
 }
 
 TEST(MotionPlanner, Random3DSolvesMostProblems) {

@@ -107,13 +107,42 @@ TEST(LightDarkModel, LightGivesReadingsAndGoalEnds) {
   EXPECT_TRUE(goal.next.terminal);
   EXPECT_TRUE(goal.obs.terminal);
   EXPECT_NEAR(goal.reward, 100 - 0.1, 1e-12);
-  State late = at(e.start_mean.x(), e.start_mean.y());
-  late.t = 59;
-  const Step end = m.step(late, std::span<const Move>(&east, 1), rng);
-  if (!m.lit(m.robot_position(end.next, 0))) {
-    EXPECT_TRUE(end.next.terminal);
-    EXPECT_NEAR(end.reward, -0.1 - 100, 1e-12);
-  }
+}
+
+// Reaching max_steps (60 here) ends the episode with the timeout reward, in the dark and in the
+// light alike; one step earlier it does not.
+TEST(LightDarkModel, TheLastStepOfTheHorizonEndsWithTheTimeoutReward) {
+  const Scene scene = testing::lightdark(21);
+  const LightDarkModel m(scene);
+  const auto& e = m.episode();
+  ASSERT_EQ(scene.params.max_steps, 60);
+  Rng rng(16);
+  const Move north = 2;
+  // The start mean is at least 4 from the light's x and from the goal (the episode's rules),
+  // so a step north of it (or of a point 1 below it, to stay inside the 8 x 8 bounds) is dark
+  // and short of the goal.
+  const double y = e.start_mean.y() < 4 ? e.start_mean.y() : e.start_mean.y() - 1;
+  State dark = at(e.start_mean.x(), y);
+  dark.t = 59;
+  const Step end = m.step(dark, std::span<const Move>(&north, 1), rng);
+  ASSERT_FALSE(m.lit(m.robot_position(end.next, 0)));
+  ASSERT_GT((m.robot_position(end.next, 0).head<2>() - e.goal).norm(), 1.0);
+  EXPECT_EQ(end.next.t, 60);
+  EXPECT_TRUE(end.next.terminal);
+  EXPECT_TRUE(end.obs.terminal);
+  EXPECT_NEAR(end.reward, -0.1 - 100, 1e-12);
+  dark.t = 58;
+  const Step before = m.step(dark, std::span<const Move>(&north, 1), rng);
+  EXPECT_FALSE(before.next.terminal);
+  EXPECT_NEAR(before.reward, -0.1, 1e-12);
+  // In the light the timeout ends the episode too (and the last step still reads).
+  State lit = at(e.light_x, y);
+  lit.t = 59;
+  const Step lit_end = m.step(lit, std::span<const Move>(&north, 1), rng);
+  ASSERT_TRUE(m.lit(m.robot_position(lit_end.next, 0)));
+  EXPECT_TRUE(lit_end.next.terminal);
+  EXPECT_TRUE(lit_end.obs.reading);
+  EXPECT_NEAR(lit_end.reward, -0.1 - 100, 1e-12);
 }
 
 TEST(DroneTagModel, CaptureEndsWithRewardAndObservationCarriesDrones) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "planner/cpu_clock.h"
+#include "planner/pomdp/rules.h"
 #include "planner/solvers/kit.h"
 #include "planner/solvers/lattice_planner.h"
 #include "planner/solvers/motion_adapter.h"
@@ -57,8 +59,25 @@ TEST_P(EverySolverEveryScenario, PlansAValidMacroActionDeterministically) {
     EXPECT_EQ(a.stats.simulations, 60);
     EXPECT_GT(a.stats.tree_nodes, 1);
     EXPECT_GE(a.stats.depth_reached, 1);
+    // The tree's value estimate is a discounted return of this scenario: every step costs, so
+    // it is not 0, and it lies between the worst return (a danger zone or the timeout after a
+    // whole horizon of step costs) and the goal reward.
+    const TaskParams& p = kit.model().params();
+    const double worst = -std::abs(p.danger_reward) -
+                         std::abs(pomdp::rules::LightDarkRules{}.timeout_reward) -
+                         std::abs(p.step_reward) / (1 - p.discount);
+    EXPECT_TRUE(std::isfinite(a.stats.root_value));
+    EXPECT_NE(a.stats.root_value, 0.0);
+    EXPECT_LE(a.stats.root_value, p.goal_reward);
+    EXPECT_GE(a.stats.root_value, worst);
+  } else {
+    // B-VAMP plans without a tree: one SBMP query per robot, no simulations, no estimate.
+    EXPECT_EQ(a.stats.simulations, 0);
+    EXPECT_EQ(a.stats.tree_nodes, 0);
+    EXPECT_EQ(a.stats.root_actions, 1);
+    EXPECT_EQ(a.stats.sbmp_calls, kit.model().robots());
+    EXPECT_EQ(a.stats.root_value, 0.0);
   }
-  EXPECT_TRUE(std::isfinite(a.stats.root_value));
   // A fresh solver instance agrees too (no state carried between calls).
   EXPECT_EQ(kit.make_solver(name, o)->plan(belief, Budget::sims(60), 5).action, a.action);
 }
@@ -74,18 +93,38 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(Rop, TreeDeepensAndWideningBoundsRootActions) {
   const Scene scene = testing::small_maze();
-  const PlannerKit kit = make_kit(scene, "uniform");
+  const pomdp::FreeSpace free = testing::box_free_space(scene, 0.2);
+  // The lattice SBMP, made to cost a known CPU time per query and counted, so that the
+  // solver's SBMP statistics can be checked against what the SBMP really did.
+  const PlanFn lattice = lattice_plan_fn(scene, free);
+  constexpr double kBurn = 20e-6;
+  std::int64_t queries = 0;
+  const PlanFn slow = [&](const Eigen::Vector3d& s, const Eigen::Vector3d& g, Rng& r, int k) {
+    ++queries;
+    const double t0 = thread_cpu_seconds();
+    while (thread_cpu_seconds() - t0 < kBurn) {
+    }
+    return lattice(s, g, r, k);
+  };
+  KitOptions ko;
+  ko.heuristic = "uniform";
+  const PlannerKit kit(scene, free, slow, ko);
   Rng rng(12);
   const pomdp::ParticleBelief belief = kit.initial_belief(300, rng);
   SolverOptions o = kit.default_options();
+  o.widening = true;
+  o.pw_beta = 6;
+  o.pw_alpha = 0.05;
   auto solver = kit.make_solver("rop", o);
   const Plan p = solver->plan(belief, Budget::sims(400), 1);
   EXPECT_EQ(p.stats.depth_reached, o.depth + 1);
   // At most ceil(6 * N^0.05) macro actions at the root, N < 400 when the last one was added.
   EXPECT_LE(p.stats.root_actions, int(std::ceil(6 * std::pow(400.0, 0.05))));
   EXPECT_GE(p.stats.root_actions, 2);
-  EXPECT_GT(p.stats.sbmp_calls, 0);
-  EXPECT_LE(p.stats.sbmp_seconds, p.stats.total_seconds);
+  // The statistics count every SBMP query and the CPU time spent in them.
+  EXPECT_EQ(p.stats.sbmp_calls, queries);
+  EXPECT_GE(p.stats.sbmp_seconds, kBurn * double(queries));
+  EXPECT_GE(p.stats.total_seconds, p.stats.sbmp_seconds);
 }
 
 TEST(Rop, LeafEntropyWeightLowersTheValueOfAnUncertainBelief) {
@@ -107,18 +146,29 @@ TEST(Rop, LeafEntropyWeightLowersTheValueOfAnUncertainBelief) {
 }
 
 TEST(Rop, HeadsForTheGoalWhenItsPositionIsKnown) {
-  // Known position just left of the goal in the open: the chosen macro action moves east/north.
+  // Known position three moves west of the goal in the open: east is the one move that brings
+  // the robot closer (after north, south or west three moves remain), and the chosen macro
+  // action starts with it, with or without widening.
   const Scene scene = testing::small_maze();
   const PlannerKit kit = make_kit(scene, "distance");
+  const auto& field = *kit.distance_field();
+  const Eigen::Vector3d here(14, 18, 0.5);
+  ASSERT_EQ(field.moves_to_goal(here), 3);
+  ASSERT_EQ(field.moves_to_goal(here + move_delta(Move(0), 1.0)), 2);
+  for (Move m = 1; m < 4; ++m) ASSERT_GE(field.moves_to_goal(here + move_delta(m, 1.0)), 3);
   pomdp::State s;
-  s.x[0] = 14;
-  s.x[1] = 18;
+  s.x[0] = here.x();
+  s.x[1] = here.y();
   const pomdp::ParticleBelief belief(std::vector<pomdp::State>(50, s));
-  const Plan p = kit.make_solver("rop")->plan(belief, Budget::sims(300), 2);
-  ASSERT_GT(p.action.steps(), 0);
-  const Move first = p.action.at(0);
-  EXPECT_TRUE(first == 0 || first == 2) << "first move " << int(first);
-  EXPECT_GT(p.stats.root_value, 0);
+  for (const bool widening : {true, false}) {
+    SolverOptions o = kit.default_options();
+    o.widening = widening;
+    const Plan p = kit.make_solver("rop", o)->plan(belief, Budget::sims(300), 2);
+    ASSERT_GT(p.action.steps(), 0);
+    EXPECT_EQ(p.action.at(0), Move(0)) << "first move " << move_name(p.action.at(0))
+                                       << (widening ? " with" : " without") << " widening";
+    EXPECT_GT(p.stats.root_value, 0);
+  }
 }
 
 TEST(Registry, UnknownNamesListTheValidOnes) {
