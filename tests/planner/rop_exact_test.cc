@@ -70,15 +70,28 @@ class Corridor final : public pomdp::Model {
   }
 };
 
-// The reference policy: [E] 0.5, [W] 0.3, [E, E] 0.2, whatever the target.
-const std::vector<std::pair<std::vector<Move>, double>> kReference{
-    {{0}, 0.5}, {{1}, 0.3}, {{0, 0}, 0.2}};
+// A reference policy: macro actions (moves 0 = E, 1 = W) and their probabilities, whatever the
+// target.
+using Reference = std::vector<std::pair<std::vector<Move>, double>>;
+// [E] 0.5, [W] 0.3, [E, E] 0.2.
+const Reference kReference{{{0}, 0.5}, {{1}, 0.3}, {{0, 0}, 0.2}};
+// Ten macro actions of one to three moves: more than the widening cap of 6 at first.
+const Reference kTen{{{0}, 0.22},      {{1}, 0.08},      {{0, 0}, 0.15},    {{0, 1}, 0.05},
+                     {{1, 0}, 0.05},   {{1, 1}, 0.05},   {{0, 0, 0}, 0.15}, {{0, 0, 1}, 0.1},
+                     {{1, 0, 0}, 0.1}, {{0, 1, 0}, 0.05}};
 
-SbmpResult reference_plan(const Eigen::Vector3d&, const Eigen::Vector3d&, Rng& rng, int) {
-  double u = rng.uniform();
-  for (const auto& [moves, p] : kReference)
-    if ((u -= p) <= 0) return {true, MacroAction{1, moves}};
-  return {true, MacroAction{1, kReference.back().first}};
+// The same ten with one dominant: a run of proposals repeats it before it finds four distinct.
+const Reference kSkewed{{{0}, 0.55},       {{1}, 0.05},      {{0, 0}, 0.05},    {{0, 1}, 0.05},
+                        {{1, 0}, 0.05},    {{1, 1}, 0.05},   {{0, 0, 0}, 0.05}, {{0, 0, 1}, 0.05},
+                        {{1, 0, 0}, 0.05}, {{0, 1, 0}, 0.05}};
+
+PlanFn reference_plan(const Reference& reference) {
+  return [reference](const Eigen::Vector3d&, const Eigen::Vector3d&, Rng& rng, int) {
+    double u = rng.uniform();
+    for (const auto& [moves, p] : reference)
+      if ((u -= p) <= 0) return SbmpResult{true, MacroAction{1, moves}};
+    return SbmpResult{true, MacroAction{1, reference.back().first}};
+  };
 }
 
 double leaf(double x) {
@@ -113,10 +126,11 @@ void enumerate(int cell, const std::vector<Move>& moves, std::size_t k, double p
   }
 }
 
-double exact_value(const Belief& b, int depth, int depth_limit);
+double exact_value(const Belief& b, int depth, int depth_limit, const Reference& reference);
 
 // R(b, a) + gamma^|a| sum_o P(o | a, b) V(tau(b, a, o)).
-double exact_q(const Belief& b, const std::vector<Move>& moves, int depth, int depth_limit) {
+double exact_q(const Belief& b, const std::vector<Move>& moves, int depth, int depth_limit,
+               const Reference& reference = kReference) {
   double r = 0;
   std::map<std::pair<int, bool>, Belief> children;  // key: (last reading, terminal)
   for (const auto& [s, p] : b) {
@@ -132,12 +146,13 @@ double exact_q(const Belief& b, const std::vector<Move>& moves, int depth, int d
     double po = 0;
     for (const auto& [s, p] : child) po += p;
     for (auto& [s, p] : child) p /= po;
-    future += po * exact_value(child, depth + 1, depth_limit);
+    future += po * exact_value(child, depth + 1, depth_limit, reference);
   }
   return r + std::pow(kGamma, double(moves.size())) * future;
 }
 
-double exact_value(const Belief& b, int depth, int depth_limit) {
+double exact_value(const Belief& b, int depth, int depth_limit,
+                   const Reference& reference = kReference) {
   if (b.begin()->first.second) return 0;  // terminal beliefs are worth nothing more
   if (depth > depth_limit) {
     double v = 0;
@@ -145,8 +160,8 @@ double exact_value(const Belief& b, int depth, int depth_limit) {
     return v;
   }
   double w = 0;
-  for (const auto& [moves, p] : kReference)
-    w += p * std::exp(kEta * exact_q(b, moves, depth, depth_limit));
+  for (const auto& [moves, p] : reference)
+    w += p * std::exp(kEta * exact_q(b, moves, depth, depth_limit, reference));
   return std::log(w) / kEta;
 }
 
@@ -155,7 +170,7 @@ struct Fixture {
   std::unique_ptr<Corridor> model;
   std::shared_ptr<heuristics::TargetSampler> targets;
   SolverContext context;
-  Fixture() {
+  explicit Fixture(const Reference& reference = kReference) {
     scene.bounds.hi = {4, 1, 1};
     scene.params.discount = kGamma;
     scene.regions.push_back(make_region(RegionKind::Goal, {4, 0, 0}, {0.1, 0.1, 0.1}));
@@ -166,48 +181,131 @@ struct Fixture {
     targets = std::make_shared<heuristics::TargetSampler>(*model, free, "uniform",
                                                           heuristics::TargetOptions{});
     context.model = model.get();
-    context.sbmp = reference_plan;
+    context.sbmp = reference_plan(reference);
     context.value = std::make_shared<LeafValue>();
     context.targets = targets;
   }
 };
 
+// The belief: uniform on {1, 2}, as particles and exactly.
+const pomdp::ParticleBelief& two_cells() {
+  static const pomdp::ParticleBelief b = [] {
+    std::vector<State> ps(2);
+    ps[0].x[0] = 1;
+    ps[1].x[0] = 2;
+    return pomdp::ParticleBelief(ps);
+  }();
+  return b;
+}
+const Belief kTwoCells{{{1, false}, 0.5}, {{2, false}, 0.5}};
+
 TEST(RopExact, RootEstimatesConvergeToTheExactReferenceBackup) {
-  Fixture f;
+  // Three reference actions, fewer than the widening cap: with or without widening every
+  // proposal becomes a child, and the estimates converge to the same backup.
+  for (const bool widening : {true, false}) {
+    SCOPED_TRACE(widening ? "widening" : "no widening");
+    Fixture f;
+    SolverOptions o;
+    o.eta = kEta;
+    o.depth = 1;  // depths 0 and 1 are expanded, depth-2 nodes are leaves
+    o.widening = widening;
+    RefSolver solver(f.context, o, RefSolver::Reference::Sbmp);
+    const pomdp::ParticleBelief& b = two_cells();
+    const Belief& exact_b = kTwoCells;
+    const double v_exact = exact_value(exact_b, 0, 1);
+
+    std::vector<double> errors;
+    for (std::int64_t sims : {300, 30000}) {
+      const Plan plan = solver.plan(b, Budget::sims(sims), 7);
+      const RefTree& t = solver.tree();
+      errors.push_back(std::abs(t.history(0).V - v_exact));
+      if (sims < 30000) continue;
+      EXPECT_NEAR(t.history(0).V, v_exact, 0.05) << "root value after " << sims << " simulations";
+      // Each root action's Q and its share of the visits (the reference probability).
+      for (int a : t.history(0).actions) {
+        const auto& moves = t.action(a).action.moves;
+        double p_ref = 0;
+        for (const auto& [m, p] : kReference)
+          if (m == moves) p_ref = p;
+        EXPECT_NEAR(double(t.action(a).n) / double(t.history(0).n), p_ref, 0.02);
+        EXPECT_NEAR(t.q(a), exact_q(exact_b, moves, 0, 1), 0.15) << "moves " << moves.size();
+      }
+      EXPECT_EQ(plan.stats.root_actions, 3);
+      EXPECT_EQ(plan.stats.depth_reached, 2);
+    }
+    // More simulations, a smaller error (the estimator is consistent, not unbiased).
+    EXPECT_LT(errors[1], 0.5 * errors[0]);
+  }
+}
+
+// Ten reference actions, more than the widening cap would keep: Algorithm 2 without widening
+// samples the reference at every visit, so every one of them becomes a child, visited in its
+// reference proportion, and the root value converges to the backup over all ten.
+TEST(RopExact, TenReferenceActionsWithoutWideningConvergeToTheExactBackup) {
+  Fixture f(kTen);
   SolverOptions o;
   o.eta = kEta;
-  o.depth = 1;  // depths 0 and 1 are expanded, depth-2 nodes are leaves
+  o.depth = 1;
+  o.widening = false;
   RefSolver solver(f.context, o, RefSolver::Reference::Sbmp);
-  const pomdp::ParticleBelief belief({f.model->sample_initial(*std::make_unique<Rng>(1)), State{}});
-  // The belief: uniform on {1, 2}, as particles.
-  std::vector<State> ps(2);
-  ps[0].x[0] = 1;
-  ps[1].x[0] = 2;
-  const pomdp::ParticleBelief b(ps);
-  const Belief exact_b{{{1, false}, 0.5}, {{2, false}, 0.5}};
-  const double v_exact = exact_value(exact_b, 0, 1);
-
-  std::vector<double> errors;
-  for (std::int64_t sims : {300, 30000}) {
-    const Plan plan = solver.plan(b, Budget::sims(sims), 7);
-    const RefTree& t = solver.tree();
-    errors.push_back(std::abs(t.history(0).V - v_exact));
-    if (sims < 30000) continue;
-    EXPECT_NEAR(t.history(0).V, v_exact, 0.05) << "root value after " << sims << " simulations";
-    // Each root action's Q and its share of the visits (the reference probability).
-    for (int a : t.history(0).actions) {
-      const auto& moves = t.action(a).action.moves;
-      double p_ref = 0;
-      for (const auto& [m, p] : kReference)
-        if (m == moves) p_ref = p;
-      EXPECT_NEAR(double(t.action(a).n) / double(t.history(0).n), p_ref, 0.02);
-      EXPECT_NEAR(t.q(a), exact_q(exact_b, moves, 0, 1), 0.15) << "moves " << moves.size();
-    }
-    EXPECT_EQ(plan.stats.root_actions, 3);
-    EXPECT_EQ(plan.stats.depth_reached, 2);
+  constexpr std::int64_t kSims = 30000;
+  const Plan plan = solver.plan(two_cells(), Budget::sims(kSims), 8);
+  const RefTree& t = solver.tree();
+  EXPECT_EQ(plan.stats.root_actions, 10);
+  // One reference sample (one SBMP call) per expanded visit: the root's and each depth-1
+  // node's, unless the root's macro action ended the episode.
+  EXPECT_GE(plan.stats.sbmp_calls, kSims + kSims / 2);
+  EXPECT_LE(plan.stats.sbmp_calls, 2 * kSims);
+  for (int a : t.history(0).actions) {
+    const auto& moves = t.action(a).action.moves;
+    double p_ref = 0;
+    for (const auto& [m, p] : kTen)
+      if (m == moves) p_ref = p;
+    EXPECT_NEAR(double(t.action(a).n) / double(kSims), p_ref, 0.012) << moves.size() << " moves";
+    EXPECT_NEAR(t.q(a), exact_q(kTwoCells, moves, 0, 1, kTen), 0.25) << moves.size() << " moves";
   }
-  // More simulations, a smaller error (the estimator is consistent, not unbiased).
-  EXPECT_LT(errors[1], 0.5 * errors[0]);
+  EXPECT_NEAR(t.history(0).V, exact_value(kTwoCells, 0, 1, kTen), 0.1);
+}
+
+// The widening path at its cap (pw_alpha 0: at most pw_beta children, ever). The reference is
+// sampled until four distinct macro actions are children (a repeated proposal adds to its
+// child's reference weight), then never again: every later visit draws a child in proportion
+// to its reference weight. So the SBMP calls are the reference weights' sum, the visits follow
+// the weights, and the root value is the backup over the four children with the weights as
+// their reference probabilities.
+TEST(RopExact, AtTheWideningCapChildrenAreDrawnByReferenceWeight) {
+  Fixture f(kSkewed);
+  SolverOptions o;
+  o.eta = kEta;
+  o.depth = 0;  // the root's children are leaves: each Q(ha) is exact to compute
+  o.widening = true;
+  o.pw_beta = 4;
+  o.pw_alpha = 0;
+  RefSolver solver(f.context, o, RefSolver::Reference::Sbmp);
+  constexpr std::int64_t kSims = 20000;
+  const Plan plan = solver.plan(two_cells(), Budget::sims(kSims), 12);
+  const RefTree& t = solver.tree();
+  ASSERT_EQ(plan.stats.root_actions, 4);
+  double total = 0, lo = 1e9, hi = 0;
+  for (int a : t.history(0).actions) {
+    const double w = t.action(a).ref_weight;
+    total += w;
+    lo = std::min(lo, w);
+    hi = std::max(hi, w);
+  }
+  EXPECT_EQ(double(plan.stats.sbmp_calls), total);
+  ASSERT_GE(hi, 2 * lo) << "this seed's weights should differ, or the test below cannot fail";
+  double w_exact = 0;
+  for (int a : t.history(0).actions) {
+    const double share = t.action(a).ref_weight / total;
+    const auto& moves = t.action(a).action.moves;
+    // sd of a share below sqrt(0.25 / 20000) = 0.0035; the tolerance is four of them.
+    EXPECT_NEAR(double(t.action(a).n) / double(kSims), share, 0.014) << moves.size() << " moves";
+    const double q = exact_q(kTwoCells, moves, 0, 0, kSkewed);
+    EXPECT_NEAR(t.q(a), q, 0.1) << moves.size() << " moves";
+    w_exact += share * std::exp(kEta * q);
+  }
+  EXPECT_NEAR(t.history(0).V, std::log(w_exact) / kEta, 0.05);
 }
 
 }  // namespace
