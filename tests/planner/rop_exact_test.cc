@@ -2,6 +2,7 @@
 // can be computed exactly by enumeration: the tree's root estimates must converge to it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <vector>
@@ -265,6 +266,18 @@ TEST(RopExact, TenReferenceActionsWithoutWideningConvergeToTheExactBackup) {
     EXPECT_NEAR(t.q(a), exact_q(kTwoCells, moves, 0, 1, kTen), 0.25) << moves.size() << " moves";
   }
   EXPECT_NEAR(t.history(0).V, exact_value(kTwoCells, 0, 1, kTen), 0.1);
+  // The executed macro action maximises pi*(a | b) ∝ pi_ref(a) exp(eta Q(a)) by the exact
+  // values, which is not the reference's most likely action ([E]) here.
+  std::vector<double> log_pi;
+  for (const auto& [m, p] : kTen)
+    log_pi.push_back(std::log(p) + kEta * exact_q(kTwoCells, m, 0, 1, kTen));
+  const std::size_t best =
+      std::size_t(std::max_element(log_pi.begin(), log_pi.end()) - log_pi.begin());
+  std::vector<double> rest = log_pi;
+  rest.erase(rest.begin() + std::ptrdiff_t(best));
+  ASSERT_GT(log_pi[best], *std::max_element(rest.begin(), rest.end()) + 0.1) << "a clear best";
+  ASSERT_NE(kTen[best].first, kTen[0].first);
+  EXPECT_EQ(plan.action.moves, kTen[best].first);
 }
 
 // The widening path at its cap (pw_alpha 0: at most pw_beta children, ever). The reference is
