@@ -4,6 +4,14 @@
 // for robots exactly touching an obstacle. Touching always counts as overlapping.
 #pragma once
 
+// Both checkers must round alike, so no translation unit may fuse the kernels' multiply-adds:
+// planner/CMakeLists.txt compiles everything that links the planner with -ffp-contract=off and
+// defines this macro beside it.
+#ifndef ROPRAS3_FP_CONTRACT_OFF
+#error \
+    "planner/motion/kernels.h needs -ffp-contract=off (link ropras3_planner, see planner/CMakeLists.txt)"
+#endif
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -83,6 +91,15 @@ T sq_excess(const T& dx, const T& dy, const T& dz, const Eigen::Vector3d& h) {
   const T gx = vmax(T(0.0), vabs(dx) - h.x());
   const T gy = vmax(T(0.0), vabs(dy) - h.y());
   const T gz = vmax(T(0.0), vabs(dz) - h.z());
+  return gx * gx + gy * gy + gz * gz;
+}
+
+// The same with the half-extents per lane (obstacles in the lanes, one centre broadcast).
+template <class T>
+T sq_excess(const T& dx, const T& dy, const T& dz, const T& hx, const T& hy, const T& hz) {
+  const T gx = vmax(T(0.0), vabs(dx) - hx);
+  const T gy = vmax(T(0.0), vabs(dy) - hy);
+  const T gz = vmax(T(0.0), vabs(dz) - hz);
   return gx * gx + gy * gy + gz * gz;
 }
 

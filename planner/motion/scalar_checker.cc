@@ -39,6 +39,23 @@ double config_distance(std::span<const double> a, std::span<const double> b) {
   return std::sqrt(s);
 }
 
+int motion_segments(double length, double resolution, const char* who) {
+  if (!(resolution > 0))
+    throw std::invalid_argument(fmt::format("{}: resolution = {} must be > 0", who, resolution));
+  const double n = std::ceil(length / resolution);
+  if (!(n <= double(1 << 30)))
+    throw std::invalid_argument(
+        fmt::format("{}: a motion of length {} at resolution {} needs more than 2^30 samples", who,
+                    length, resolution));
+  return int(n);
+}
+
+bool all_finite(std::span<const double> q) {
+  for (double v : q)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
 namespace {
 Eigen::Vector3d lerp3(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t) {
   return {kernel::lerp(a.x(), b.x(), t), kernel::lerp(a.y(), b.y(), t),
@@ -60,8 +77,10 @@ bool ScalarChecker::in_bounds(const Eigen::Vector3d& c) const {
   const Eigen::Vector3d ext =
       robot_.shape == RobotShape::Box ? robot_.half : Eigen::Vector3d::Constant(robot_.radius);
   const int n = robot_.dims == 2 ? 2 : 3;
+  // Written as the comparisons that hold inside, so NaN coordinates are out (and infinite
+  // ones fail a comparison).
   for (int i = 0; i < n; ++i)
-    if (c[i] - ext[i] < bounds_.lo[i] || c[i] + ext[i] > bounds_.hi[i]) return false;
+    if (!(c[i] - ext[i] >= bounds_.lo[i]) || !(c[i] + ext[i] <= bounds_.hi[i])) return false;
   return true;
 }
 
@@ -134,8 +153,12 @@ bool ScalarChecker::team_motion_valid(std::span<const double> a, std::span<const
   if (!(resolution > 0))
     throw std::invalid_argument(
         fmt::format("team_motion_valid: resolution = {} must be > 0", resolution));
+  for (int r = 0; r < robot_.count; ++r)
+    if (!in_bounds({a[3 * r], a[3 * r + 1], a[3 * r + 2]}) ||
+        !in_bounds({b[3 * r], b[3 * r + 1], b[3 * r + 2]}))
+      return false;
+  const int n = motion_segments(config_distance(a, b), resolution, "team_motion_valid");
   if (!valid_team(a) || !valid_team(b)) return false;
-  const int n = int(std::ceil(config_distance(a, b) / resolution));
   std::vector<double> q(a.size());
   for (int i = 1; i < n; ++i) {
     for (std::size_t c = 0; c < q.size(); ++c) q[c] = kernel::lerp(a[c], b[c], double(i) / n);
@@ -149,8 +172,9 @@ bool ScalarChecker::motion_valid(const Eigen::Vector3d& a, const Eigen::Vector3d
   if (!(resolution > 0))
     throw std::invalid_argument(
         fmt::format("motion_valid: resolution = {} must be > 0", resolution));
-  if (!valid(a) || !valid(b)) return false;
-  const int n = int(std::ceil((b - a).norm() / resolution));
+  if (!in_bounds(a) || !in_bounds(b)) return false;
+  const int n = motion_segments((b - a).norm(), resolution, "motion_valid");
+  if (hits_obstacle(a) || hits_obstacle(b)) return false;
   for (int i = 1; i < n; ++i)
     if (!valid(lerp3(a, b, double(i) / n))) return false;
   return true;

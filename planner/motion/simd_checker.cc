@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -14,44 +15,73 @@ namespace ropras3::planner::motion {
 namespace {
 
 using Eigen::Vector3d;
-using P = kernel::P3<Lanes>;
 
 enum Kind { kAabb = 0, kObb = 1, kSphere = 2, kCapsule = 3, kCylinder = 4 };
 
 // The broad phase is conservative: bounding boxes grow by more than any rounding of the
-// sample points could move them, so it never drops an obstacle the kernels would report.
+// sample points (or of the slab test's parameters) could move them, so it never drops an
+// obstacle the kernels would report.
 Vector3d slack(const Vector3d& v) {
   return (1e-9 + 1e-12 * v.array().abs()).matrix();
 }
 
+// Grid size: about this many cells per obstacle (measured in bench_motion: finer grids gather
+// fewer candidates per motion but visit more cells), within these caps.
+constexpr double kCellsPerObstacle = 8;
+constexpr double kMaxCells = 1 << 18;
+constexpr int kMaxCellsPerAxis = 1024;
+constexpr int kMaxTeam = 8;
+
 const Lanes kLaneIndex([](auto i) { return double(i); });
 
-P lerp(const Vector3d& a, const Vector3d& b, const Lanes& t) {
-  return {kernel::lerp(a.x(), b.x(), t), kernel::lerp(a.y(), b.y(), t),
-          kernel::lerp(a.z(), b.z(), t)};
+bool finite3(const Vector3d& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+// Whether the segment a + t u, t in [0, 1], meets the box [lo, hi] (slab test). A NaN
+// parameter (u tiny enough that a division overflows against a zero) keeps the box.
+bool segment_meets_box(const Vector3d& a, const Vector3d& u, const Vector3d& lo,
+                       const Vector3d& hi) {
+  double t0 = 0, t1 = 1;
+  for (int i = 0; i < 3; ++i) {
+    if (u[i] == 0) {
+      if (a[i] < lo[i] || a[i] > hi[i]) return false;
+      continue;
+    }
+    double ta = (lo[i] - a[i]) / u[i], tb = (hi[i] - a[i]) / u[i];
+    if (ta > tb) std::swap(ta, tb);
+    if (ta > t0) t0 = ta;
+    if (tb < t1) t1 = tb;
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+bool boxes_meet(const Vector3d& alo, const Vector3d& ahi, const Vector3d& blo,
+                const Vector3d& bhi) {
+  return (alo.array() <= bhi.array()).all() && (blo.array() <= ahi.array()).all();
+}
+
+Vector3d robot_of(std::span<const double> q, int r) {
+  return {q[3 * r], q[3 * r + 1], q[3 * r + 2]};
 }
 
 }  // namespace
 
-void SimdChecker::CullBoxes::add(const Vector3d& l, const Vector3d& h) {
-  for (int i = 0; i < 3; ++i) {
-    lo[i].push_back(l[i]);
-    hi[i].push_back(h[i]);
-  }
-  ++count;
-}
-
-void SimdChecker::CullBoxes::pad() {
-  // Empty boxes (lo > hi) never overlap a query.
-  while (lo[0].size() % kLanes != 0)
-    for (int i = 0; i < 3; ++i) {
-      lo[i].push_back(std::numeric_limits<double>::infinity());
-      hi[i].push_back(-std::numeric_limits<double>::infinity());
-    }
+int SimdChecker::Grid::coord(double v, int axis) const {
+  const double f = (v - origin[axis]) * inv[axis];
+  if (!(f > 0)) return 0;  // below the grid (or NaN)
+  if (f >= double(n[axis] - 1)) return n[axis] - 1;
+  return int(f);
 }
 
 void SimdChecker::add_cull(int kind, const Vector3d& lo, const Vector3d& hi) {
-  cull_[kind].add(lo - extent_ - slack(lo), hi + extent_ + slack(hi));
+  cull_[kind].lo.push_back(lo - extent_ - slack(lo));
+  cull_[kind].hi.push_back(hi + extent_ + slack(hi));
+}
+
+std::size_t SimdChecker::kind_size(int kind) const {
+  return cull_[kind].lo.size();
 }
 
 SimdChecker::SimdChecker(const Scene& scene, bool broad_phase)
@@ -90,47 +120,153 @@ SimdChecker::SimdChecker(const Scene& scene, bool broad_phase)
                c.radius * std::sqrt(std::max(0.0, 1 - c.axis[i] * c.axis[i]));
     add_cull(kCylinder, c.center - ext, c.center + ext);
   }
-  for (auto& k : cull_) k.pad();
+  build_grid();
 }
 
-void SimdChecker::gather(const Vector3d& lo, const Vector3d& hi, Candidates& out, bool cull) const {
+void SimdChecker::build_grid() {
+  Grid& g = grid_;
+  std::size_t obstacles = 0;
+  for (int k = 0; k < kKinds; ++k) obstacles += kind_size(k);
+  const int dims = robot_.dims == 2 ? 2 : 3;
+  g.origin = bounds_.lo;
+  const Vector3d size = bounds_.hi - bounds_.lo;
+  if (broad_phase_ && obstacles > 0 && (size.head(dims).array() > 0).all()) {
+    double volume = 1;
+    for (int a = 0; a < dims; ++a) volume *= size[a];
+    const double cells = std::clamp(kCellsPerObstacle * double(obstacles), 1.0, kMaxCells);
+    const double edge = std::pow(volume / cells, 1.0 / dims);
+    for (int a = 0; a < dims; ++a) {
+      g.n[a] = int(std::clamp(std::ceil(size[a] / edge), 1.0, double(kMaxCellsPerAxis)));
+      g.inv[a] = g.n[a] / size[a];
+    }
+  }
+  const std::size_t cells = std::size_t(g.n[0]) * g.n[1] * g.n[2];
+  for (int k = 0; k < kKinds; ++k) {
+    const std::size_t count = kind_size(k);
+    if (count == 0) continue;
+    std::vector<std::array<int, 3>> last(count);
+    g.first[k].resize(count);
+    std::vector<std::uint32_t> per_cell(cells + 1, 0);
+    for (std::size_t i = 0; i < count; ++i)
+      for (int a = 0; a < 3; ++a) {
+        g.first[k][i][a] = g.coord(cull_[k].lo[i][a], a);
+        last[i][a] = g.coord(cull_[k].hi[i][a], a);
+      }
+    auto for_cells = [&](std::size_t i, auto f) {
+      for (int z = g.first[k][i][2]; z <= last[i][2]; ++z)
+        for (int y = g.first[k][i][1]; y <= last[i][1]; ++y)
+          for (int x = g.first[k][i][0]; x <= last[i][0]; ++x) f(g.cell(x, y, z));
+    };
+    for (std::size_t i = 0; i < count; ++i) for_cells(i, [&](int c) { ++per_cell[c + 1]; });
+    for (std::size_t c = 0; c < cells; ++c) per_cell[c + 1] += per_cell[c];
+    g.start[k] = per_cell;
+    g.items[k].resize(per_cell[cells]);
+    for (std::size_t i = 0; i < count; ++i)
+      for_cells(i, [&](int c) { g.items[k][per_cell[c]++] = std::uint32_t(i); });
+  }
+  // The axis-aligned boxes of each cell as padded coordinate arrays (padding never overlaps).
+  g.aabb_start.assign(cells + 1, 0);
+  if (!aabbs_.empty() && broad_phase_) {
+    for (std::size_t c = 0; c < cells; ++c) {
+      const std::uint32_t m = g.start[kAabb][c + 1] - g.start[kAabb][c];
+      g.aabb_start[c + 1] = g.aabb_start[c] + (m + kLanes - 1) / kLanes * kLanes;
+    }
+    for (auto& v : g.aabb) v.assign(g.aabb_start[cells], 0.0);
+    for (int a = 0; a < 3; ++a) std::fill(g.aabb[a].begin(), g.aabb[a].end(), 1e300);
+    for (std::size_t c = 0; c < cells; ++c) {
+      std::uint32_t out = g.aabb_start[c];
+      for (std::uint32_t j = g.start[kAabb][c]; j < g.start[kAabb][c + 1]; ++j, ++out) {
+        const AabbObs& o = aabbs_[g.items[kAabb][j]];
+        for (int a = 0; a < 3; ++a) {
+          g.aabb[a][out] = o.center[a];
+          g.aabb[3 + a][out] = o.limit[a];
+        }
+      }
+    }
+  }
+}
+
+template <class Keep>
+void SimdChecker::gather_cells(const Vector3d& lo, const Vector3d& hi, Keep keep, Candidates& out,
+                               int first_kind) const {
+  const Grid& g = grid_;
+  const int x0 = g.coord(lo.x(), 0), x1 = g.coord(hi.x(), 0);
+  const int y0 = g.coord(lo.y(), 1), y1 = g.coord(hi.y(), 1);
+  const int z0 = g.coord(lo.z(), 2), z1 = g.coord(hi.z(), 2);
   int n = 0;
   for (int kind = 0; kind < kKinds; ++kind) {
     out.begin[kind] = n;
     out.all[kind] = false;
-    const CullBoxes& cb = cull_[kind];
-    if (!cull || !broad_phase_) {
-      out.all[kind] = cb.count > 0;
+    if (kind < first_kind || kind_size(kind) == 0) continue;
+    if (!broad_phase_) {
+      out.all[kind] = true;
       continue;
     }
-    for (std::size_t i = 0; i < cb.lo[0].size(); i += kLanes) {
-      LaneMask m(true);
-      for (int a = 0; a < 3; ++a) {
-        const Lanes l(&cb.lo[a][i], stdx::element_aligned), h(&cb.hi[a][i], stdx::element_aligned);
-        m = m && l <= hi[a] && h >= lo[a];
-      }
-      if (stdx::none_of(m)) continue;
-      for (int k = 0; k < kLanes; ++k) {
-        if (!m[k]) continue;
-        if (n == Candidates::kCapacity) {
-          out.all[kind] = true;
-          break;
+    const auto& start = g.start[kind];
+    const auto& items = g.items[kind];
+    const auto& first = g.first[kind];
+    for (int z = z0; z <= z1 && !out.all[kind]; ++z)
+      for (int y = y0; y <= y1 && !out.all[kind]; ++y)
+        for (int x = x0; x <= x1 && !out.all[kind]; ++x) {
+          const int c = g.cell(x, y, z);
+          for (std::uint32_t j = start[c]; j < start[c + 1]; ++j) {
+            const std::uint32_t i = items[j];
+            // Listed once: at the query cell nearest the obstacle's lowest corner.
+            if (std::max(x0, first[i][0]) != x || std::max(y0, first[i][1]) != y ||
+                std::max(z0, first[i][2]) != z)
+              continue;
+            if (!keep(cull_[kind].lo[i], cull_[kind].hi[i])) continue;
+            if (n == Candidates::kCapacity) {
+              out.all[kind] = true;
+              break;
+            }
+            out.index[n++] = i;
+          }
         }
-        out.index[n++] = std::uint32_t(i + k);
-      }
-      if (out.all[kind]) break;
-    }
     if (out.all[kind]) n = out.begin[kind];
   }
   out.begin[kKinds] = n;
 }
 
+void SimdChecker::gather(const Vector3d& lo, const Vector3d& hi, Candidates& out) const {
+  gather_cells(
+      lo, hi, [&](const Vector3d& l, const Vector3d& h) { return boxes_meet(l, h, lo, hi); }, out);
+}
+
+void SimdChecker::gather_segment(const Vector3d& a, const Vector3d& b, Candidates& out) const {
+  const Vector3d u = b - a;
+  gather_cells(
+      a.cwiseMin(b), a.cwiseMax(b),
+      [&](const Vector3d& l, const Vector3d& h) { return segment_meets_box(a, u, l, h); }, out);
+}
+
+// NaN-safe: "in" is written as the comparisons that hold, so a NaN coordinate is out.
+bool SimdChecker::in_bounds(const Vector3d& c) const {
+  const int n = robot_.dims == 2 ? 2 : 3;
+  for (int i = 0; i < n; ++i)
+    if (!(c[i] - extent_[i] >= bounds_.lo[i]) || !(c[i] + extent_[i] <= bounds_.hi[i]))
+      return false;
+  return true;
+}
+
+// Inside the bounds by more than rounding of a sample point between two such ends could undo.
+bool SimdChecker::inside_by_slack(const Vector3d& c) const {
+  const int n = robot_.dims == 2 ? 2 : 3;
+  for (int i = 0; i < n; ++i) {
+    const double s = 1e-9 + 1e-12 * (std::abs(c[i]) + extent_[i] + std::abs(bounds_.lo[i]) +
+                                     std::abs(bounds_.hi[i]));
+    if (!(c[i] - extent_[i] - bounds_.lo[i] > s) || !(bounds_.hi[i] - c[i] - extent_[i] > s))
+      return false;
+  }
+  return true;
+}
+
 LaneMask SimdChecker::out_of_bounds(const P& p) const {
-  LaneMask m = p.x - extent_.x() < bounds_.lo.x() || p.x + extent_.x() > bounds_.hi.x() ||
-               p.y - extent_.y() < bounds_.lo.y() || p.y + extent_.y() > bounds_.hi.y();
+  LaneMask in = p.x - extent_.x() >= bounds_.lo.x() && p.x + extent_.x() <= bounds_.hi.x() &&
+                p.y - extent_.y() >= bounds_.lo.y() && p.y + extent_.y() <= bounds_.hi.y();
   if (robot_.dims == 3)
-    m = m || p.z - extent_.z() < bounds_.lo.z() || p.z + extent_.z() > bounds_.hi.z();
-  return m;
+    in = in && p.z - extent_.z() >= bounds_.lo.z() && p.z + extent_.z() <= bounds_.hi.z();
+  return !in;
 }
 
 // Runs body(i) for each candidate obstacle index of one kind; stops when it returns true.
@@ -225,26 +361,83 @@ LaneMask SimdChecker::invalid(const P& p, const Candidates& cand, bool any_exit)
 }
 
 bool SimdChecker::valid(const Vector3d& c) const {
+  if (!finite3(c) || !in_bounds(c)) return false;
+  const bool cell_boxes = broad_phase_ && !aabbs_.empty();
+  if (cell_boxes) {
+    // The cell's axis-aligned boxes, kLanes at a time against the one centre (the kernels'
+    // arithmetic, with the obstacles in the lanes instead of the centres).
+    const Grid& g = grid_;
+    const int cell = g.cell(g.coord(c.x(), 0), g.coord(c.y(), 1), g.coord(c.z(), 2));
+    const Lanes px(c.x()), py(c.y()), pz(c.z());
+    const double rr = robot_.radius * robot_.radius;
+    for (std::uint32_t j = g.aabb_start[cell]; j < g.aabb_start[cell + 1]; j += kLanes) {
+      auto load = [&](int a) { return Lanes(&g.aabb[a][j], stdx::element_aligned); };
+      const Lanes dx = px - load(0), dy = py - load(1), dz = pz - load(2);
+      const Lanes lx = load(3), ly = load(4), lz = load(5);
+      const LaneMask hit =
+          robot_.shape == RobotShape::Box
+              ? LaneMask(kernel::vabs(dx) <= lx && kernel::vabs(dy) <= ly && kernel::vabs(dz) <= lz)
+              : LaneMask(kernel::sq_excess(dx, dy, dz, lx, ly, lz) <= rr);
+      if (stdx::any_of(hit)) return false;
+    }
+  }
+  // The other kinds (all of them without the broad phase) through the candidate kernels.
   Candidates cand;
-  gather(c, c, cand);
+  gather_cells(
+      c, c,
+      [&](const Vector3d& l, const Vector3d& h) {
+        return (l.array() <= c.array()).all() && (c.array() <= h.array()).all();
+      },
+      cand, cell_boxes ? kAabb + 1 : kAabb);
+  if (cand.count() == 0 && !cand.any_all()) return true;
   return stdx::none_of(invalid(P{Lanes(c.x()), Lanes(c.y()), Lanes(c.z())}, cand, true));
 }
 
 void SimdChecker::valid_many(const double* xs, const double* ys, const double* zs, std::size_t n,
                              bool* out) const {
-  Candidates cand;
-  for (std::size_t i = 0; i < n; i += kLanes) {
-    const std::size_t m = std::min<std::size_t>(kLanes, n - i);
-    // Short final batches repeat their last centre in the spare lanes.
-    P p{Lanes([&](auto k) { return xs[i + std::min<std::size_t>(k, m - 1)]; }),
-        Lanes([&](auto k) { return ys[i + std::min<std::size_t>(k, m - 1)]; }),
-        Lanes([&](auto k) { return zs[i + std::min<std::size_t>(k, m - 1)]; })};
-    const Vector3d lo(stdx::hmin(p.x), stdx::hmin(p.y), stdx::hmin(p.z));
-    const Vector3d hi(stdx::hmax(p.x), stdx::hmax(p.y), stdx::hmax(p.z));
-    gather(lo, hi, cand);
-    const LaneMask bad = invalid(p, cand, false);
-    for (std::size_t k = 0; k < m; ++k) out[i + k] = !bad[k];
+  // States spread over the map share few obstacles, so each is tested against its own cell,
+  // the lanes running over that cell's obstacles.
+  for (std::size_t i = 0; i < n; ++i) out[i] = valid(Vector3d(xs[i], ys[i], zs[i]));
+}
+
+SimdChecker::P SimdChecker::samples(const Vector3d& a, const Vector3d& b, int n, const Lanes& idx) {
+  const Lanes t = n > 0 ? Lanes(idx / double(n)) : Lanes(0.0);
+  P p{kernel::lerp(a.x(), b.x(), t), kernel::lerp(a.y(), b.y(), t), kernel::lerp(a.z(), b.z(), t)};
+  const LaneMask at_end = idx == double(n);
+  stdx::where(at_end, p.x) = b.x();
+  stdx::where(at_end, p.y) = b.y();
+  stdx::where(at_end, p.z) = b.z();
+  return p;
+}
+
+// Sample points 0..n; lane k owns the chunk [k * stride, (k + 1) * stride) and walks it from
+// its far end back towards its start.
+bool SimdChecker::samples_valid(const Vector3d& a, const Vector3d& b, int n, const Candidates& cand,
+                                std::uint64_t* states) const {
+  const int stride = (n + kLanes) / kLanes;
+  const Lanes first = kLaneIndex * double(stride) + double(stride - 1);
+  for (int j = 0; j < stride; ++j) {
+    const Lanes idx = kernel::vmin(first - double(j), Lanes(double(n)));
+    if (states) *states += kLanes;
+    if (stdx::any_of(invalid(samples(a, b, n, idx), cand, true))) return false;
   }
+  return true;
+}
+
+int SimdChecker::first_invalid(const Vector3d& a, const Vector3d& b, int n, int limit,
+                               const Candidates& cand, std::uint64_t* states) const {
+  for (int base = 0; base <= n && base < limit; base += kLanes) {
+    const Lanes idx = kernel::vmin(kLaneIndex + double(base), Lanes(double(n)));
+    if (states) *states += kLanes;
+    const LaneMask bad = invalid(samples(a, b, n, idx), cand, false);
+    if (stdx::any_of(bad)) return base + stdx::find_first_set(bad);
+  }
+  return n + 1;
+}
+
+bool SimdChecker::free_without_samples(const Vector3d& a, const Vector3d& b,
+                                       const Candidates& cand) const {
+  return cand.count() == 0 && !cand.any_all() && inside_by_slack(a) && inside_by_slack(b);
 }
 
 bool SimdChecker::motion_valid(const Vector3d& a, const Vector3d& b, double resolution,
@@ -252,54 +445,46 @@ bool SimdChecker::motion_valid(const Vector3d& a, const Vector3d& b, double reso
   if (!(resolution > 0))
     throw std::invalid_argument(
         fmt::format("motion_valid: resolution = {} must be > 0", resolution));
-  const int n = int(std::ceil((b - a).norm() / resolution));
+  if (!finite3(a) || !finite3(b) || !in_bounds(a) || !in_bounds(b)) return false;
+  const int n = motion_segments((b - a).norm(), resolution, "motion_valid");
   Candidates cand;
-  gather(a.cwiseMin(b), a.cwiseMax(b), cand);
-  // Sample points 0..n; lane k owns the chunk [k * stride, (k + 1) * stride) and walks it
-  // from its far end back towards its start.
-  const int stride = (n + kLanes) / kLanes;
-  const Lanes first = kLaneIndex * double(stride) + double(stride - 1);
-  for (int j = 0; j < stride; ++j) {
-    const Lanes idx = kernel::vmin(first - double(j), Lanes(double(n)));
-    const Lanes t = n > 0 ? Lanes(idx / double(n)) : Lanes(0.0);
-    P p = lerp(a, b, t);
-    const LaneMask at_end = idx == double(n);
-    stdx::where(at_end, p.x) = b.x();
-    stdx::where(at_end, p.y) = b.y();
-    stdx::where(at_end, p.z) = b.z();
-    if (states) *states += kLanes;
-    if (stdx::any_of(invalid(p, cand, true))) return false;
-  }
-  return true;
+  gather_segment(a, b, cand);
+  if (free_without_samples(a, b, cand)) return true;
+  return samples_valid(a, b, n, cand, states);
 }
 
-bool SimdChecker::team_valid(std::span<const double> q) const {
-  return team_motion_valid(q, q, 1.0);
+int SimdChecker::valid_prefix(const Vector3d& a, const Vector3d& b, double resolution,
+                              int* segments, std::uint64_t* states) const {
+  if (!(resolution > 0))
+    throw std::invalid_argument(
+        fmt::format("valid_prefix: resolution = {} must be > 0", resolution));
+  *segments = 0;
+  if (!finite3(a) || !finite3(b) || !in_bounds(a)) return 0;
+  const int n = motion_segments((b - a).norm(), resolution, "valid_prefix");
+  *segments = n;
+  Candidates cand;
+  gather_segment(a, b, cand);
+  if (in_bounds(b) && free_without_samples(a, b, cand)) return n + 1;
+  return first_invalid(a, b, n, n + 1, cand, states);
 }
 
-namespace {
-constexpr int kMaxTeam = 8;
+// Whether two robots' boxes swept along a -> b and c -> d stay apart by more than rounding.
+static bool swept_apart(const Vector3d& a, const Vector3d& b, const Vector3d& c, const Vector3d& d,
+                        const Vector3d& reach) {
+  const Vector3d s = slack(a.cwiseAbs() + b.cwiseAbs() + c.cwiseAbs() + d.cwiseAbs());
+  return !boxes_meet(a.cwiseMin(b) - reach - s, a.cwiseMax(b) + reach + s, c.cwiseMin(d),
+                     c.cwiseMax(d));
 }
 
-// The lanes' team configurations a + (b - a) idx / n (b exactly at idx = n) that are invalid.
-LaneMask SimdChecker::team_invalid(std::span<const double> a, std::span<const double> b, int n,
-                                   const Lanes& idx, const Candidates* cand) const {
+LaneMask SimdChecker::team_touch(std::span<const double> a, std::span<const double> b, int n,
+                                 const Lanes& idx, std::uint32_t pairs) const {
   const int count = robot_.count;
-  const Lanes t = n > 0 ? Lanes(idx / double(n)) : Lanes(0.0);
-  const LaneMask at_end = idx == double(n);
   std::array<P, kMaxTeam> p;
+  for (int r = 0; r < count; ++r) p[r] = samples(robot_of(a, r), robot_of(b, r), n, idx);
   LaneMask bad(false);
-  for (int r = 0; r < count; ++r) {
-    const Vector3d ar(a[3 * r], a[3 * r + 1], a[3 * r + 2]);
-    const Vector3d br(b[3 * r], b[3 * r + 1], b[3 * r + 2]);
-    p[r] = lerp(ar, br, t);
-    stdx::where(at_end, p[r].x) = br.x();
-    stdx::where(at_end, p[r].y) = br.y();
-    stdx::where(at_end, p[r].z) = br.z();
-    bad = bad || invalid(p[r], cand[r], false);
-  }
-  for (int r = 0; r < count; ++r)
-    for (int s = r + 1; s < count; ++s) {
+  for (int r = 0, bit = 0; r < count; ++r)
+    for (int s = r + 1; s < count; ++s, ++bit) {
+      if (!(pairs >> bit & 1)) continue;
       const Lanes dx = p[r].x - p[s].x, dy = p[r].y - p[s].y, dz = p[r].z - p[s].z;
       if (robot_.shape == RobotShape::Box) {
         bad = bad ||
@@ -313,74 +498,97 @@ LaneMask SimdChecker::team_invalid(std::span<const double> a, std::span<const do
   return bad;
 }
 
-int SimdChecker::team_segments(std::span<const double> a, std::span<const double> b,
-                               double resolution, const char* who, Candidates* cand) const {
-  const int count = robot_.count;
-  check_team_size(a.size(), count);
-  check_team_size(b.size(), count);
-  if (!(resolution > 0))
-    throw std::invalid_argument(fmt::format("{}: resolution = {} must be > 0", who, resolution));
-  if (count > kMaxTeam)
-    throw std::invalid_argument(
-        fmt::format("scene.robot.count = {}: teams of at most {} robots", count, kMaxTeam));
-  for (int r = 0; r < count; ++r) {
-    const Vector3d ar(a[3 * r], a[3 * r + 1], a[3 * r + 2]);
-    const Vector3d br(b[3 * r], b[3 * r + 1], b[3 * r + 2]);
-    gather(ar.cwiseMin(br), ar.cwiseMax(br), cand[r]);
-  }
-  return int(std::ceil(config_distance(a, b) / resolution));
+// The robot pairs (bit per pair, in the order of team_touch) whose swept boxes may meet.
+std::uint32_t SimdChecker::close_pairs(std::span<const double> a, std::span<const double> b) const {
+  std::uint32_t pairs = 0;
+  const Vector3d reach = 2 * extent_;
+  for (int r = 0, bit = 0; r < robot_.count; ++r)
+    for (int s = r + 1; s < robot_.count; ++s, ++bit)
+      if (!swept_apart(robot_of(a, r), robot_of(b, r), robot_of(a, s), robot_of(b, s), reach))
+        pairs |= 1u << bit;
+  return pairs;
 }
 
-bool SimdChecker::team_motion_valid(std::span<const double> a, std::span<const double> b,
-                                    double resolution, std::uint64_t* states) const {
-  std::array<Candidates, kMaxTeam> cand;
-  const int n = team_segments(a, b, resolution, "team_motion_valid", cand.data());
+bool SimdChecker::team_apart(std::span<const double> a, std::span<const double> b, int n,
+                             std::uint64_t* states) const {
+  const std::uint32_t pairs = close_pairs(a, b);
+  if (pairs == 0) return true;
   const int stride = (n + kLanes) / kLanes;
   const Lanes first = kLaneIndex * double(stride) + double(stride - 1);
   for (int j = 0; j < stride; ++j) {
     const Lanes idx = kernel::vmin(first - double(j), Lanes(double(n)));
     if (states) *states += kLanes;
-    if (stdx::any_of(team_invalid(a, b, n, idx, cand.data()))) return false;
+    if (stdx::any_of(team_touch(a, b, n, idx, pairs))) return false;
   }
   return true;
 }
 
-int SimdChecker::team_valid_prefix(std::span<const double> a, std::span<const double> b,
-                                   double resolution, int* segments, std::uint64_t* states) const {
-  std::array<Candidates, kMaxTeam> cand;
-  const int n = team_segments(a, b, resolution, "team_valid_prefix", cand.data());
-  *segments = n;
-  for (int base = 0; base <= n; base += kLanes) {
+int SimdChecker::team_first_touch(std::span<const double> a, std::span<const double> b, int n,
+                                  int limit, std::uint64_t* states) const {
+  const std::uint32_t pairs = close_pairs(a, b);
+  if (pairs == 0) return n + 1;
+  for (int base = 0; base <= n && base < limit; base += kLanes) {
     const Lanes idx = kernel::vmin(kLaneIndex + double(base), Lanes(double(n)));
     if (states) *states += kLanes;
-    const LaneMask bad = team_invalid(a, b, n, idx, cand.data());
+    const LaneMask bad = team_touch(a, b, n, idx, pairs);
     if (stdx::any_of(bad)) return base + stdx::find_first_set(bad);
   }
   return n + 1;
 }
 
-int SimdChecker::valid_prefix(const Vector3d& a, const Vector3d& b, double resolution,
-                              int* segments, std::uint64_t* states) const {
+void SimdChecker::team_checks(std::span<const double> a, std::span<const double> b,
+                              double resolution, const char* who) const {
+  check_team_size(a.size(), robot_.count);
+  check_team_size(b.size(), robot_.count);
   if (!(resolution > 0))
+    throw std::invalid_argument(fmt::format("{}: resolution = {} must be > 0", who, resolution));
+  if (robot_.count > kMaxTeam)
     throw std::invalid_argument(
-        fmt::format("valid_prefix: resolution = {} must be > 0", resolution));
-  const int n = int(std::ceil((b - a).norm() / resolution));
-  *segments = n;
+        fmt::format("scene.robot.count = {}: teams of at most {} robots", robot_.count, kMaxTeam));
+}
+
+bool SimdChecker::team_in_bounds(std::span<const double> q) const {
+  if (!all_finite(q)) return false;
+  for (int r = 0; r < robot_.count; ++r)
+    if (!in_bounds(robot_of(q, r))) return false;
+  return true;
+}
+
+bool SimdChecker::team_valid(std::span<const double> q) const {
+  return team_motion_valid(q, q, 1.0);
+}
+
+bool SimdChecker::team_motion_valid(std::span<const double> a, std::span<const double> b,
+                                    double resolution, std::uint64_t* states) const {
+  team_checks(a, b, resolution, "team_motion_valid");
+  if (!team_in_bounds(a) || !team_in_bounds(b)) return false;
+  const int n = motion_segments(config_distance(a, b), resolution, "team_motion_valid");
   Candidates cand;
-  gather(a.cwiseMin(b), a.cwiseMax(b), cand);
-  for (int base = 0; base <= n; base += kLanes) {
-    const Lanes idx = kernel::vmin(kLaneIndex + double(base), Lanes(double(n)));
-    const Lanes t = n > 0 ? Lanes(idx / double(n)) : Lanes(0.0);
-    P p = lerp(a, b, t);
-    const LaneMask at_end = idx == double(n);
-    stdx::where(at_end, p.x) = b.x();
-    stdx::where(at_end, p.y) = b.y();
-    stdx::where(at_end, p.z) = b.z();
-    if (states) *states += kLanes;
-    const LaneMask bad = invalid(p, cand, false);
-    if (stdx::any_of(bad)) return base + stdx::find_first_set(bad);
+  for (int r = 0; r < robot_.count; ++r) {
+    const Vector3d ar = robot_of(a, r), br = robot_of(b, r);
+    gather_segment(ar, br, cand);
+    if (free_without_samples(ar, br, cand)) continue;
+    if (!samples_valid(ar, br, n, cand, states)) return false;
   }
-  return n + 1;
+  return team_apart(a, b, n, states);
+}
+
+int SimdChecker::team_valid_prefix(std::span<const double> a, std::span<const double> b,
+                                   double resolution, int* segments, std::uint64_t* states) const {
+  team_checks(a, b, resolution, "team_valid_prefix");
+  *segments = 0;
+  if (!team_in_bounds(a) || !all_finite(b)) return 0;
+  const int n = motion_segments(config_distance(a, b), resolution, "team_valid_prefix");
+  *segments = n;
+  int best = team_first_touch(a, b, n, n + 1, states);
+  Candidates cand;
+  for (int r = 0; r < robot_.count; ++r) {
+    const Vector3d ar = robot_of(a, r), br = robot_of(b, r);
+    gather_segment(ar, br, cand);
+    if (in_bounds(br) && free_without_samples(ar, br, cand)) continue;
+    best = std::min(best, first_invalid(ar, br, n, best, cand, states));
+  }
+  return best;
 }
 
 }  // namespace ropras3::planner::motion

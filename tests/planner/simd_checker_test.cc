@@ -156,13 +156,27 @@ TEST(SimdChecker, BroadPhaseOverflowStillChecksEveryObstacle) {
 
 TEST(SimdChecker, CountsStatesAndRejectsBadResolution) {
   Rng rng(5);
-  const Scene s = mixed_scene(rng, RobotShape::Box, 3, 1, 0);
-  const SimdChecker simd(s);
+  Scene s = mixed_scene(rng, RobotShape::Box, 3, 1, 0);
+  const SimdChecker empty(s);
   std::uint64_t states = 0;
+  // Nothing near the motion and both ends inside the bounds: free without sampling.
+  EXPECT_TRUE(empty.motion_valid({1, 1, 1}, {1, 10, 1}, 0.1, &states));
+  EXPECT_EQ(states, 0u);
+  // A sphere whose grown bounding box the motion crosses, clear of the robot's box by 0.03:
+  // every sample is checked.
+  Sphere sp;
+  sp.center = {1.7, 5, 1.6};
+  sp.radius = 0.5;
+  s.spheres.push_back(sp);
+  const SimdChecker simd(s);
   EXPECT_TRUE(simd.motion_valid({1, 1, 1}, {1, 10, 1}, 0.1, &states));
   EXPECT_GE(states, 91u);  // 90 segments: 91 points, in whole lane batches
   EXPECT_LT(states, 91u + kLanes);
+  EXPECT_TRUE(ScalarChecker(s).motion_valid({1, 1, 1}, {1, 10, 1}, 0.1));
   EXPECT_THROW(simd.motion_valid({1, 1, 1}, {2, 1, 1}, -1), std::invalid_argument);
+  // A resolution far too fine for the motion is refused, not looped over or overflowed.
+  EXPECT_THROW(simd.motion_valid({1, 1, 1}, {19, 1, 1}, 1e-12), std::invalid_argument);
+  EXPECT_THROW(ScalarChecker(s).motion_valid({1, 1, 1}, {19, 1, 1}, 1e-12), std::invalid_argument);
 }
 
 }  // namespace
