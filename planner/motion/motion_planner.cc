@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "planner/motion/macro_action.h"
+#include "planner/motion/move_lattice.h"
 #include "planner/motion/scalar_checker.h"
 #include "planner/motion/simd_checker.h"
 
@@ -32,6 +33,34 @@ class PlannerImpl final : public MotionPlanner {
   struct Ws final : Workspace {
     explicit Ws(int capacity) : rrt(capacity) {}
     typename Rrt::Workspace rrt;
+    MoveLattice::Scratch lattice;
+    std::vector<int> lattice_path;
+  };
+  // The lattice's side of one query: the nodes start and goal attach to, found when first
+  // needed (after the straight line failed).
+  struct Ends final : SearchGate {
+    const MoveLattice* lattice;
+    mutable std::array<int, 8> from{}, to{};
+    mutable int n_from = 0, n_to = 0;
+    mutable bool attached = false;
+    void attach(const double* start, const double* goal) const {
+      if (attached) return;
+      attached = true;
+      n_from = lattice->attach(point(start), from);
+      n_to = lattice->attach(point(goal), to);
+    }
+    bool reachable(const double* start, const double* goal) const override {
+      attach(start, goal);
+      // Off the lattice (no node attaches): no verdict, RRT-Connect decides.
+      if (n_from == 0 || n_to == 0) return true;
+      return lattice->connected(std::span(from.data(), n_from), std::span(to.data(), n_to));
+    }
+    double fixed_z = 0;
+    Eigen::Vector3d point(const double* q) const {
+      Eigen::Vector3d p(0, 0, fixed_z);
+      for (int i = 0; i < std::min(D, 3); ++i) p[i] = q[i];
+      return p;
+    }
   };
 
   PlannerImpl(const Scene& scene, const RrtSettings& settings)
@@ -43,6 +72,8 @@ class PlannerImpl final : public MotionPlanner {
     if (!(step_size_ > 0))
       throw std::invalid_argument(
           fmt::format("scene.params.step_size = {}: must be > 0", step_size_));
+    if (D <= 3 && settings_.lattice_fallback)
+      lattice_ = MoveLattice(edges_, scene, settings_.resolution);
   }
 
   int dims() const override { return D; }
@@ -69,23 +100,64 @@ class PlannerImpl final : public MotionPlanner {
     check_size(goal, "plan: goal");
     auto* ws = dynamic_cast<Ws*>(&workspace);
     if (!ws) throw std::invalid_argument("plan: the workspace was made by another planner");
-    const typename Rrt::Outcome o = rrt_.plan(start.data(), goal.data(), rng, ws->rrt);
+    ws->rrt.clock = ws->clock;
+    Ends ends;
+    ends.lattice = &lattice_;
+    ends.fixed_z = exact_.robot().fixed_z;
+    typename Rrt::Outcome o =
+        rrt_.plan(start.data(), goal.data(), rng, ws->rrt, lattice_.usable() ? &ends : nullptr);
+    out.lattice = false;
+    if (lattice_.usable() && (o.status == PlanStatus::IterationCap ||
+                              o.status == PlanStatus::NodeCap || o.status == PlanStatus::TimeCap)) {
+      // RRT-Connect gave up: the lattice's fewest-moves path, start and goal at its ends.
+      const double l0 = now_seconds(ws->clock);
+      ends.attach(start.data(), goal.data());
+      if (lattice_.shortest(std::span(ends.from.data(), ends.n_from),
+                            std::span(ends.to.data(), ends.n_to), ws->lattice, ws->lattice_path)) {
+        // start, the nodes (the first dropped when start is that node), goal (the same).
+        auto& path = ws->rrt.path;
+        const std::size_t need = (ws->lattice_path.size() + 2) * D;
+        if (path.size() < need) path.resize(need);
+        int n = 0;
+        auto put = [&](const Eigen::Vector3d& p) {
+          if (n > 0 && (ends.point(&path[std::size_t(n - 1) * D]) - p).squaredNorm() == 0) return;
+          for (int i = 0; i < std::min(D, 3); ++i) path[std::size_t(n) * D + i] = p[i];
+          ++n;
+        };
+        put(ends.point(start.data()));
+        for (int v : ws->lattice_path) put(lattice_.position(v));
+        put(ends.point(goal.data()));
+        ws->rrt.path_size = n;
+        o.status = PlanStatus::Solved;
+        o.raw_cost = o.cost = path_length(path.data(), n, D);
+        out.lattice = true;
+      }
+      o.search_seconds += now_seconds(ws->clock) - l0;
+    }
     out.solved = o.status == PlanStatus::Solved;
     out.status = o.status;
     out.dims = D;
     out.iterations = o.iterations;
     out.states_checked = o.states_checked;
+    out.search_seconds = o.search_seconds;
+    out.simplify_seconds = o.simplify_seconds;
+    out.macro_seconds = 0;
+    out.straight = o.straight;
+    out.raw_cost = o.raw_cost;
+    out.cost = o.cost;
     out.path.assign(ws->rrt.path.begin(),
                     ws->rrt.path.begin() + std::size_t(ws->rrt.path_size) * D);
     out.macro = MacroAction{};
     out.macro.robots = robots();
     out.macro_reaches_goal = false;
     if (out.solved) {
+      const double m0 = now_seconds(ws->clock);
       const MacroOptions mo{step_size_, max_steps, settings_.resolution};
       Fashioned f = D == 12 ? fashion_team_macro(exact_, out.path, mo)
                             : fashion_macro(exact_, out.path, D, mo);
       out.macro = std::move(f.action);
       out.macro_reaches_goal = f.reached;
+      out.macro_seconds = now_seconds(ws->clock) - m0;
     }
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
@@ -137,6 +209,7 @@ class PlannerImpl final : public MotionPlanner {
   SimdChecker edges_;
   Rrt rrt_;
   double step_size_;
+  MoveLattice lattice_;  // unusable for teams, or with settings.lattice_fallback off
   mutable std::mutex pool_mutex_;
   mutable std::vector<std::unique_ptr<Workspace>> pool_;
 };

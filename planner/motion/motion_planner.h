@@ -36,7 +36,13 @@ struct PlanResult {
   bool macro_reaches_goal = false;  // the moves end within step_size / 2 of the goal per axis
   int iterations = 0;
   std::uint64_t states_checked = 0;  // configurations checked (SIMD lanes included)
-  double seconds = 0;
+  double seconds = 0;                // the whole call, wall clock
+  // The call's phases, timed with the workspace's clock: the search (the straight line, then
+  // RRT-Connect), shortcutting the path, fashioning the macro action.
+  double search_seconds = 0, simplify_seconds = 0, macro_seconds = 0;
+  bool straight = false;  // the straight line start -> goal was free
+  bool lattice = false;   // RRT-Connect gave up and the path is the move lattice's (rrt_settings.h)
+  double raw_cost = 0, cost = 0;  // path length before and after shortcutting
 
   int waypoints() const { return dims > 0 ? int(path.size()) / dims : 0; }
   std::span<const double> waypoint(int i) const {
@@ -50,6 +56,7 @@ class MotionPlanner {
   class Workspace {
    public:
     virtual ~Workspace() = default;
+    PhaseClock clock = PhaseClock::Wall;  // what PlanResult's phase times are measured with
   };
 
   // The planner of the scene's robot(s): dims() = robot.dims for one robot, 3 * count for a

@@ -1,7 +1,10 @@
 #include "planner/motion/rrt_connect.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace ropras3::planner::motion {
 
@@ -19,8 +22,32 @@ const char* to_string(PlanStatus s) {
       return "time cap";
     case PlanStatus::NodeCap:
       return "node cap";
+    case PlanStatus::Unreachable:
+      return "unreachable";
   }
   return "?";
+}
+
+double now_seconds(PhaseClock clock) {
+  if (clock == PhaseClock::ThreadCpu) {
+    timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double path_length(const double* path, int points, int dims) {
+  double total = 0;
+  for (int i = 0; i + 1 < points; ++i) {
+    double s = 0;
+    for (int k = 0; k < dims; ++k) {
+      const double d = path[(i + 1) * dims + k] - path[i * dims + k];
+      s += d * d;
+    }
+    total += std::sqrt(s);
+  }
+  return total;
 }
 
 template <int D>
@@ -64,7 +91,7 @@ RrtConnect<D>::Workspace::Workspace(int cap) : capacity(cap) {
   for (Tree& t : trees) {
     t.pts.resize(std::size_t(cap) * D);
     t.parent.resize(cap);
-    t.kd.reserve(cap);
+    t.nn.reserve(cap);
   }
   path.resize(std::size_t(2 * cap) * D);
 }
@@ -79,7 +106,7 @@ int RrtConnect<D>::add(Tree& t, const double* q, int parent) const {
   const int id = t.size++;
   std::copy(q, q + D, t.pts.data() + std::size_t(id) * D);
   t.parent[id] = parent;
-  t.kd.insert(t.pts.data());
+  t.nn.insert(t.pts.data());
   return id;
 }
 
@@ -89,7 +116,7 @@ int RrtConnect<D>::add(Tree& t, const double* q, int parent) const {
 template <int D>
 bool RrtConnect<D>::grow(Tree& t, const double* target, int from, int& added, std::uint64_t& states,
                          bool& reached, bool& blocked) const {
-  if (from < 0) from = t.kd.nearest(t.pts.data(), target);
+  if (from < 0) from = t.nn.nearest(t.pts.data(), target);
   double q[D];
   const double* f = &t.pts[std::size_t(from) * D];
   reached = ConfigSpace<D>::steer(f, target, settings_.range, q);
@@ -168,17 +195,22 @@ void RrtConnect<D>::shortcut(Workspace& ws, Rng& rng, std::uint64_t& states) con
 
 template <int D>
 typename RrtConnect<D>::Outcome RrtConnect<D>::plan(const double* start, const double* goal,
-                                                    Rng& rng, Workspace& ws) const {
+                                                    Rng& rng, Workspace& ws,
+                                                    const SearchGate* gate) const {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
+  const double phase0 = now_seconds(ws.clock);
   Outcome out;
   ws.path_size = 0;
+  auto stop_search = [&] { out.search_seconds = now_seconds(ws.clock) - phase0; };
   if (!checker_.valid(start)) {
     out.status = PlanStatus::InvalidStart;
+    stop_search();
     return out;
   }
   if (!checker_.valid(goal)) {
     out.status = PlanStatus::InvalidGoal;
+    stop_search();
     return out;
   }
   out.states_checked = 2;
@@ -188,11 +220,19 @@ typename RrtConnect<D>::Outcome RrtConnect<D>::plan(const double* start, const d
     std::copy_n(goal, D, ws.path.data() + D);
     ws.path_size = 2;
     out.status = PlanStatus::Solved;
+    out.straight = true;
+    out.raw_cost = out.cost = ConfigSpace<D>::distance(start, goal);
+    stop_search();
+    return out;
+  }
+  if (gate && !gate->reachable(start, goal)) {
+    out.status = PlanStatus::Unreachable;
+    stop_search();
     return out;
   }
   for (Tree& t : ws.trees) {
     t.size = 0;
-    t.kd.clear();
+    t.nn.clear();
   }
   add(ws.trees[0], start, -1);
   add(ws.trees[1], goal, -1);
@@ -202,12 +242,14 @@ typename RrtConnect<D>::Outcome RrtConnect<D>::plan(const double* start, const d
     if (settings_.max_seconds > 0 && (out.iterations & 31) == 31 &&
         std::chrono::duration<double>(Clock::now() - t0).count() > settings_.max_seconds) {
       out.status = PlanStatus::TimeCap;
+      stop_search();
       return out;
     }
     Tree& ta = ws.trees[grow_from];
     Tree& tb = ws.trees[1 - grow_from];
     if (ta.size >= settings_.max_nodes || tb.size >= settings_.max_nodes) {
       out.status = PlanStatus::NodeCap;
+      stop_search();
       return out;
     }
     if (rng.bernoulli(settings_.goal_bias))
@@ -226,7 +268,12 @@ typename RrtConnect<D>::Outcome RrtConnect<D>::plan(const double* start, const d
         if (blocked) break;
         if (arrived) {
           extract(ws, grow_from, a_new, b_new, ws);
+          stop_search();
+          out.raw_cost = path_length(ws.path.data(), ws.path_size, D);
+          const double s0 = now_seconds(ws.clock);
           shortcut(ws, rng, out.states_checked);
+          out.simplify_seconds = now_seconds(ws.clock) - s0;
+          out.cost = path_length(ws.path.data(), ws.path_size, D);
           out.status = PlanStatus::Solved;
           ++out.iterations;
           return out;
@@ -236,6 +283,7 @@ typename RrtConnect<D>::Outcome RrtConnect<D>::plan(const double* start, const d
     grow_from = 1 - grow_from;
   }
   out.status = PlanStatus::IterationCap;
+  stop_search();
   return out;
 }
 

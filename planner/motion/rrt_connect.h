@@ -1,5 +1,5 @@
 // RrtConnect<D>: bidirectional RRT (Kuffner & LaValle's RRT-Connect) in a ConfigSpace<D>,
-// with k-d tree nearest neighbours, goal bias and random shortcutting of the found path.
+// with SIMD nearest neighbours (nearest.h), goal bias and random shortcutting of the found path.
 // Seeded (same Rng state, same path when the iteration cap binds before the time cap) and
 // allocation-free once a Workspace is sized: trees, k-d links, the path and its scratch are all
 // preallocated. The planner is const; concurrent calls need one Workspace each.
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "planner/motion/config_space.h"
-#include "planner/motion/kd_tree.h"
+#include "planner/motion/nearest.h"
 #include "planner/motion/rrt_settings.h"
 #include "planner/motion/simd_checker.h"
 #include "planner/random.h"
@@ -18,8 +18,24 @@
 namespace ropras3::planner::motion {
 
 // Why a plan ended.
-enum class PlanStatus { Solved, InvalidStart, InvalidGoal, IterationCap, TimeCap, NodeCap };
+// Unreachable: start and goal lie in different components of the move lattice (move_lattice.h).
+enum class PlanStatus {
+  Solved,
+  InvalidStart,
+  InvalidGoal,
+  IterationCap,
+  TimeCap,
+  NodeCap,
+  Unreachable
+};
 const char* to_string(PlanStatus s);
+
+// The clock a plan's phases are timed with: wall (steady) time, or the calling thread's CPU
+// time (what a benchmark on a shared machine wants; a system call, about 0.3 µs a reading).
+enum class PhaseClock { Wall, ThreadCpu };
+double now_seconds(PhaseClock clock);
+// Length of a path of `points` waypoints of D coordinates (Euclidean, configuration space).
+double path_length(const double* path, int points, int dims);
 
 // The validity checks of ConfigSpace<D> configurations through a SimdChecker: D = 2 puts the
 // robot at z = fixed_z, D = 3 is one robot, D = 3 * count a team.
@@ -40,6 +56,14 @@ class ConfigChecker {
   double fixed_z_;
 };
 
+// Asked once the straight line has failed, before the search: false ends the plan as
+// Unreachable without an iteration.
+class SearchGate {
+ public:
+  virtual ~SearchGate() = default;
+  virtual bool reachable(const double* start, const double* goal) const = 0;
+};
+
 template <int D>
 class RrtConnect {
  public:
@@ -48,7 +72,7 @@ class RrtConnect {
   struct Tree {
     std::vector<double> pts;  // node i at pts[i * D]
     std::vector<int> parent;
-    KdTree<D> kd;
+    NearestNeighbors<D> nn;
     int size = 0;
   };
   struct Workspace {
@@ -57,11 +81,16 @@ class RrtConnect {
     Tree trees[2];
     std::vector<double> path;  // waypoints, D each
     int path_size = 0;
+    PhaseClock clock = PhaseClock::Wall;
   };
   struct Outcome {
     PlanStatus status = PlanStatus::IterationCap;
     int iterations = 0;
     std::uint64_t states_checked = 0;
+    bool straight = false;          // solved by the straight line start -> goal
+    double search_seconds = 0;      // until a path was found (or the search gave up)
+    double simplify_seconds = 0;    // shortcutting the found path
+    double raw_cost = 0, cost = 0;  // path length before and after shortcutting
   };
 
   // settings must be resolved (resolve_settings).
@@ -69,7 +98,8 @@ class RrtConnect {
   int capacity() const { return settings_.max_nodes; }
 
   // Plans start -> goal; on success ws.path holds the shortcut path (start first, goal last).
-  Outcome plan(const double* start, const double* goal, Rng& rng, Workspace& ws) const;
+  Outcome plan(const double* start, const double* goal, Rng& rng, Workspace& ws,
+               const SearchGate* gate = nullptr) const;
 
  private:
   int add(Tree& t, const double* q, int parent) const;

@@ -210,6 +210,7 @@ TEST(MotionPlanner, UnsolvableFailsWithinItsCaps) {
   RrtSettings settings;
   settings.max_seconds = 0;
   settings.max_iterations = 1500;
+  settings.lattice_fallback = false;  // RRT-Connect alone (the lattice knows; see below)
   auto planner = MotionPlanner::create(p.scene, settings);
   Rng rng(1);
   const PlanResult r = planner->plan(p.start, p.goal, rng, 100);
@@ -230,6 +231,42 @@ TEST(MotionPlanner, UnsolvableFailsWithinItsCaps) {
   const std::vector<double> inside_wall = {25, 0.1};
   const PlanResult bad = planner->plan(inside_wall, p.goal, rng, 10);
   EXPECT_EQ(bad.status, PlanStatus::InvalidStart);
+}
+
+TEST(MotionPlanner, TheLatticeFailsCutOffGoalsAtOnceAndSolvesWhatRrtGivesUpOn) {
+  Problem p = maze_problem(7);
+  RrtSettings settings;
+  settings.max_seconds = 0;
+  settings.max_iterations = 20;  // far too few for the maze: the lattice takes over
+  auto planner = MotionPlanner::create(p.scene, settings);
+  Rng rng(3);
+  const PlanResult r = planner->plan(p.start, p.goal, rng, 400);
+  EXPECT_TRUE(r.lattice);
+  EXPECT_EQ(r.iterations, 20);
+  expect_path_valid(r, p.scene, p.start, p.goal, planner->settings().resolution / 4);
+  expect_macro_valid(r, p.scene, p.start, planner->settings().resolution, 400);
+  EXPECT_TRUE(r.macro_reaches_goal);
+  // The lattice path takes unit moves: the macro action follows it exactly.
+  EXPECT_NEAR(double(r.macro.steps()), r.cost, 2.0) << "moves of 1 m, and the ends joined";
+
+  // Wall the goal cell in: unreachable, found without a single iteration.
+  Box cage;
+  cage.center = {47.5, 47.5, 0.5};
+  for (int side = 0; side < 4; ++side) {
+    Box w = cage;
+    const int axis = side / 2;
+    w.center[axis] += (side % 2 ? -1 : 1) * 2;
+    w.half = {2.5, 2.5, 0.5};
+    w.half[axis] = 0.2;
+    p.scene.boxes.push_back(w);
+  }
+  settings.max_iterations = 100000;
+  auto caged = MotionPlanner::create(p.scene, settings);
+  const PlanResult u = caged->plan(p.start, p.goal, rng, 100);
+  EXPECT_FALSE(u.solved);
+  EXPECT_EQ(u.status, PlanStatus::Unreachable) << to_string(u.status);
+  EXPECT_EQ(u.iterations, 0);
+  EXPECT_TRUE(u.path.empty());
 }
 
 TEST(MotionPlanner, StepValidMatchesTheScalarChecker) {
