@@ -14,21 +14,10 @@ namespace pomdp = planner::pomdp;
 namespace solvers = planner::solvers;
 using nlohmann::json;
 
-// No wall-clock cap on RRT-Connect: an iteration cap bounds every call instead, since a
-// search that ends by the clock would make the same seed and simulation budget plan
-// differently on a busy machine. 4000 iterations (about 1 ms) keeps a failing query, e.g.
-// towards a target the danger keep-out has cut off, from eating the budget. A world tunes its
-// reference planner in <custom>: `rrt_max_iterations`, `rrt_range` (longest tree edge, m) and
-// `rrt_extend` (1: a blocked extension keeps its free part). The maze sets all three;
-// `ropras3 world reference worlds/maze2d.xml` measures its failure rate with and without them.
+// The reference planner's settings, derived from the scene and tuned by the world's rrt_*
+// entries: planner/motion/rrt_settings.h (reference_settings) explains both.
 planner::motion::RrtSettings reference_rrt_settings(const planner::Scene& scene) {
-  planner::motion::RrtSettings s;
-  s.max_seconds = 0;
-  const planner::TaskParams& p = scene.params;
-  s.max_iterations = int(p.extra_or("rrt_max_iterations", 4000, 1, 1e7, true));
-  s.range = p.extra_or("rrt_range", s.range, 0, std::numeric_limits<double>::infinity());
-  s.extend_to_collision = p.extra_or("rrt_extend", 0, 0, 1, true) != 0;
-  return s;
+  return planner::motion::reference_settings(scene);
 }
 
 // A world entry out of range surfaces as std::invalid_argument naming the entry; callers see

@@ -5,9 +5,16 @@
 
 namespace ropras3::planner::motion {
 
+// Derived defaults (measured with `ropras3 world reference` on every committed world; see
+// bench/README.md): the range is kRangeScale free-space scales, the reference policy stops
+// RRT-Connect after kReferenceIterations iterations (about a millisecond) and takes the move
+// lattice's path instead.
+inline constexpr double kRangeScale = 1.5;
+inline constexpr int kReferenceIterations = 4000;
+inline constexpr int kScaleRays = 256;
+
 struct RrtSettings {
-  double range =
-      0;  // longest tree edge; 0: 0.2 x the configuration box's diagonal (OMPL's default)
+  double range = 0;  // longest tree edge; 0: kRangeScale x free_space_scale (x sqrt(team size))
   double resolution = 0;   // spacing of collision checks along motions; 0: a quarter of the
                            // robot's smallest width (and at most step_size / 2)
   double margin = 0;       // the planner's own edges are checked with the robot grown by this much;
@@ -21,11 +28,28 @@ struct RrtSettings {
   // steps are added, as in OMPL's RRTConnect.
   bool extend_to_collision = false;
   int max_nodes = 0;  // node capacity per tree; 0: 4 x max_iterations + 64, at most 100000
+  // One robot (2-D or 3-D): a query whose start and goal lie in different components of the
+  // move lattice fails at once (Unreachable), and one RRT-Connect gives up on (a cap) takes
+  // the lattice's fewest-moves path (move_lattice.h). Off: RRT-Connect alone.
+  bool lattice_fallback = true;
 };
 
 // The settings with every 0 / negative "default" field filled in for this scene (the robot of
 // the scene; dims is the configuration dimension). Throws std::invalid_argument naming the
 // field when a value is unusable (negative range, goal_bias outside [0, 1], ...).
 RrtSettings resolve_settings(const RrtSettings& s, const Scene& scene, int dims);
+
+// The scene's free-space scale: the mean length of the free part of straight lines from
+// kScaleRays random free robot centres in random directions (2-D robots in their plane), up to
+// the configuration box's diagonal, checked at `resolution`. Seeded with a fixed seed, so a
+// scene always has the same scale. About 3.3 m in Maze2D, 3.6 m in Random3D #4.
+double free_space_scale(const Scene& scene, double resolution);
+
+// The reference policy's settings for a scene: no clock cap (an iteration cap instead, so a
+// seed replans alike on a busy machine), kReferenceIterations iterations, the derived range,
+// the lattice fallback; a world's optional <custom> entries rrt_max_iterations, rrt_range (m)
+// and rrt_extend (1: a blocked extension keeps its free part) override them. Throws
+// std::invalid_argument naming an entry out of range.
+RrtSettings reference_settings(const Scene& scene);
 
 }  // namespace ropras3::planner::motion
