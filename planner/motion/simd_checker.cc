@@ -25,11 +25,24 @@ Vector3d slack(const Vector3d& v) {
   return (1e-9 + 1e-12 * v.array().abs()).matrix();
 }
 
-// Grid size: about this many cells per obstacle (measured in bench_motion: finer grids gather
-// fewer candidates per motion but visit more cells), within these caps.
-constexpr double kCellsPerObstacle = 8;
-constexpr double kMaxCells = 1 << 18;
-constexpr int kMaxCellsPerAxis = 1024;
+// The tree's child boxes are tested as one vector of floats.
+using FLanes = stdx::native_simd<float>;
+using FMask = FLanes::mask_type;
+constexpr std::int32_t kKindShift = 28;
+
+// A float below (above) v, and a margin beyond what the float tests' rounding can move: the
+// tree's boxes then hold every double box they stand for, and every segment point near it.
+float float_below(double v) {
+  const float f = float(v);
+  return double(f) <= v ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
+}
+float float_above(double v) {
+  const float f = float(v);
+  return double(f) >= v ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
+}
+double float_margin(double v) {
+  return 1e-4 + 1e-5 * std::abs(v);
+}
 constexpr int kMaxTeam = 8;
 
 const Lanes kLaneIndex([](auto i) { return double(i); });
@@ -38,24 +51,42 @@ bool finite3(const Vector3d& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
 }
 
-// Whether the segment a + t u, t in [0, 1], meets the box [lo, hi] (slab test). A NaN
-// parameter (u tiny enough that a division overflows against a zero) keeps the box.
-bool segment_meets_box(const Vector3d& a, const Vector3d& u, const Vector3d& lo,
-                       const Vector3d& hi) {
-  double t0 = 0, t1 = 1;
-  for (int i = 0; i < 3; ++i) {
-    if (u[i] == 0) {
-      if (a[i] < lo[i] || a[i] > hi[i]) return false;
-      continue;
+// The segment a + t (b - a), t in [0, 1], for slab tests against boxes: whether it meets
+// [lo, hi], and over which parameters [t0, t1]. A NaN parameter (a direction so tiny that its
+// inverse overflows, against a zero) never rejects a box.
+struct Segment {
+  Vector3d a, inv, lo, hi;   // lo, hi: the segment's own box
+  std::array<bool, 3> flat;  // no (or a denormal) extent along the axis: tested by the box
+  Segment(const Vector3d& from, const Vector3d& to)
+      : a(from), lo(from.cwiseMin(to)), hi(from.cwiseMax(to)) {
+    const Vector3d u = to - from;
+    for (int i = 0; i < 3; ++i) {
+      inv[i] = 1.0 / u[i];
+      flat[i] = !std::isfinite(inv[i]);
+      if (flat[i]) inv[i] = 0;
     }
-    double ta = (lo[i] - a[i]) / u[i], tb = (hi[i] - a[i]) / u[i];
-    if (ta > tb) std::swap(ta, tb);
-    if (ta > t0) t0 = ta;
-    if (tb < t1) t1 = tb;
-    if (t0 > t1) return false;
   }
-  return true;
-}
+  bool meets(const Vector3d& blo, const Vector3d& bhi, double& t0, double& t1) const {
+    t0 = 0;
+    t1 = 1;
+    for (int i = 0; i < 3; ++i) {
+      if (flat[i]) {
+        if (hi[i] < blo[i] || lo[i] > bhi[i]) return false;
+        continue;
+      }
+      double ta = (blo[i] - a[i]) * inv[i], tb = (bhi[i] - a[i]) * inv[i];
+      if (ta > tb) std::swap(ta, tb);
+      if (ta > t0) t0 = ta;
+      if (tb < t1) t1 = tb;
+      if (t0 > t1) return false;
+    }
+    return true;
+  }
+  bool meets(const Vector3d& blo, const Vector3d& bhi) const {
+    double t0, t1;
+    return meets(blo, bhi, t0, t1);
+  }
+};
 
 bool boxes_meet(const Vector3d& alo, const Vector3d& ahi, const Vector3d& blo,
                 const Vector3d& bhi) {
@@ -67,13 +98,6 @@ Vector3d robot_of(std::span<const double> q, int r) {
 }
 
 }  // namespace
-
-int SimdChecker::Grid::coord(double v, int axis) const {
-  const double f = (v - origin[axis]) * inv[axis];
-  if (!(f > 0)) return 0;  // below the grid (or NaN)
-  if (f >= double(n[axis] - 1)) return n[axis] - 1;
-  return int(f);
-}
 
 void SimdChecker::add_cull(int kind, const Vector3d& lo, const Vector3d& hi) {
   cull_[kind].lo.push_back(lo - extent_ - slack(lo));
@@ -120,124 +144,232 @@ SimdChecker::SimdChecker(const Scene& scene, bool broad_phase)
                c.radius * std::sqrt(std::max(0.0, 1 - c.axis[i] * c.axis[i]));
     add_cull(kCylinder, c.center - ext, c.center + ext);
   }
-  build_grid();
-}
-
-void SimdChecker::build_grid() {
-  Grid& g = grid_;
-  std::size_t obstacles = 0;
-  for (int k = 0; k < kKinds; ++k) obstacles += kind_size(k);
-  const int dims = robot_.dims == 2 ? 2 : 3;
-  g.origin = bounds_.lo;
-  const Vector3d size = bounds_.hi - bounds_.lo;
-  if (broad_phase_ && obstacles > 0 && (size.head(dims).array() > 0).all()) {
-    double volume = 1;
-    for (int a = 0; a < dims; ++a) volume *= size[a];
-    const double cells = std::clamp(kCellsPerObstacle * double(obstacles), 1.0, kMaxCells);
-    const double edge = std::pow(volume / cells, 1.0 / dims);
-    for (int a = 0; a < dims; ++a) {
-      g.n[a] = int(std::clamp(std::ceil(size[a] / edge), 1.0, double(kMaxCellsPerAxis)));
-      g.inv[a] = g.n[a] / size[a];
-    }
-  }
-  const std::size_t cells = std::size_t(g.n[0]) * g.n[1] * g.n[2];
-  for (int k = 0; k < kKinds; ++k) {
-    const std::size_t count = kind_size(k);
-    if (count == 0) continue;
-    std::vector<std::array<int, 3>> last(count);
-    g.first[k].resize(count);
-    std::vector<std::uint32_t> per_cell(cells + 1, 0);
-    for (std::size_t i = 0; i < count; ++i)
+  build_bvh();
+  // Few axis-aligned boxes: valid() scans them all in float lanes instead of asking the tree.
+  others_ = false;
+  for (int k = kAabb + 1; k < kKinds; ++k) others_ = others_ || kind_size(k) > 0;
+  if (broad_phase_ && !aabbs_.empty() && aabbs_.size() <= kFlatStates) {
+    const std::size_t w = FLanes::size(), n = (aabbs_.size() + w - 1) / w * w;
+    double scale = 1;
+    for (auto& v : flat_) v.assign(n, 0.0f);
+    for (int a = 0; a < 3; ++a)
+      std::fill(flat_[std::size_t(a)].begin(), flat_[std::size_t(a)].end(), 1e30f);
+    for (std::size_t i = 0; i < aabbs_.size(); ++i)
       for (int a = 0; a < 3; ++a) {
-        g.first[k][i][a] = g.coord(cull_[k].lo[i][a], a);
-        last[i][a] = g.coord(cull_[k].hi[i][a], a);
+        flat_[std::size_t(a)][i] = float(aabbs_[i].center[a]);
+        flat_[std::size_t(3 + a)][i] = float(aabbs_[i].limit[a]);
+        scale = std::max(scale, std::abs(aabbs_[i].center[a]) + aabbs_[i].limit[a]);
       }
-    auto for_cells = [&](std::size_t i, auto f) {
-      for (int z = g.first[k][i][2]; z <= last[i][2]; ++z)
-        for (int y = g.first[k][i][1]; y <= last[i][1]; ++y)
-          for (int x = g.first[k][i][0]; x <= last[i][0]; ++x) f(g.cell(x, y, z));
-    };
-    for (std::size_t i = 0; i < count; ++i) for_cells(i, [&](int c) { ++per_cell[c + 1]; });
-    for (std::size_t c = 0; c < cells; ++c) per_cell[c + 1] += per_cell[c];
-    g.start[k] = per_cell;
-    g.items[k].resize(per_cell[cells]);
-    for (std::size_t i = 0; i < count; ++i)
-      for_cells(i, [&](int c) { g.items[k][per_cell[c]++] = std::uint32_t(i); });
-  }
-  // The axis-aligned boxes of each cell as padded coordinate arrays (padding never overlaps).
-  g.aabb_start.assign(cells + 1, 0);
-  if (!aabbs_.empty() && broad_phase_) {
-    for (std::size_t c = 0; c < cells; ++c) {
-      const std::uint32_t m = g.start[kAabb][c + 1] - g.start[kAabb][c];
-      g.aabb_start[c + 1] = g.aabb_start[c] + (m + kLanes - 1) / kLanes * kLanes;
-    }
-    for (auto& v : g.aabb) v.assign(g.aabb_start[cells], 0.0);
-    for (int a = 0; a < 3; ++a) std::fill(g.aabb[a].begin(), g.aabb[a].end(), 1e300);
-    for (std::size_t c = 0; c < cells; ++c) {
-      std::uint32_t out = g.aabb_start[c];
-      for (std::uint32_t j = g.start[kAabb][c]; j < g.start[kAabb][c + 1]; ++j, ++out) {
-        const AabbObs& o = aabbs_[g.items[kAabb][j]];
-        for (int a = 0; a < 3; ++a) {
-          g.aabb[a][out] = o.center[a];
-          g.aabb[3 + a][out] = o.limit[a];
-        }
-      }
-    }
+    for (int a = 0; a < 3; ++a)
+      scale = std::max({scale, std::abs(bounds_.lo[a]), std::abs(bounds_.hi[a])});
+    // Rounding p, c and limit to floats, and the subtraction, move the excess by a few float
+    // ulps of the scene's scale; 64 of them is ample.
+    flat_margin_ = float(64 * scale * std::ldexp(1.0, -24) + 1e-6);
+    first_kind_ = kAabb + 1;
   }
 }
 
-template <class Keep>
-void SimdChecker::gather_cells(const Vector3d& lo, const Vector3d& hi, Keep keep, Candidates& out,
-                               int first_kind) const {
-  const Grid& g = grid_;
-  const int x0 = g.coord(lo.x(), 0), x1 = g.coord(hi.x(), 0);
-  const int y0 = g.coord(lo.y(), 1), y1 = g.coord(hi.y(), 1);
-  const int z0 = g.coord(lo.z(), 2), z1 = g.coord(hi.z(), 2);
-  int n = 0;
-  for (int kind = 0; kind < kKinds; ++kind) {
-    out.begin[kind] = n;
-    out.all[kind] = false;
-    if (kind < first_kind || kind_size(kind) == 0) continue;
-    if (!broad_phase_) {
-      out.all[kind] = true;
-      continue;
-    }
-    const auto& start = g.start[kind];
-    const auto& items = g.items[kind];
-    const auto& first = g.first[kind];
-    for (int z = z0; z <= z1 && !out.all[kind]; ++z)
-      for (int y = y0; y <= y1 && !out.all[kind]; ++y)
-        for (int x = x0; x <= x1 && !out.all[kind]; ++x) {
-          const int c = g.cell(x, y, z);
-          for (std::uint32_t j = start[c]; j < start[c + 1]; ++j) {
-            const std::uint32_t i = items[j];
-            // Listed once: at the query cell nearest the obstacle's lowest corner.
-            if (std::max(x0, first[i][0]) != x || std::max(y0, first[i][1]) != y ||
-                std::max(z0, first[i][2]) != z)
-              continue;
-            if (!keep(cull_[kind].lo[i], cull_[kind].hi[i])) continue;
-            if (n == Candidates::kCapacity) {
-              out.all[kind] = true;
-              break;
-            }
-            out.index[n++] = i;
-          }
-        }
-    if (out.all[kind]) n = out.begin[kind];
-  }
-  out.begin[kKinds] = n;
+void SimdChecker::build_bvh() {
+  bvh_.clear();
+  if (!broad_phase_) return;
+  std::vector<std::uint32_t> items;  // kind << 28 | index
+  for (int k = 0; k < kKinds; ++k)
+    for (std::size_t i = 0; i < kind_size(k); ++i)
+      items.push_back(std::uint32_t(k) << kKindShift | std::uint32_t(i));
+  if (items.empty()) return;
+  if (items.size() >= (std::size_t(1) << kKindShift))
+    throw std::invalid_argument(fmt::format("scene: {} obstacles, at most 2^28", items.size()));
+  build_node(items, 0, int(items.size()));
 }
+
+// Splits items [lo, hi) into kFanout groups (median splits of the box centres along the widest
+// axis, repeated); a group of one obstacle is a leaf slot, larger groups become child nodes.
+int SimdChecker::build_node(std::vector<std::uint32_t>& items, int lo, int hi) {
+  const int id = int(bvh_.size());
+  bvh_.emplace_back();
+  auto box_lo = [&](std::uint32_t it) -> const Vector3d& {
+    return cull_[it >> kKindShift].lo[it & ((1u << kKindShift) - 1)];
+  };
+  auto box_hi = [&](std::uint32_t it) -> const Vector3d& {
+    return cull_[it >> kKindShift].hi[it & ((1u << kKindShift) - 1)];
+  };
+  auto split = [&](int a, int b) {  // the median of [a, b) along the centres' widest axis
+    if (b - a < 2) return a + (b - a) / 2;
+    Vector3d cmin = Vector3d::Constant(std::numeric_limits<double>::infinity()), cmax = -cmin;
+    for (int i = a; i < b; ++i) {
+      const Vector3d c = box_lo(items[i]) + box_hi(items[i]);
+      cmin = cmin.cwiseMin(c);
+      cmax = cmax.cwiseMax(c);
+    }
+    int axis = 0;
+    (cmax - cmin).maxCoeff(&axis);
+    const int mid = (a + b) / 2;
+    std::nth_element(items.begin() + a, items.begin() + mid, items.begin() + b,
+                     [&](std::uint32_t x, std::uint32_t y) {
+                       return box_lo(x)[axis] + box_hi(x)[axis] < box_lo(y)[axis] + box_hi(y)[axis];
+                     });
+    return mid;
+  };
+  std::array<int, kFanout + 1> bound;
+  bound[0] = lo;
+  bound[kFanout] = hi;
+  if (hi - lo <= kFanout) {
+    for (int k = 1; k < kFanout; ++k) bound[k] = std::min(lo + k, hi);
+  } else {
+    for (int width = kFanout; width > 1; width /= 2)
+      for (int k = 0; k < kFanout; k += width)
+        bound[k + width / 2] = split(bound[k], bound[k + width]);
+  }
+  for (int k = 0; k < kFanout; ++k) {
+    const int a = bound[k], b = bound[k + 1];
+    std::int32_t child = 0;  // an empty slot: its box (lo > hi) never matches
+    Vector3d l = Vector3d::Constant(std::numeric_limits<double>::infinity()), h = -l;
+    for (int i = a; i < b; ++i) {
+      l = l.cwiseMin(box_lo(items[i]));
+      h = h.cwiseMax(box_hi(items[i]));
+    }
+    if (b - a == 1) child = ~std::int32_t(items[a]);
+    if (b - a > 1) child = build_node(items, a, b);
+    BvhNode& node = bvh_[std::size_t(id)];
+    node.child[k] = child;
+    for (int ax = 0; ax < 3; ++ax) {
+      const bool empty = b == a;
+      node.lo[ax][k] =
+          empty ? std::numeric_limits<float>::infinity() : float_below(l[ax] - float_margin(l[ax]));
+      node.hi[ax][k] = empty ? -std::numeric_limits<float>::infinity()
+                             : float_above(h[ax] + float_margin(h[ax]));
+    }
+  }
+  return id;
+}
+
+template <class HitMask, class Keep>
+void SimdChecker::traverse(HitMask hit_mask, Keep keep, Candidates& out, int first_kind) const {
+  for (int k = 0; k <= kKinds; ++k) out.begin[k] = 0;
+  out.all.fill(false);
+  if (!broad_phase_) {
+    for (int k = 0; k < kKinds; ++k) out.all[k] = kind_size(k) > 0;
+    return;
+  }
+  if (bvh_.empty()) return;
+  // Found obstacles in traversal order, then grouped by kind (most scenes have one kind).
+  std::array<std::uint32_t, Candidates::kCapacity> found;
+  std::array<int, kKinds> count{};
+  int n = 0;
+  bool overflow = false;
+  std::array<std::int32_t, 96> stack;
+  int top = 0;
+  stack[0] = 0;
+  top = 1;
+  while (top > 0 && !overflow) {
+    const BvhNode& node = bvh_[std::size_t(stack[std::size_t(--top)])];
+    const FMask m = hit_mask(node);
+    if (stdx::none_of(m)) continue;
+    std::uint32_t bits = 0;
+    for (int k = 0; k < kFanout; ++k) bits |= std::uint32_t(m[k]) << k;
+    while (bits) {
+      const int k = __builtin_ctz(bits);
+      bits &= bits - 1;
+      const std::int32_t c = node.child[std::size_t(k)];
+      if (c > 0) {
+        if (top == int(stack.size())) {
+          overflow = true;
+          break;
+        }
+        stack[std::size_t(top++)] = c;
+        continue;
+      }
+      const std::uint32_t item = std::uint32_t(~c);
+      const int kind = int(item >> kKindShift);
+      const std::uint32_t index = item & ((1u << kKindShift) - 1);
+      if (kind < first_kind) continue;  // tested elsewhere (valid's flat float scan)
+      if (!keep(cull_[kind].lo[index], cull_[kind].hi[index])) continue;
+      if (n == Candidates::kCapacity) {
+        overflow = true;
+        break;
+      }
+      found[std::size_t(n++)] = item;
+      ++count[std::size_t(kind)];
+    }
+  }
+  if (overflow) {  // too many to list: every obstacle of every kind
+    for (int k = 0; k < kKinds; ++k) out.all[k] = kind_size(k) > 0;
+    return;
+  }
+  int at = 0;
+  std::array<int, kKinds> put;
+  for (int k = 0; k < kKinds; ++k) {
+    out.begin[k] = at;
+    put[std::size_t(k)] = at;
+    at += count[std::size_t(k)];
+  }
+  out.begin[kKinds] = at;
+  for (int i = 0; i < n; ++i) {
+    const std::uint32_t item = found[std::size_t(i)];
+    out.index[std::size_t(put[item >> kKindShift]++)] = item & ((1u << kKindShift) - 1);
+  }
+}
+
+namespace {
+FLanes loadf(const float* v) {
+  return FLanes(v, stdx::vector_aligned);
+}
+}  // namespace
 
 void SimdChecker::gather(const Vector3d& lo, const Vector3d& hi, Candidates& out) const {
-  gather_cells(
-      lo, hi, [&](const Vector3d& l, const Vector3d& h) { return boxes_meet(l, h, lo, hi); }, out);
+  gather_box(lo, hi, out, 0);
+}
+
+void SimdChecker::gather_box(const Vector3d& lo, const Vector3d& hi, Candidates& out,
+                             int first_kind) const {
+  // Rounding the query to floats moves it by far less than the tree boxes' margin.
+  const std::array<float, 3> flo{float(lo.x()), float(lo.y()), float(lo.z())};
+  const std::array<float, 3> fhi{float(hi.x()), float(hi.y()), float(hi.z())};
+  traverse(
+      [&](const BvhNode& node) {
+        FMask m = loadf(node.lo[0].data()) <= fhi[0] && loadf(node.hi[0].data()) >= flo[0];
+        for (int a = 1; a < 3; ++a)
+          m = m && loadf(node.lo[std::size_t(a)].data()) <= fhi[std::size_t(a)] &&
+              loadf(node.hi[std::size_t(a)].data()) >= flo[std::size_t(a)];
+        return m;
+      },
+      [&](const Vector3d& l, const Vector3d& h) { return boxes_meet(l, h, lo, hi); }, out,
+      first_kind);
 }
 
 void SimdChecker::gather_segment(const Vector3d& a, const Vector3d& b, Candidates& out) const {
-  const Vector3d u = b - a;
-  gather_cells(
-      a.cwiseMin(b), a.cwiseMax(b),
-      [&](const Vector3d& l, const Vector3d& h) { return segment_meets_box(a, u, l, h); }, out);
+  const Segment seg(a, b);
+  // The segment in floats: its start, its box, and the inverse direction (flat axes by box).
+  std::array<float, 3> fa, finv, flo, fhi;
+  for (int i = 0; i < 3; ++i) {
+    fa[std::size_t(i)] = float(a[i]);
+    finv[std::size_t(i)] = float(seg.inv[i]);
+    flo[std::size_t(i)] = float(seg.lo[i]);  // rounding: far below the boxes' margin
+    fhi[std::size_t(i)] = float(seg.hi[i]);
+  }
+  const bool flat_f[3] = {seg.flat[0] || !std::isfinite(finv[0]),
+                          seg.flat[1] || !std::isfinite(finv[1]),
+                          seg.flat[2] || !std::isfinite(finv[2])};
+  traverse(
+      [&](const BvhNode& node) {
+        FLanes t0(0.0f), t1(1.0f);
+        const FLanes lo0 = loadf(node.lo[0].data()), hi0 = loadf(node.hi[0].data());
+        FMask m = lo0 <= hi0;  // not an empty slot
+        for (int i = 0; i < 3; ++i) {
+          const FLanes lo = i == 0 ? lo0 : loadf(node.lo[std::size_t(i)].data());
+          const FLanes hi = i == 0 ? hi0 : loadf(node.hi[std::size_t(i)].data());
+          // Every axis's box test (exact in floats, the boxes rounded outwards) ...
+          m = m && lo <= fhi[std::size_t(i)] && hi >= flo[std::size_t(i)];
+          if (flat_f[i]) continue;
+          // ... and the slab test's parameters, whose rounding the boxes' margin covers.
+          const FLanes ta = (lo - fa[std::size_t(i)]) * finv[std::size_t(i)];
+          const FLanes tb = (hi - fa[std::size_t(i)]) * finv[std::size_t(i)];
+          t0 = stdx::max(t0, stdx::min(ta, tb));
+          t1 = stdx::min(t1, stdx::max(ta, tb));
+        }
+        return FMask(m && t0 <= t1);
+      },
+      [&](const Vector3d& l, const Vector3d& h) { return seg.meets(l, h); }, out, 0);
 }
 
 // NaN-safe: "in" is written as the comparisons that hold, so a NaN coordinate is out.
@@ -360,43 +492,67 @@ LaneMask SimdChecker::invalid(const P& p, const Candidates& cand, bool any_exit)
   return oob || hit;
 }
 
-bool SimdChecker::valid(const Vector3d& c) const {
-  if (!finite3(c) || !in_bounds(c)) return false;
-  const bool cell_boxes = broad_phase_ && !aabbs_.empty();
-  if (cell_boxes) {
-    // The cell's axis-aligned boxes, kLanes at a time against the one centre (the kernels'
-    // arithmetic, with the obstacles in the lanes instead of the centres).
-    const Grid& g = grid_;
-    const int cell = g.cell(g.coord(c.x(), 0), g.coord(c.y(), 1), g.coord(c.z(), 2));
-    const Lanes px(c.x()), py(c.y()), pz(c.z());
-    const double rr = robot_.radius * robot_.radius;
-    for (std::uint32_t j = g.aabb_start[cell]; j < g.aabb_start[cell + 1]; j += kLanes) {
-      auto load = [&](int a) { return Lanes(&g.aabb[a][j], stdx::element_aligned); };
-      const Lanes dx = px - load(0), dy = py - load(1), dz = pz - load(2);
-      const Lanes lx = load(3), ly = load(4), lz = load(5);
-      const LaneMask hit =
-          robot_.shape == RobotShape::Box
-              ? LaneMask(kernel::vabs(dx) <= lx && kernel::vabs(dy) <= ly && kernel::vabs(dz) <= lz)
-              : LaneMask(kernel::sq_excess(dx, dy, dz, lx, ly, lz) <= rr);
-      if (stdx::any_of(hit)) return false;
+// The flat float scan of valid(): each axis-aligned box's excess |p - c| - limit per axis in
+// float lanes, classified with a margin beyond the float rounding: clearly clear, clearly
+// overlapping, or too close to tell, which the exact double kernel then decides. Its answers
+// are the double kernels', with twice the lanes.
+bool SimdChecker::flat_aabb_hit(const Vector3d& c) const {
+  const FLanes px(float(c.x())), py(float(c.y())), pz(float(c.z()));
+  const float e = flat_margin_;
+  const bool box_robot = robot_.shape == RobotShape::Box;
+  const float r = float(robot_.radius);
+  for (std::size_t j = 0; j < flat_[0].size(); j += std::size_t(FLanes::size())) {
+    auto load = [&](int a) { return FLanes(&flat_[std::size_t(a)][j], stdx::element_aligned); };
+    const FLanes gx = stdx::abs(px - load(0)) - load(3);
+    const FLanes gy = stdx::abs(py - load(1)) - load(4);
+    const FLanes gz = stdx::abs(pz - load(2)) - load(5);
+    FMask surely, maybe;
+    if (box_robot) {
+      const FLanes g = stdx::max(gx, stdx::max(gy, gz));  // <= 0: overlapping
+      surely = g < -e;
+      maybe = g <= e;
+    } else {
+      auto sq = [](const FLanes& v) { return v * v; };
+      const FLanes zero(0.0f);
+      const FLanes lo =
+          sq(stdx::max(zero, gx - e)) + sq(stdx::max(zero, gy - e)) + sq(stdx::max(zero, gz - e));
+      const FLanes hi =
+          sq(stdx::max(zero, gx + e)) + sq(stdx::max(zero, gy + e)) + sq(stdx::max(zero, gz + e));
+      surely = hi < (r - e) * (r - e);
+      maybe = lo <= (r + e) * (r + e);
+    }
+    if (stdx::any_of(surely)) return true;
+    if (stdx::none_of(maybe)) continue;
+    for (int k = 0; k < int(FLanes::size()); ++k) {
+      if (!maybe[k] || j + std::size_t(k) >= aabbs_.size()) continue;
+      const AabbObs& o = aabbs_[j + std::size_t(k)];
+      const bool hit = box_robot ? kernel::vabs(c.x() - o.center.x()) <= o.limit.x() &&
+                                       kernel::vabs(c.y() - o.center.y()) <= o.limit.y() &&
+                                       kernel::vabs(c.z() - o.center.z()) <= o.limit.z()
+                                 : kernel::sq_excess(c.x() - o.center.x(), c.y() - o.center.y(),
+                                                     c.z() - o.center.z(),
+                                                     o.limit) <= robot_.radius * robot_.radius;
+      if (hit) return true;
     }
   }
-  // The other kinds (all of them without the broad phase) through the candidate kernels.
+  return false;
+}
+
+bool SimdChecker::valid(const Vector3d& c) const {
+  if (!finite3(c) || !in_bounds(c)) return false;
+  if (first_kind_ > kAabb) {
+    if (flat_aabb_hit(c)) return false;
+    if (!others_) return true;  // no obstacle of another kind
+  }
   Candidates cand;
-  gather_cells(
-      c, c,
-      [&](const Vector3d& l, const Vector3d& h) {
-        return (l.array() <= c.array()).all() && (c.array() <= h.array()).all();
-      },
-      cand, cell_boxes ? kAabb + 1 : kAabb);
+  gather_box(c, c, cand, first_kind_);
   if (cand.count() == 0 && !cand.any_all()) return true;
   return stdx::none_of(invalid(P{Lanes(c.x()), Lanes(c.y()), Lanes(c.z())}, cand, true));
 }
 
 void SimdChecker::valid_many(const double* xs, const double* ys, const double* zs, std::size_t n,
                              bool* out) const {
-  // States spread over the map share few obstacles, so each is tested against its own cell,
-  // the lanes running over that cell's obstacles.
+  // States spread over the map share few obstacles, so each takes its own tree query.
   for (std::size_t i = 0; i < n; ++i) out[i] = valid(Vector3d(xs[i], ys[i], zs[i]));
 }
 
@@ -440,6 +596,39 @@ bool SimdChecker::free_without_samples(const Vector3d& a, const Vector3d& b,
   return cand.count() == 0 && !cand.any_all() && inside_by_slack(a) && inside_by_slack(b);
 }
 
+// Most candidates a segment crosses are hit: the sample nearest the middle of the segment's
+// stretch inside each axis-aligned box's grown box is tested first, exactly as the lanes test
+// it (same sample point, same comparisons), so a hit found here is the scalar checker's too.
+bool SimdChecker::probe_hit(const Vector3d& a, const Vector3d& b, int n, const Candidates& cand,
+                            std::uint64_t* states) const {
+  if (cand.all[kAabb]) return false;
+  const Segment seg(a, b);
+  const double rr = robot_.radius * robot_.radius;
+  for (int j = cand.begin[kAabb]; j < cand.begin[kAabb + 1]; ++j) {
+    const std::uint32_t i = cand.index[j];
+    double t0, t1;
+    if (!seg.meets(cull_[kAabb].lo[i], cull_[kAabb].hi[i], t0, t1)) continue;
+    const double mid = 0.5 * (std::max(t0, 0.0) + std::min(t1, 1.0));
+    const int k = std::clamp(int(std::lround(mid * n)), 0, n);
+    Vector3d p = b;
+    if (k < n) {
+      const double t = n > 0 ? double(k) / double(n) : 0.0;
+      p = {kernel::lerp(a.x(), b.x(), t), kernel::lerp(a.y(), b.y(), t),
+           kernel::lerp(a.z(), b.z(), t)};
+    }
+    if (states) ++*states;
+    const AabbObs& o = aabbs_[i];
+    const bool hit = robot_.shape == RobotShape::Box
+                         ? kernel::vabs(p.x() - o.center.x()) <= o.limit.x() &&
+                               kernel::vabs(p.y() - o.center.y()) <= o.limit.y() &&
+                               kernel::vabs(p.z() - o.center.z()) <= o.limit.z()
+                         : kernel::sq_excess(p.x() - o.center.x(), p.y() - o.center.y(),
+                                             p.z() - o.center.z(), o.limit) <= rr;
+    if (hit) return true;
+  }
+  return false;
+}
+
 bool SimdChecker::motion_valid(const Vector3d& a, const Vector3d& b, double resolution,
                                std::uint64_t* states) const {
   if (!(resolution > 0))
@@ -450,6 +639,7 @@ bool SimdChecker::motion_valid(const Vector3d& a, const Vector3d& b, double reso
   Candidates cand;
   gather_segment(a, b, cand);
   if (free_without_samples(a, b, cand)) return true;
+  if (probe_hit(a, b, n, cand, states)) return false;
   return samples_valid(a, b, n, cand, states);
 }
 
@@ -568,7 +758,7 @@ bool SimdChecker::team_motion_valid(std::span<const double> a, std::span<const d
     const Vector3d ar = robot_of(a, r), br = robot_of(b, r);
     gather_segment(ar, br, cand);
     if (free_without_samples(ar, br, cand)) continue;
-    if (!samples_valid(ar, br, n, cand, states)) return false;
+    if (probe_hit(ar, br, n, cand, states) || !samples_valid(ar, br, n, cand, states)) return false;
   }
   return team_apart(a, b, n, states);
 }

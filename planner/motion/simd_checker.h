@@ -4,12 +4,13 @@
 // overlap kernels are shared, see kernels.h) and is immutable after construction, so any number
 // of threads may use one instance.
 //
-// The broad phase is a uniform grid over the scene's bounds: each cell lists the obstacles whose
-// bounding box, grown by the robot's extent, reaches into it. A motion gathers the obstacles of
-// the cells its swept box covers and keeps those whose grown box the centre's segment crosses
-// (a slab test); a motion with none left, whose ends lie inside the bounds, is free without
-// sampling. A single state tests the obstacles of its own cell. The grid is conservative (boxes
-// grow by more than rounding can move a sample point), so it never changes an answer.
+// The broad phase is a bounding-volume tree built once over the obstacles' bounding boxes grown
+// by the robot's extent: 8 children per node on AVX2 (16 on AVX-512), tested as one vector of
+// floats (a slab test for a motion's segment of robot centres, a box test for states), the
+// obstacles it reaches then tested exactly in double. A motion keeps the obstacles
+// whose grown box its segment crosses; with none left and both ends inside the bounds it is
+// free without sampling. The tree is conservative (boxes grow by more than rounding can move a
+// sample point), so it never changes an answer.
 #pragma once
 
 #include <Eigen/Core>
@@ -82,8 +83,8 @@ class SimdChecker {
   void gather(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Candidates& out) const;
   // Obstacles that may touch a robot centred anywhere on the segment a-b.
   void gather_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, Candidates& out) const;
-  // Grid cells per axis (1 along z for 2-D robots).
-  std::array<int, 3> grid_cells() const { return grid_.n; }
+  // Nodes of the bounding-volume tree (0 without obstacles or without the broad phase).
+  int tree_nodes() const { return int(bvh_.size()); }
 
  private:
   struct AabbObs {
@@ -97,28 +98,26 @@ class SimdChecker {
   struct CullBoxes {
     std::vector<Eigen::Vector3d> lo, hi;
   };
-  // The uniform grid: per kind, the obstacles of each cell (compressed rows), and each
-  // obstacle's lowest cell (so an obstacle spanning several cells of a query is listed once:
-  // at the query's cell nearest that corner). Per cell, the axis-aligned boxes again as
-  // padded coordinate arrays, for the SIMD single-state test.
-  struct Grid {
-    Eigen::Vector3d origin = Eigen::Vector3d::Zero(), inv = Eigen::Vector3d::Zero();
-    std::array<int, 3> n{1, 1, 1};
-    std::array<std::vector<std::uint32_t>, kKinds> start, items;
-    std::array<std::vector<std::array<int, 3>>, kKinds> first;
-    std::vector<std::uint32_t> aabb_start;    // per cell, into the arrays below (whole vectors)
-    std::array<std::vector<double>, 6> aabb;  // centre x, y, z, limit x, y, z
-    int coord(double v, int axis) const;
-    int cell(int x, int y, int z) const { return (z * n[1] + y) * n[0] + x; }
+  // A node of the bounding-volume tree: one SIMD vector of floats' worth of child boxes (8 on
+  // AVX2, 16 on AVX-512) as coordinate arrays, rounded outwards and grown by more than float
+  // rounding of the tests can move them (empty slots have lo > hi), and what each child is: an
+  // inner node (> 0) or an obstacle, ~(kind << 28 | index).
+  static constexpr int kFanout = int(stdx::native_simd<float>::size());
+  struct BvhNode {
+    alignas(64) std::array<std::array<float, kFanout>, 3> lo, hi;
+    std::array<std::int32_t, kFanout> child;
   };
   using P = kernel::P3<Lanes>;
 
-  void build_grid();
-  // The candidates of the cells [lo, hi] covers, of the kinds from first_kind on, that
-  // keep(grown lo, grown hi) accepts.
-  template <class Keep>
-  void gather_cells(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Keep keep,
-                    Candidates& out, int first_kind = 0) const;
+  void build_bvh();
+  int build_node(std::vector<std::uint32_t>& items, int lo, int hi);
+  // Every obstacle whose grown box hit_mask accepts (kFanout child boxes at once), by kind;
+  // keep(kind, index) refines the leaves (exact double tests).
+  template <class HitMask, class Keep>
+  void traverse(HitMask hit_mask, Keep keep, Candidates& out, int first_kind) const;
+  void gather_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Candidates& out,
+                  int first_kind) const;
+  bool flat_aabb_hit(const Eigen::Vector3d& c) const;
   bool in_bounds(const Eigen::Vector3d& c) const;
   bool inside_by_slack(const Eigen::Vector3d& c) const;
   LaneMask out_of_bounds(const P& p) const;
@@ -135,6 +134,9 @@ class SimdChecker {
                      const Candidates& cand, std::uint64_t* states) const;
   int first_invalid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int n, int limit,
                     const Candidates& cand, std::uint64_t* states) const;
+  // Whether one well-chosen sample of a -> b hits an axis-aligned candidate (see the .cc).
+  bool probe_hit(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int n, const Candidates& cand,
+                 std::uint64_t* states) const;
   // No candidate and both ends inside the bounds by more than rounding: every sample is free.
   bool free_without_samples(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                             const Candidates& cand) const;
@@ -166,7 +168,14 @@ class SimdChecker {
   std::vector<Capsule> capsules_;
   std::vector<CylObs> cylinders_;
   std::array<CullBoxes, kKinds> cull_;
-  Grid grid_;
+  std::vector<BvhNode> bvh_;
+  // valid()'s flat float scan of the axis-aligned boxes (scenes with at most kFlatStates of
+  // them): centre x, y, z and limit x, y, z, padded to whole float vectors.
+  static constexpr std::size_t kFlatStates = 128;
+  std::array<std::vector<float>, 6> flat_;
+  float flat_margin_ = 0;
+  int first_kind_ = 0;  // valid()'s tree queries skip the kinds below (scanned flat)
+  bool others_ = true;  // obstacles of a kind other than axis-aligned boxes exist
 };
 
 }  // namespace ropras3::planner::motion
