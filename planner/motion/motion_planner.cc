@@ -50,6 +50,9 @@ class PlannerImpl final : public MotionPlanner {
       n_to = lattice->attach(point(goal), to);
     }
     bool reachable(const double* start, const double* goal) const override {
+      // Both cells' free corners in one component (the common case): no motion to check.
+      const int c = lattice->corner_component(point(start));
+      if (c >= 0 && c == lattice->corner_component(point(goal))) return true;
       attach(start, goal);
       // Off the lattice (no node attaches): no verdict, RRT-Connect decides.
       if (n_from == 0 || n_to == 0) return true;
@@ -138,6 +141,7 @@ class PlannerImpl final : public MotionPlanner {
     out.status = o.status;
     out.dims = D;
     out.iterations = o.iterations;
+    out.tree_nodes = o.tree_nodes;
     out.states_checked = o.states_checked;
     out.search_seconds = o.search_seconds;
     out.simplify_seconds = o.simplify_seconds;

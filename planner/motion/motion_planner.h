@@ -35,6 +35,7 @@ struct PlanResult {
   MacroAction macro;
   bool macro_reaches_goal = false;  // the moves end within step_size / 2 of the goal per axis
   int iterations = 0;
+  int tree_nodes = 0;                // of both RRT-Connect trees
   std::uint64_t states_checked = 0;  // configurations checked (SIMD lanes included)
   double seconds = 0;                // the whole call, wall clock
   // The call's phases, timed with the workspace's clock: the search (the straight line, then

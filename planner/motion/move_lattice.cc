@@ -84,14 +84,39 @@ Eigen::Vector3d MoveLattice::position(int node) const {
   return p;
 }
 
-int MoveLattice::attach(const Eigen::Vector3d& p, std::array<int, 8>& out) const {
-  if (!usable()) return 0;
-  std::array<int, 3> base{0, 0, 0};
+bool MoveLattice::cell_of(const Eigen::Vector3d& p, std::array<int, 3>& base) const {
+  base = {0, 0, 0};
   for (int a = 0; a < dims_; ++a) {
     const double f = (p[a] - origin_[a]) / step_;
-    if (!(f > -1 && f < n_[a])) return 0;  // off the lattice (or NaN)
+    if (!(f > -1 && f < n_[a])) return false;  // off the lattice (or NaN)
     base[a] = int(std::floor(f));
   }
+  return true;
+}
+
+int MoveLattice::corner_component(const Eigen::Vector3d& p) const {
+  std::array<int, 3> base;
+  if (!usable() || !cell_of(p, base)) return -1;
+  int comp = -1;
+  for (int corner = 0; corner < (1 << dims_); ++corner) {
+    std::array<int, 3> c = base;
+    bool inside = true;
+    for (int a = 0; a < dims_; ++a) {
+      c[a] += corner >> a & 1;
+      inside = inside && c[a] >= 0 && c[a] < n_[a];
+    }
+    if (!inside) continue;
+    const int k = comp_[std::size_t(index(c))];
+    if (k < 0) continue;
+    if (comp >= 0 && k != comp) return -1;
+    comp = k;
+  }
+  return comp;
+}
+
+int MoveLattice::attach(const Eigen::Vector3d& p, std::array<int, 8>& out) const {
+  std::array<int, 3> base;
+  if (!usable() || !cell_of(p, base)) return 0;
   int found = 0;
   for (int corner = 0; corner < (1 << dims_); ++corner) {
     std::array<int, 3> c = base;

@@ -36,6 +36,9 @@ class MoveLattice {
   // The free nodes at the corners of p's lattice cell (p itself when it is a node) that a free
   // straight motion joins to p; returns how many (at most 8) were written to out.
   int attach(const Eigen::Vector3d& p, std::array<int, 8>& out) const;
+  // The component of every free corner of p's lattice cell when they all share one (no motion
+  // is checked), else -1: then attach() says which corners p really reaches.
+  int corner_component(const Eigen::Vector3d& p) const;
   int component(int node) const { return comp_[std::size_t(node)]; }
   // Whether some node of `a` shares a component with some node of `b`.
   bool connected(std::span<const int> a, std::span<const int> b) const;
@@ -54,6 +57,7 @@ class MoveLattice {
  private:
   int index(const std::array<int, 3>& i) const { return (i[2] * n_[1] + i[1]) * n_[0] + i[0]; }
   std::array<int, 3> coords(int node) const;
+  bool cell_of(const Eigen::Vector3d& p, std::array<int, 3>& base) const;
 
   const SimdChecker* checker_ = nullptr;
   double resolution_ = 0;

@@ -97,8 +97,10 @@ class NearestNeighbors {
     Best best;
     if (root_ == kNoTree)
       scan(&linear_[0], nullptr, size_, qf, best);
-    else
-      search(root_, qf, best);
+    else {
+      float off[D] = {};
+      search(root_, qf, best, off, 0.0f);
+    }
     return best.id;
   }
 
@@ -163,7 +165,10 @@ class NearestNeighbors {
       }
   }
 
-  void search(int node, const float* q, Best& best) const {
+  // Depth first, nearer child first; a farther child is skipped when the distance from q to
+  // its cell, bounded by the offsets along the axes split on the way down (rd, the incremental
+  // distance of Arya and Mount), is no less than the best found.
+  void search(int node, const float* q, Best& best, float* off, float rd) const {
     if (node < 0) {
       const int leaf = ~node;
       scan(&leaf_keys_[std::size_t(leaf) * kLeafBlocks * D * kW],
@@ -173,8 +178,14 @@ class NearestNeighbors {
     const Node& n = nodes_[node];
     const float diff = q[n.axis] - n.split;
     const int near = diff >= 0 ? 1 : 0;
-    search(n.child[near], q, best);
-    if (diff * diff < best.d2) search(n.child[1 - near], q, best);
+    search(n.child[near], q, best, off, rd);
+    const float old = off[n.axis];
+    const float far_rd = rd - old * old + diff * diff;
+    if (far_rd < best.d2) {
+      off[n.axis] = diff;
+      search(n.child[1 - near], q, best, off, far_rd);
+      off[n.axis] = old;
+    }
   }
 
   float* leaf_block(int leaf, int slot) const {

@@ -202,7 +202,11 @@ typename RrtConnect<D>::Outcome RrtConnect<D>::plan(const double* start, const d
   const double phase0 = now_seconds(ws.clock);
   Outcome out;
   ws.path_size = 0;
-  auto stop_search = [&] { out.search_seconds = now_seconds(ws.clock) - phase0; };
+  for (Tree& t : ws.trees) t.size = 0;
+  auto stop_search = [&] {
+    out.search_seconds = now_seconds(ws.clock) - phase0;
+    out.tree_nodes = ws.trees[0].size + ws.trees[1].size;
+  };
   if (!checker_.valid(start)) {
     out.status = PlanStatus::InvalidStart;
     stop_search();

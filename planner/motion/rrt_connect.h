@@ -88,6 +88,7 @@ class RrtConnect {
     int iterations = 0;
     std::uint64_t states_checked = 0;
     bool straight = false;          // solved by the straight line start -> goal
+    int tree_nodes = 0;             // nodes of both trees when the search ended
     double search_seconds = 0;      // until a path was found (or the search gave up)
     double simplify_seconds = 0;    // shortcutting the found path
     double raw_cost = 0, cost = 0;  // path length before and after shortcutting
