@@ -1,9 +1,15 @@
-# Google Benchmark programs: each bench/*.cc is one program, linked against both libraries
-# and OMPL (the benchmark peer for the motion core).
+# Google Benchmark programs: each bench/*.cc is one program, linked against both libraries,
+# OMPL and FCL (the benchmark peers of the motion core; nanoflann is header-only).
+find_package(fcl REQUIRED)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE ropras3_sim benchmark::benchmark ${OMPL_LIBRARIES} ropras3_options)
+  target_link_libraries(${name} PRIVATE ropras3_sim benchmark::benchmark ${OMPL_LIBRARIES} fcl ropras3_options)
   target_include_directories(${name} PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_compile_definitions(${name} PRIVATE ROPRAS3_SOURCE_DIR="${ROPRAS3_SOURCE_DIR}")
 endforeach()
+# nanoflann 1.4's dynamic index trips GCC 12's -Wmaybe-uninitialized inside its own header
+# (root_bbox of a sub-index not yet built); the warning is not ours to fix.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/bench_motion_nn.cc PROPERTIES
+  COMPILE_OPTIONS -Wno-maybe-uninitialized)

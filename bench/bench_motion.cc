@@ -1,355 +1,445 @@
-// bench_motion: the motion core on the problems (a 50 x 50 maze; 50 x 50 x 6 with
-// 100 to 400 random boxes; four drones among pillars), against itself (SIMD against scalar
-// checks, broad phase on and off) and against OMPL 1.5's RRTConnect using our scalar checker
-// as its state validity checker at our collision resolution and range.
+// bench_motion: the motion core against OMPL, on the committed worlds and synthetic scenes
+// (bench_motion_problems.h), in three honest pairings run query by query, interleaved:
+//   ours        MotionPlanner (RRT-Connect alone: no lattice fallback, 2 s cap)
+//   ompl+simd   OMPL 1.5 RRTConnect with our SimdChecker as its state and motion validator
+//   ompl+fcl    OMPL 1.5 RRTConnect with FCL 0.7 and OMPL's discrete motion validator
+// plus "reference", our planner as the reference policy runs it (4000 iterations, then the move
+// lattice's path). All use the same configuration box, range (derived from the scene) and
+// collision resolution, and the same 2 s cap. Times are the planning thread's CPU time.
+// Then the checkers alone: single states and planner-like motions, SIMD (grid broad phase),
+// SIMD without the broad phase, and the scalar reference.
 //
-//   build/bin/bench_motion            # Google Benchmark output, then the summary table
-//
-// The summary (markdown, the table of bench/README.md) puts each problem's numbers from one
-// run side by side, so ratios stay meaningful on a busy machine.
-#include <benchmark/benchmark.h>
-#include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/SpaceInformation.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
+//   build/bin/bench_motion                       # everything: the tables of bench/README.md
+//   build/bin/bench_motion maze2d random3d_4     # only problems whose name contains these
+//   build/bin/bench_motion --pairings ours       # only these pairings (for a profile)
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+#include <time.h>
 
 #include <algorithm>
-#include <chrono>
+#include <cmath>
 #include <cstdio>
-#include <ctime>
+#include <fstream>
+#include <functional>
 #include <map>
-#include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
-#include "planner/motion/motion_planner.h"
+#include "bench/bench_motion_ompl.h"
+#include "bench/bench_motion_problems.h"
 #include "planner/motion/scalar_checker.h"
-#include "planner/motion/simd_checker.h"
-#include "planner/motion/synthetic_scenes.h"
 
+namespace bench {
 namespace {
 
-using namespace ropras3::planner;
-using namespace ropras3::planner::motion;
-// Thread CPU time: the machine's two cores are shared with other builds, and CPU time is what
-// the planner itself spends (wall time includes waiting for a core).
+constexpr double kCap = 2.0;     // seconds per plan, every pairing
+constexpr int kHard = 120;       // non-trivial queries kept per problem
+constexpr int kEasy = 40;        // trivial (straight-line) queries kept per problem
+constexpr int kMinRuns = 100;    // runs per problem and kind (queries repeat with new seeds)
+constexpr int kSims = 150;       // simulations of the recording plans
+constexpr int kMacroSteps = 10;  // the POMDP's macro-action length
+constexpr int kChecks = 4000;    // states and motions per checker measurement
+
 double cpu_now() {
   timespec t;
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
-namespace ob = ompl::base;
-namespace og = ompl::geometric;
 
-constexpr int kScenes = 5;        // scenes (seeds) per problem
-constexpr int kOurPlans = 200;    // plans per problem, ours
-constexpr int kOmplPlans = 25;    // plans per problem, OMPL
-constexpr double kTimeCap = 1.0;  // seconds per plan, both planners
-constexpr int kMotions = 4000;    // motions per checker measurement
-
-struct PlanStats {
-  std::vector<double> seconds;
-  int solved = 0;
-  double median() const { return quantile(0.5); }
-  double p95() const { return quantile(0.95); }
-  double quantile(double q) const {
-    if (seconds.empty()) return 0;
-    std::vector<double> s = seconds;
-    std::sort(s.begin(), s.end());
-    return s[std::min(s.size() - 1, std::size_t(q * double(s.size())))];
-  }
-  double success() const { return seconds.empty() ? 0 : 100.0 * solved / seconds.size(); }
-};
-
-struct CheckStats {
-  double seconds = 0;  // one pass over the motion set
-  double states = 0;   // states checked in that pass (SIMD lanes included)
-};
-
-struct Row {
-  PlanStats ours, ompl;
-  std::map<std::string, CheckStats> checks;  // simd, simd_no_bp, scalar, batch_simd, batch_scalar
-};
-
-struct ProblemSet {
-  std::string name;
-  std::vector<Problem> problems;
-};
-
-// Motions like the planner's: from a random configuration towards another at most `range` away.
-struct MotionSet {
-  std::vector<std::vector<double>> a, b;
-};
-
-MotionSet make_motions(const Problem& p, double range, std::uint64_t seed) {
-  Rng rng(seed);
-  MotionSet m;
-  const Scene& s = p.scene;
-  const int d = int(p.start.size());
-  for (int i = 0; i < kMotions; ++i) {
-    std::vector<double> a(d), b(d);
-    for (int k = 0; k < d; ++k) {
-      const int axis = d == 2 ? k : k % 3;
-      a[k] = rng.uniform(s.bounds.lo[axis] + 0.3, s.bounds.hi[axis] - 0.3);
-    }
-    double len = 0;
-    for (int k = 0; k < d; ++k) {
-      b[k] = rng.normal();
-      len += b[k] * b[k];
-    }
-    const double scale = rng.uniform(0, range) / std::sqrt(len);
-    for (int k = 0; k < d; ++k) {
-      const int axis = d == 2 ? k : k % 3;
-      b[k] = std::clamp(a[k] + b[k] * scale, s.bounds.lo[axis] + 0.3, s.bounds.hi[axis] - 0.3);
-    }
-    m.a.push_back(std::move(a));
-    m.b.push_back(std::move(b));
-  }
-  return m;
+std::string loadavg() {
+  std::ifstream f("/proc/loadavg");
+  std::string a, b, c;
+  f >> a >> b >> c;
+  return a + " " + b + " " + c;
 }
 
-Eigen::Vector3d centre(const std::vector<double>& q, double z) {
-  return {q[0], q[1], q.size() == 2 ? z : q[2]};
+struct Run {
+  bool solved = false;
+  double total = 0, search = 0, simplify = 0, macro = 0;
+  double iterations = 0, nodes = 0, raw_cost = 0, cost = 0;
+};
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, std::size_t(std::ceil(q * double(v.size())) - 1))];
 }
 
-void bench_ours(benchmark::State& state, const ProblemSet& set, PlanStats& out) {
-  std::vector<std::unique_ptr<MotionPlanner>> planners;
-  RrtSettings settings;
-  settings.max_seconds = kTimeCap;
-  for (const Problem& p : set.problems)
-    planners.push_back(MotionPlanner::create(p.scene, settings));
-  std::vector<std::unique_ptr<MotionPlanner::Workspace>> ws;
-  for (auto& p : planners) ws.push_back(p->make_workspace());
-  PlanResult r;
-  std::uint64_t states = 0;
-  double total = 0;
-  int i = 0;
-  for (auto _ : state) {
-    const int k = i % kScenes;
-    Rng rng(1000 + i);
-    const double t0 = cpu_now();
-    planners[k]->plan(set.problems[k].start, set.problems[k].goal, rng, 1000, *ws[k], r);
-    const double t = cpu_now() - t0;
-    state.SetIterationTime(t);
-    out.seconds.push_back(t);
-    out.solved += r.solved;
-    states += r.states_checked;
-    total += t;
-    ++i;
+struct Stats {
+  std::vector<Run> runs;
+  template <class F>
+  double med(F f, bool solved_only = true) const {
+    std::vector<double> v;
+    for (const Run& r : runs)
+      if (!solved_only || r.solved) v.push_back(f(r));
+    return quantile(v, 0.5);
   }
-  state.counters["median_us"] = out.median() * 1e6;
-  state.counters["p95_us"] = out.p95() * 1e6;
-  state.counters["success_%"] = out.success();
-  state.counters["states/s"] = double(states) / total;
-}
+  double total_q(double q) const {
+    std::vector<double> v;
+    for (const Run& r : runs) v.push_back(r.total);
+    return quantile(v, q);
+  }
+  double solved() const {
+    int n = 0;
+    for (const Run& r : runs) n += r.solved;
+    return runs.empty() ? 0 : 100.0 * n / double(runs.size());
+  }
+};
 
-// OMPL's RRTConnect with our scalar checker, the same configuration box, range and
-// collision resolution (its discrete motion validator samples every `resolution`).
-void bench_ompl(benchmark::State& state, const ProblemSet& set, PlanStats& out) {
-  struct Setup {
-    std::unique_ptr<ScalarChecker> checker;
-    ob::SpaceInformationPtr si;
-    ob::ProblemDefinitionPtr pdef;
-    std::shared_ptr<og::RRTConnect> planner;
-  };
-  std::vector<Setup> setups;
-  for (const Problem& p : set.problems) {
-    const int d = int(p.start.size());
-    const RrtSettings rs = resolve_settings({}, p.scene, d);
-    Setup s;
-    s.checker = std::make_unique<ScalarChecker>(p.scene);
-    auto space = std::make_shared<ob::RealVectorStateSpace>(d);
-    ob::RealVectorBounds bounds(d);
-    const Robot& robot = p.scene.robot;
-    const Eigen::Vector3d ext =
-        robot.shape == RobotShape::Box ? robot.half : Eigen::Vector3d::Constant(robot.radius);
-    for (int k = 0; k < d; ++k) {
-      const int axis = d == 2 ? k : k % 3;
-      bounds.setLow(k, p.scene.bounds.lo[axis] + ext[axis]);
-      bounds.setHigh(k, p.scene.bounds.hi[axis] - ext[axis]);
-    }
-    space->setBounds(bounds);
-    s.si = std::make_shared<ob::SpaceInformation>(space);
-    const ScalarChecker* c = s.checker.get();
-    const double z = robot.fixed_z;
-    s.si->setStateValidityChecker([c, d, z](const ob::State* st) {
-      const double* v = st->as<ob::RealVectorStateSpace::StateType>()->values;
-      if (d == 2) return c->valid({v[0], v[1], z});
-      if (d == 3) return c->valid({v[0], v[1], v[2]});
-      return c->valid_team(std::span<const double>(v, d));
-    });
-    s.si->setStateValidityCheckingResolution(rs.resolution / space->getMaximumExtent());
-    s.si->setup();
-    s.pdef = std::make_shared<ob::ProblemDefinition>(s.si);
-    ob::ScopedState<> start(space), goal(space);
-    for (int k = 0; k < d; ++k) {
-      start[k] = p.start[k];
-      goal[k] = p.goal[k];
-    }
-    s.pdef->setStartAndGoalStates(start, goal);
-    s.planner = std::make_shared<og::RRTConnect>(s.si);
-    s.planner->setRange(rs.range);
-    s.planner->setProblemDefinition(s.pdef);
-    s.planner->setup();
-    setups.push_back(std::move(s));
-  }
-  int i = 0;
-  for (auto _ : state) {
-    Setup& s = setups[i % kScenes];
-    s.planner->clear();
-    s.pdef->clearSolutionPaths();
-    const double t0 = cpu_now();
-    const ob::PlannerStatus status =
-        s.planner->solve(ob::timedPlannerTerminationCondition(kTimeCap));
-    const double t = cpu_now() - t0;
-    state.SetIterationTime(t);
-    out.seconds.push_back(t);
-    out.solved += status == ob::PlannerStatus::EXACT_SOLUTION;
-    ++i;
-  }
-  state.counters["median_us"] = out.median() * 1e6;
-  state.counters["p95_us"] = out.p95() * 1e6;
-  state.counters["success_%"] = out.success();
-}
+const std::vector<std::string> kPairings = {"ours", "ompl+simd", "ompl+fcl", "reference"};
 
-// One pass over a set of motions per iteration, with the SIMD checker (broad phase on or off)
-// or the scalar one; or, for "batch_*", the motions' end states checked one by one.
-void bench_check(benchmark::State& state, const ProblemSet& set, const std::string& mode,
-                 CheckStats& out) {
-  const Problem& p = set.problems[0];
-  const int d = int(p.start.size());
-  const RrtSettings rs = resolve_settings({}, p.scene, d);
-  const MotionSet m = make_motions(p, rs.range, 7);
-  const SimdChecker simd(p.scene, mode != "simd_no_bp");
-  const ScalarChecker scalar(p.scene);
-  const double z = p.scene.robot.fixed_z;
-  std::vector<double> xs, ys, zs;
-  for (const auto& b : m.b)
-    for (int r = 0; r < (d == 12 ? 4 : 1); ++r) {
-      xs.push_back(b[3 * r]);
-      ys.push_back(b[3 * r + 1]);
-      zs.push_back(d == 2 ? z : b[3 * r + 2]);
-    }
-  std::vector<char> flags(xs.size());
-  double seconds = 0, states = 0;
-  int passes = 0;
-  for (auto _ : state) {
-    std::uint64_t lanes = 0;
-    int valid = 0;
-    const double t0 = cpu_now();
-    if (mode == "batch_simd") {
-      simd.valid_many(xs.data(), ys.data(), zs.data(), xs.size(),
-                      reinterpret_cast<bool*>(flags.data()));
-      lanes = xs.size();
-      valid = int(std::count(flags.begin(), flags.end(), 1));
-    } else if (mode == "batch_scalar") {
-      for (std::size_t i = 0; i < xs.size(); ++i) valid += scalar.valid({xs[i], ys[i], zs[i]});
-      lanes = xs.size();
-    } else {
-      for (int i = 0; i < kMotions; ++i) {
-        bool ok;
-        if (mode == "scalar") {
-          ok = d == 12 ? scalar.team_motion_valid(m.a[i], m.b[i], rs.resolution)
-                       : scalar.motion_valid(centre(m.a[i], z), centre(m.b[i], z), rs.resolution);
-        } else {
-          ok = d == 12
-                   ? simd.team_motion_valid(m.a[i], m.b[i], rs.resolution, &lanes)
-                   : simd.motion_valid(centre(m.a[i], z), centre(m.b[i], z), rs.resolution, &lanes);
-        }
-        valid += ok;
+// The planners of one problem set, every pairing.
+struct Planners {
+  std::vector<std::unique_ptr<pm::MotionPlanner>> ours, reference;
+  std::vector<std::unique_ptr<pm::MotionPlanner::Workspace>> ours_ws, reference_ws;
+  std::vector<std::unique_ptr<OmplSetup>> simd, fcl;
+
+  Planners(const ProblemSet& set, const std::set<std::string>& pairings) {
+    for (const planner::Scene& s : set.scenes) {
+      pm::RrtSettings alone = set.settings;
+      alone.lattice_fallback = false;
+      alone.max_iterations = 10'000'000;
+      alone.max_nodes = 200'000;
+      alone.max_seconds = kCap;
+      pm::RrtSettings ref = set.settings;
+      auto make = [&](const pm::RrtSettings& rs) { return set.make(s, rs); };
+      ours.push_back(make(alone));
+      reference.push_back(make(ref));
+      for (auto* v : {&ours, &reference}) {
+        auto& ws = v == &ours ? ours_ws : reference_ws;
+        ws.push_back(v->back()->make_workspace());
+        ws.back()->clock = pm::PhaseClock::ThreadCpu;
       }
+      const int d = ours.back()->dims();
+      if (pairings.count("ompl+simd"))
+        simd.push_back(std::make_unique<OmplSetup>(s, d, set.settings, false));
+      if (pairings.count("ompl+fcl"))
+        fcl.push_back(std::make_unique<OmplSetup>(s, d, set.settings, true));
     }
-    const double t = cpu_now() - t0;
-    benchmark::DoNotOptimize(valid);
-    state.SetIterationTime(t);
-    seconds += t;
-    states += double(lanes);
-    ++passes;
   }
-  out.seconds = seconds / passes;
-  out.states = states / passes;
-  if (out.states > 0) state.counters["states/s"] = out.states / out.seconds;
-  state.counters["motions/s"] = kMotions / out.seconds;
+};
+
+Run run_ours(pm::MotionPlanner& p, pm::MotionPlanner::Workspace& ws, const Query& q,
+             std::uint64_t seed) {
+  pm::PlanResult r;
+  planner::Rng rng(seed);
+  const double t0 = cpu_now();
+  p.plan(q.start, q.goal, rng, kMacroSteps, ws, r);
+  Run out;
+  out.total = cpu_now() - t0;
+  out.solved = r.solved;
+  out.search = r.search_seconds;
+  out.simplify = r.simplify_seconds;
+  out.macro = r.macro_seconds;
+  out.iterations = r.iterations;
+  out.nodes = r.tree_nodes;
+  out.raw_cost = r.raw_cost;
+  out.cost = r.cost;
+  return out;
 }
 
-std::string fmt_us(double s) {
+Run run_ompl(OmplSetup& o, const Query& q) {
+  auto pdef = std::make_shared<ob::ProblemDefinition>(o.si);
+  ob::ScopedState<> start(o.si->getStateSpace()), goal(o.si->getStateSpace());
+  for (int k = 0; k < o.d; ++k) {
+    start[k] = q.start[k];
+    goal[k] = q.goal[k];
+  }
+  pdef->setStartAndGoalStates(start, goal);
+  o.planner->clear();
+  o.planner->setProblemDefinition(pdef);
+  Run out;
+  const double t0 = cpu_now();
+  const ob::PlannerStatus status = o.planner->solve(ob::timedPlannerTerminationCondition(kCap));
+  const double t1 = cpu_now();
+  out.search = t1 - t0;
+  out.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
+  double t2 = t1;
+  if (out.solved) {
+    og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
+    out.raw_cost = path.length();
+    og::PathSimplifier simplifier(o.si);
+    simplifier.reduceVertices(path, 32, 0, 1.0);
+    t2 = cpu_now();
+    out.simplify = t2 - t1;
+    out.cost = path.length();
+  }
+  out.total = t2 - t0;
+  ob::PlannerData data(o.si);
+  o.planner->getPlannerData(data);
+  out.nodes = data.numVertices();
+  out.iterations = std::nan("");
+  return out;
+}
+
+// One problem set's pairings, query by query, the pairings' order rotating.
+std::map<std::string, std::array<Stats, 2>> run_pairings(const ProblemSet& set,
+                                                         const std::set<std::string>& pairings) {
+  Planners pl(set, pairings);
+  std::map<std::string, std::array<Stats, 2>> out;  // [pairing][trivial]
+  for (int kind = 0; kind < 2; ++kind) {
+    std::vector<const Query*> qs;
+    for (const Query& q : set.queries)
+      if (q.trivial == bool(kind)) qs.push_back(&q);
+    if (qs.empty()) continue;
+    const int reps = (kMinRuns + int(qs.size()) - 1) / int(qs.size());
+    int turn = 0;
+    for (int rep = 0; rep < reps; ++rep)
+      for (std::size_t i = 0; i < qs.size(); ++i, ++turn) {
+        const Query& q = *qs[i];
+        const std::uint64_t seed = 1000 + 7919 * std::uint64_t(rep) + i;
+        for (std::size_t j = 0; j < kPairings.size(); ++j) {
+          const std::string& name = kPairings[(j + std::size_t(turn)) % kPairings.size()];
+          if (!pairings.count(name)) continue;
+          Run r;
+          if (name == "ours") r = run_ours(*pl.ours[q.scene], *pl.ours_ws[q.scene], q, seed);
+          if (name == "reference")
+            r = run_ours(*pl.reference[q.scene], *pl.reference_ws[q.scene], q, seed);
+          if (name == "ompl+simd") r = run_ompl(*pl.simd[q.scene], q);
+          if (name == "ompl+fcl") r = run_ompl(*pl.fcl[q.scene], q);
+          out[name][kind].runs.push_back(r);
+        }
+      }
+  }
+  return out;
+}
+
+// The checkers alone on one scene: seconds per call (median of 5 interleaved passes).
+struct CheckRow {
+  double simd_state = 0, nobp_state = 0, scalar_state = 0;
+  double simd_motion = 0, nobp_motion = 0, scalar_motion = 0;
+  double valid_states = 0, valid_motions = 0;
+};
+
+CheckRow run_checks(const ProblemSet& set) {
+  const planner::Scene& s = set.scenes[0];
+  const pm::SimdChecker simd(s), nobp(s, false);
+  const pm::ScalarChecker scalar(s);
+  const int d = set.single || s.robot.count == 1 ? (s.robot.dims == 2 ? 2 : 3) : 12;
+  const double z = s.robot.fixed_z;
+  const double res = set.settings.resolution, range = set.settings.range;
+  planner::Rng rng(77);
+  // States: robot centres uniform over the map, as RRT-Connect samples them.
+  std::vector<Eigen::Vector3d> states;
+  for (int i = 0; i < kChecks; ++i) {
+    Eigen::Vector3d c;
+    for (int a = 0; a < 3; ++a) c[a] = rng.uniform(s.bounds.lo[a], s.bounds.hi[a]);
+    if (s.robot.dims == 2) c.z() = z;
+    states.push_back(c);
+  }
+  // Motions like the planner's: from a valid configuration, a random direction, up to the range.
+  std::vector<std::vector<double>> from, to;
+  auto planner = set.make(s, set.settings);
+  while (int(from.size()) < kChecks) {
+    std::vector<double> a(d), b(d), u(d);
+    for (int k = 0; k < d; ++k) {
+      const int axis = d == 2 ? k : k % 3;
+      a[k] = rng.uniform(s.bounds.lo[axis], s.bounds.hi[axis]);
+      u[k] = rng.normal();
+    }
+    if (!planner->valid(a)) continue;
+    double len = 0;
+    for (double v : u) len += v * v;
+    const double scale = rng.uniform(0, range) / std::sqrt(len);
+    for (int k = 0; k < d; ++k) b[k] = a[k] + u[k] * scale;
+    from.push_back(a);
+    to.push_back(b);
+  }
+  auto motion = [&](int mode, int i) {
+    const auto& a = from[i];
+    const auto& b = to[i];
+    if (d == 12) {
+      if (mode == 2) return scalar.team_motion_valid(a, b, res);
+      return (mode == 0 ? simd : nobp).team_motion_valid(a, b, res);
+    }
+    const Eigen::Vector3d ca = centre(a.data(), d, z), cb = centre(b.data(), d, z);
+    if (mode == 2) return scalar.motion_valid(ca, cb, res);
+    return (mode == 0 ? simd : nobp).motion_valid(ca, cb, res);
+  };
+  auto state = [&](int mode, int i) {
+    if (mode == 2) return scalar.valid(states[i]);
+    return (mode == 0 ? simd : nobp).valid(states[i]);
+  };
+  std::array<std::vector<double>, 6> t;
+  CheckRow row;
+  for (int pass = 0; pass < 5; ++pass)
+    for (int mode = 0; mode < 3; ++mode) {
+      int valid = 0;
+      double t0 = cpu_now();
+      for (int rep = 0; rep < 5; ++rep)
+        for (int i = 0; i < kChecks; ++i) valid += state(mode, i);
+      t[mode].push_back((cpu_now() - t0) / (5.0 * kChecks));
+      row.valid_states = valid / (5.0 * kChecks);
+      valid = 0;
+      t0 = cpu_now();
+      for (int i = 0; i < kChecks; ++i) valid += motion(mode, i);
+      t[3 + mode].push_back((cpu_now() - t0) / kChecks);
+      row.valid_motions = valid / double(kChecks);
+    }
+  row.simd_state = quantile(t[0], 0.5);
+  row.nobp_state = quantile(t[1], 0.5);
+  row.scalar_state = quantile(t[2], 0.5);
+  row.simd_motion = quantile(t[3], 0.5);
+  row.nobp_motion = quantile(t[4], 0.5);
+  row.scalar_motion = quantile(t[5], 0.5);
+  return row;
+}
+
+std::string us(double s) {
   char buf[32];
-  if (s < 1e-3)
+  if (std::isnan(s)) return "—";
+  if (s < 1e-6)
+    std::snprintf(buf, sizeof buf, "%.0f ns", s * 1e9);
+  else if (s < 1e-3)
     std::snprintf(buf, sizeof buf, "%.0f µs", s * 1e6);
   else
     std::snprintf(buf, sizeof buf, "%.2f ms", s * 1e3);
   return buf;
 }
 
+std::string num(double v, const char* f = "%.0f") {
+  if (std::isnan(v)) return "—";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
 }  // namespace
+}  // namespace bench
 
 int main(int argc, char** argv) {
-  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  ompl::RNG::setSeed(12345);
-  std::vector<ProblemSet> sets;
-  auto add = [&](std::string name, auto make) {
-    ProblemSet s{std::move(name), {}};
-    for (int k = 0; k < kScenes; ++k) s.problems.push_back(make(std::uint64_t(k + 1)));
-    sets.push_back(std::move(s));
-  };
-  add("maze2d", [](std::uint64_t seed) { return maze_problem(seed); });
-  for (int n : {100, 200, 300, 400})
-    add("random3d_" + std::to_string(n),
-        [n](std::uint64_t seed) { return random3d_problem(n, seed); });
-  add("drones12d", [](std::uint64_t seed) { return drones_problem(seed); });
-
-  std::map<std::string, Row> rows;
-  for (const ProblemSet& s : sets) {
-    Row& row = rows[s.name];
-    benchmark::RegisterBenchmark(("plan/ours/" + s.name).c_str(),
-                                 [&s, &row](benchmark::State& st) { bench_ours(st, s, row.ours); })
-        ->Iterations(kOurPlans)
-        ->UseManualTime()
-        ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("plan/ompl/" + s.name).c_str(),
-                                 [&s, &row](benchmark::State& st) { bench_ompl(st, s, row.ompl); })
-        ->Iterations(kOmplPlans)
-        ->UseManualTime()
-        ->Unit(benchmark::kMicrosecond);
-    for (const char* mode : {"simd", "simd_no_bp", "scalar", "batch_simd", "batch_scalar"}) {
-      const std::string m = mode;
-      benchmark::RegisterBenchmark(
-          ("check/" + m + "/" + s.name).c_str(),
-          [&s, &row, m](benchmark::State& st) { bench_check(st, s, m, row.checks[m]); })
-          ->Iterations(m == "scalar" || m == "batch_scalar" ? 3 : 10)
-          ->UseManualTime()
-          ->Unit(benchmark::kMillisecond);
+  using namespace bench;
+  std::vector<std::string> filters;
+  std::set<std::string> pairings(kPairings.begin(), kPairings.end());
+  bool checks = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--pairings" && i + 1 < argc) {
+      pairings.clear();
+      std::string list = argv[++i];
+      for (std::size_t p = 0; p <= list.size();) {
+        const std::size_t q = std::min(list.find(',', p), list.size());
+        pairings.insert(list.substr(p, q - p));
+        p = q + 1;
+      }
+    } else if (a == "--no-checks") {
+      checks = false;
+    } else {
+      filters.push_back(a);
     }
   }
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
+  auto wanted = [&](const std::string& name) {
+    if (filters.empty()) return true;
+    for (const auto& f : filters)
+      if (name.find(f) != std::string::npos) return true;
+    return false;
+  };
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(12345);
+  std::printf("load average at start: %s\n", loadavg().c_str());
+
+  std::vector<ProblemSet> sets;
+  std::vector<std::string> worlds;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(ROPRAS3_SOURCE_DIR) + "/worlds"))
+    if (e.path().extension() == ".xml") worlds.push_back(e.path().string());
+  std::sort(worlds.begin(), worlds.end());
+  for (const auto& w : worlds) {
+    const std::string name = std::filesystem::path(w).stem().string();
+    if (!wanted(name)) continue;
+    std::fprintf(stderr, "recording the planner's queries in %s\n", name.c_str());
+    sets.push_back(world_problem(w, kHard, kEasy, kSims));
+  }
+  if (wanted("synthetic_maze"))
+    sets.push_back(synthetic_problem(
+        "synthetic_maze", [](std::uint64_t s) { return pm::maze_problem(s); }, kHard, kEasy, 20));
+  for (int n : {100, 400})
+    if (wanted("synthetic_random3d_" + std::to_string(n)))
+      sets.push_back(synthetic_problem(
+          "synthetic_random3d_" + std::to_string(n),
+          [n](std::uint64_t s) { return pm::random3d_problem(n, s); }, kHard, kEasy, 20));
+  if (wanted("synthetic_drones12d"))
+    sets.push_back(synthetic_problem(
+        "synthetic_drones12d", [](std::uint64_t s) { return pm::drones_problem(s); }, kHard, kEasy,
+        10));
 
   std::printf(
-      "\n| problem | ours median | ours p95 | ours solved | OMPL median | OMPL p95 | OMPL solved "
-      "| OMPL / ours (median) | SIMD states/s (motions) | SIMD / scalar (motions) | SIMD / "
-      "scalar (states) | broad phase gain |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  for (const ProblemSet& s : sets) {
-    const Row& r = rows[s.name];
-    auto check = [&](const char* m) {
-      auto it = r.checks.find(m);
-      return it == r.checks.end() ? CheckStats{} : it->second;
-    };
-    const CheckStats simd = check("simd"), nobp = check("simd_no_bp"), scalar = check("scalar"),
-                     bs = check("batch_simd"), bsc = check("batch_scalar");
-    if (r.ours.seconds.empty()) continue;  // filtered out
-    std::printf(
-        "| %s | %s | %s | %.0f %% | %s | %s | %.0f %% | %.1f× | %.0f M | %.1f× | %.1f× | %.1f× |\n",
-        s.name.c_str(), fmt_us(r.ours.median()).c_str(), fmt_us(r.ours.p95()).c_str(),
-        r.ours.success(), fmt_us(r.ompl.median()).c_str(), fmt_us(r.ompl.p95()).c_str(),
-        r.ompl.success(), r.ours.median() > 0 ? r.ompl.median() / r.ours.median() : 0.0,
-        simd.seconds > 0 ? simd.states / simd.seconds / 1e6 : 0.0,
-        simd.seconds > 0 ? scalar.seconds / simd.seconds : 0.0,
-        bs.seconds > 0 ? bsc.seconds / bs.seconds : 0.0,
-        simd.seconds > 0 ? nobp.seconds / simd.seconds : 0.0);
+      "\n## Problems\n\n| problem | what | dims | range | resolution | recorded | non-trivial | "
+      "trivial |\n|---|---|---:|---:|---:|---:|---:|---:|\n");
+  for (const auto& s : sets) {
+    int easy = 0;
+    for (const auto& q : s.queries) easy += q.trivial;
+    std::printf("| %s | %s | %zu | %.2f m | %.3f m | %s | %d | %d |\n", s.name.c_str(),
+                s.origin.c_str(), s.queries.empty() ? 0 : s.queries[0].start.size(),
+                s.settings.range, s.settings.resolution, s.recorded ? num(s.recorded).c_str() : "—",
+                int(s.queries.size()) - easy, easy);
   }
+
+  struct Done {
+    std::string name;
+    std::map<std::string, std::array<Stats, 2>> stats;
+    CheckRow checks;
+  };
+  std::vector<Done> done;
+  for (const auto& s : sets) {
+    std::fprintf(stderr, "planning %s (%zu queries), load %s\n", s.name.c_str(), s.queries.size(),
+                 loadavg().c_str());
+    done.push_back({s.name, run_pairings(s, pairings), checks ? run_checks(s) : CheckRow{}});
+  }
+
+  for (int kind = 0; kind < 2; ++kind) {
+    std::printf(
+        "\n## %s queries: thread CPU time per plan, all runs (medians of solved runs for the "
+        "phases and costs)\n\n",
+        kind ? "Trivial (straight-line)" : "Non-trivial");
+    std::printf(
+        "| problem | pairing | runs | solved | median | p95 | search | simplify | macro | "
+        "iterations | tree nodes | cost before | cost after | vs ours (median) "
+        "|\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    for (const Done& d : done) {
+      auto it = d.stats.find("ours");
+      const double ours_med = it == d.stats.end() ? std::nan("") : it->second[kind].total_q(0.5);
+      for (const std::string& p : kPairings) {
+        auto f = d.stats.find(p);
+        if (f == d.stats.end() || f->second[kind].runs.empty()) continue;
+        const Stats& st = f->second[kind];
+        const double med = st.total_q(0.5);
+        const bool ompl = p.rfind("ompl", 0) == 0;
+        std::printf(
+            "| %s | %s | %zu | %.0f %% | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+            d.name.c_str(), p.c_str(), st.runs.size(), st.solved(), us(med).c_str(),
+            us(st.total_q(0.95)).c_str(), us(st.med([](const Run& r) { return r.search; })).c_str(),
+            us(st.med([](const Run& r) { return r.simplify; })).c_str(),
+            ompl ? "—" : us(st.med([](const Run& r) { return r.macro; })).c_str(),
+            num(st.med([](const Run& r) { return r.iterations; })).c_str(),
+            num(st.med([](const Run& r) { return r.nodes; })).c_str(),
+            num(st.med([](const Run& r) { return r.raw_cost; }), "%.1f").c_str(),
+            num(st.med([](const Run& r) { return r.cost; }), "%.1f").c_str(),
+            p == "ours" ? "1×" : (num(med / ours_med, "%.1f") + "×").c_str());
+      }
+    }
+  }
+  if (checks) {
+    std::printf(
+        "\n## Checkers alone (median of 5 interleaved passes; SIMD with the grid broad phase)\n\n");
+    std::printf(
+        "| problem | state: SIMD | state: SIMD, no broad phase | state: scalar | scalar / SIMD | "
+        "scalar / SIMD no-bp | motion: SIMD | motion: SIMD, no bp | motion: scalar | scalar / SIMD "
+        "| broad-phase gain | valid states | valid motions "
+        "|\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    for (const Done& d : done) {
+      const CheckRow& c = d.checks;
+      std::printf(
+          "| %s | %s | %s | %s | %.1f× | %.1f× | %s | %s | %s | %.1f× | %.1f× | %.0f %% | %.0f %% "
+          "|\n",
+          d.name.c_str(), us(c.simd_state).c_str(), us(c.nobp_state).c_str(),
+          us(c.scalar_state).c_str(), c.scalar_state / c.simd_state, c.scalar_state / c.nobp_state,
+          us(c.simd_motion).c_str(), us(c.nobp_motion).c_str(), us(c.scalar_motion).c_str(),
+          c.scalar_motion / c.simd_motion, c.nobp_motion / c.simd_motion, 100 * c.valid_states,
+          100 * c.valid_motions);
+    }
+  }
+  std::printf("\nload average at end: %s\n", loadavg().c_str());
   return 0;
 }

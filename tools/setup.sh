@@ -38,6 +38,8 @@ packages=(
   libgtest-dev libgmock-dev                 # unit and integration tests
   libbenchmark-dev                          # benchmarks under bench/
   libompl-dev                               # benchmark peer (RRTConnect)
+  libfcl-dev                                # benchmark peer: FCL 0.7 as OMPL's checker (bench_motion)
+  libnanoflann-dev                          # benchmark peer: nanoflann's k-d trees (bench_motion_nn)
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev  # OMPL's link libraries
   libcli11-dev nlohmann-json3-dev libfmt-dev libtbb-dev
   libpng-dev                                # PNG frames
