@@ -12,6 +12,7 @@
 //   build/bin/bench_motion                       # everything: the tables of bench/README.md
 //   build/bin/bench_motion maze2d random3d_4     # only problems whose name contains these
 //   build/bin/bench_motion --pairings ours       # only these pairings (for a profile)
+//   build/bin/bench_motion --worlds DIR          # the worlds of another folder
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <time.h>
@@ -313,8 +314,13 @@ int main(int argc, char** argv) {
   std::vector<std::string> filters;
   std::set<std::string> pairings(kPairings.begin(), kPairings.end());
   bool checks = true;
+  std::string world_dir = std::string(ROPRAS3_SOURCE_DIR) + "/worlds";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a == "--worlds" && i + 1 < argc) {
+      world_dir = argv[++i];
+      continue;
+    }
     if (a == "--pairings" && i + 1 < argc) {
       pairings.clear();
       std::string list = argv[++i];
@@ -337,7 +343,7 @@ int main(int argc, char** argv) {
   };
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(12345);
-  std::printf("load average at start: %s\n", loadavg().c_str());
+  std::printf("load average at start: %s; worlds from %s\n", loadavg().c_str(), world_dir.c_str());
 
   std::vector<ProblemSet> sets;
   std::vector<std::string> worlds;
