@@ -6,7 +6,7 @@
 // plus "reference", our planner as the reference policy runs it (4000 iterations, then the move
 // lattice's path). All use the same configuration box, range (derived from the scene) and
 // collision resolution, and the same 2 s cap. Times are the planning thread's CPU time.
-// Then the checkers alone: single states and planner-like motions, SIMD (grid broad phase),
+// Then the checkers alone: single states and planner-like motions, SIMD (tree broad phase),
 // SIMD without the broad phase, and the scalar reference.
 //
 //   build/bin/bench_motion                       # everything: the tables of bench/README.md
@@ -347,8 +347,7 @@ int main(int argc, char** argv) {
 
   std::vector<ProblemSet> sets;
   std::vector<std::string> worlds;
-  for (const auto& e :
-       std::filesystem::directory_iterator(std::string(ROPRAS3_SOURCE_DIR) + "/worlds"))
+  for (const auto& e : std::filesystem::directory_iterator(world_dir))
     if (e.path().extension() == ".xml") worlds.push_back(e.path().string());
   std::sort(worlds.begin(), worlds.end());
   for (const auto& w : worlds) {
@@ -371,15 +370,15 @@ int main(int argc, char** argv) {
         10));
 
   std::printf(
-      "\n## Problems\n\n| problem | what | dims | range | resolution | recorded | non-trivial | "
-      "trivial |\n|---|---|---:|---:|---:|---:|---:|---:|\n");
+      "\n## Problems\n\n| problem | what | dims | range | resolution | recorded | invalid start "
+      "or goal | non-trivial | trivial |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const auto& s : sets) {
     int easy = 0;
     for (const auto& q : s.queries) easy += q.trivial;
-    std::printf("| %s | %s | %zu | %.2f m | %.3f m | %s | %d | %d |\n", s.name.c_str(),
+    std::printf("| %s | %s | %zu | %.2f m | %.3f m | %s | %d | %d | %d |\n", s.name.c_str(),
                 s.origin.c_str(), s.queries.empty() ? 0 : s.queries[0].start.size(),
                 s.settings.range, s.settings.resolution, s.recorded ? num(s.recorded).c_str() : "—",
-                int(s.queries.size()) - easy, easy);
+                s.invalid, int(s.queries.size()) - easy, easy);
   }
 
   struct Done {
@@ -428,7 +427,7 @@ int main(int argc, char** argv) {
   }
   if (checks) {
     std::printf(
-        "\n## Checkers alone (median of 5 interleaved passes; SIMD with the grid broad phase)\n\n");
+        "\n## Checkers alone (median of 5 interleaved passes; SIMD with the tree broad phase)\n\n");
     std::printf(
         "| problem | state: SIMD | state: SIMD, no broad phase | state: scalar | scalar / SIMD | "
         "scalar / SIMD no-bp | motion: SIMD | motion: SIMD, no bp | motion: scalar | scalar / SIMD "

@@ -41,6 +41,7 @@ struct ProblemSet {
   pm::RrtSettings settings;            // resolved on scenes[0]; every pairing uses its range
   std::vector<Query> queries;
   int recorded = 0;     // distinct planner queries recorded (worlds)
+  int invalid = 0;      // queries with an invalid start or goal, left out
   bool single = false;  // plan one robot of the scene (Drone Tag's reference plans per drone)
   std::unique_ptr<pm::MotionPlanner> make(const planner::Scene& s,
                                           const pm::RrtSettings& rs) const {
@@ -65,12 +66,15 @@ inline void classify(ProblemSet& set, std::vector<Query> all, int hard, int easy
     const pm::SimdChecker& c = *checkers[q.scene];
     const int d = int(q.start.size());
     const double z = c.robot().fixed_z;
-    if (d == 12)
-      q.trivial = c.team_motion_valid(q.start, q.goal, set.settings.resolution);
-    else
-      q.trivial =
-          c.motion_valid({q.start[0], q.start[1], d == 2 ? z : q.start[2]},
-                         {q.goal[0], q.goal[1], d == 2 ? z : q.goal[2]}, set.settings.resolution);
+    const Eigen::Vector3d a(q.start[0], q.start[1], d == 2 ? z : q.start[2]);
+    const Eigen::Vector3d b(q.goal[0], q.goal[1], d == 2 ? z : q.goal[2]);
+    // A query with an invalid end fails at once for every planner: left out, and counted.
+    if (d == 12 ? !c.team_valid(q.start) || !c.team_valid(q.goal) : !c.valid(a) || !c.valid(b)) {
+      ++set.invalid;
+      continue;
+    }
+    q.trivial = d == 12 ? c.team_motion_valid(q.start, q.goal, set.settings.resolution)
+                        : c.motion_valid(a, b, set.settings.resolution);
     if (q.trivial ? n_easy >= easy : n_hard >= hard) continue;
     (q.trivial ? n_easy : n_hard)++;
     set.queries.push_back(q);
