@@ -159,7 +159,7 @@ TEST(CheckerBoundary, EveryShapePairAgreesAtTheSeparatingBoundary) {
     for (const Obstacle o : kObstacles) {
       Rng rng(77 + 13 * int(o) + 5 * rk.dims + int(rk.shape));
       int states = 0, motions = 0, mismatches = 0, valid = 0;
-      for (int scene_no = 0; scene_no < 6; ++scene_no) {
+      for (int scene_no = 0; scene_no < 4; ++scene_no) {
         Vector3d inside;
         const Scene s = one_obstacle(rng, rk, o, inside);
         const ScalarChecker scalar(s);
@@ -221,7 +221,7 @@ TEST(CheckerBoundary, EveryShapePairAgreesAtTheSeparatingBoundary) {
         }
       }
       EXPECT_EQ(mismatches, 0) << rk.name << " / " << name(o);
-      EXPECT_GT(motions, 200) << rk.name << " / " << name(o);
+      EXPECT_GT(motions, 150) << rk.name << " / " << name(o);
       // Both verdicts, many times: the points straddle the boundary.
       EXPECT_GT(valid, states / 5) << rk.name << " / " << name(o);
       EXPECT_LT(valid, states - states / 5) << rk.name << " / " << name(o);

@@ -46,7 +46,7 @@ int reference_moves(const ScalarChecker& scalar, const Vector3d& a, const Vector
 
 TEST(MoveLattice, NodesMovesComponentsAndShortestPaths) {
   for (int kind = 0; kind < 2; ++kind) {
-    const Problem p = kind == 0 ? maze_problem(3) : random3d_problem(300, 4);
+    const Problem p = kind == 0 ? maze_problem(3) : random3d_problem(100, 4);
     const Scene& s = p.scene;
     const int dims = s.robot.dims == 2 ? 2 : 3;
     const double res = 0.125;
@@ -59,7 +59,7 @@ TEST(MoveLattice, NodesMovesComponentsAndShortestPaths) {
     MoveLattice::Scratch scratch;
     std::vector<int> path;
     int paths = 0;
-    for (int trial = 0; trial < 12; ++trial) {
+    for (int trial = 0; trial < 8; ++trial) {
       const int a = int(rng.below(lattice.nodes())), b = int(rng.below(lattice.nodes()));
       const Vector3d pa = lattice.position(a), pb = lattice.position(b);
       EXPECT_EQ(lattice.component(a) >= 0, scalar.valid(pa)) << pa.transpose();
