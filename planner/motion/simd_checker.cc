@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -14,44 +15,97 @@ namespace ropras3::planner::motion {
 namespace {
 
 using Eigen::Vector3d;
-using P = kernel::P3<Lanes>;
 
 enum Kind { kAabb = 0, kObb = 1, kSphere = 2, kCapsule = 3, kCylinder = 4 };
 
 // The broad phase is conservative: bounding boxes grow by more than any rounding of the
-// sample points could move them, so it never drops an obstacle the kernels would report.
+// sample points (or of the slab test's parameters) could move them, so it never drops an
+// obstacle the kernels would report.
 Vector3d slack(const Vector3d& v) {
   return (1e-9 + 1e-12 * v.array().abs()).matrix();
 }
 
+// The tree's child boxes are tested as one vector of floats.
+using FLanes = stdx::native_simd<float>;
+using FMask = FLanes::mask_type;
+constexpr std::int32_t kKindShift = 28;
+
+// A float below (above) v, and a margin beyond what the float tests' rounding can move: the
+// tree's boxes then hold every double box they stand for, and every segment point near it.
+float float_below(double v) {
+  const float f = float(v);
+  return double(f) <= v ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
+}
+float float_above(double v) {
+  const float f = float(v);
+  return double(f) >= v ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
+}
+double float_margin(double v) {
+  return 1e-4 + 1e-5 * std::abs(v);
+}
+constexpr int kMaxTeam = 8;
+
 const Lanes kLaneIndex([](auto i) { return double(i); });
 
-P lerp(const Vector3d& a, const Vector3d& b, const Lanes& t) {
-  return {kernel::lerp(a.x(), b.x(), t), kernel::lerp(a.y(), b.y(), t),
-          kernel::lerp(a.z(), b.z(), t)};
+bool finite3(const Vector3d& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+// The segment a + t (b - a), t in [0, 1], for slab tests against boxes: whether it meets
+// [lo, hi], and over which parameters [t0, t1]. A NaN parameter (a direction so tiny that its
+// inverse overflows, against a zero) never rejects a box.
+struct Segment {
+  Vector3d a, inv, lo, hi;   // lo, hi: the segment's own box
+  std::array<bool, 3> flat;  // no (or a denormal) extent along the axis: tested by the box
+  Segment(const Vector3d& from, const Vector3d& to)
+      : a(from), lo(from.cwiseMin(to)), hi(from.cwiseMax(to)) {
+    const Vector3d u = to - from;
+    for (int i = 0; i < 3; ++i) {
+      inv[i] = 1.0 / u[i];
+      flat[i] = !std::isfinite(inv[i]);
+      if (flat[i]) inv[i] = 0;
+    }
+  }
+  bool meets(const Vector3d& blo, const Vector3d& bhi, double& t0, double& t1) const {
+    t0 = 0;
+    t1 = 1;
+    for (int i = 0; i < 3; ++i) {
+      if (flat[i]) {
+        if (hi[i] < blo[i] || lo[i] > bhi[i]) return false;
+        continue;
+      }
+      double ta = (blo[i] - a[i]) * inv[i], tb = (bhi[i] - a[i]) * inv[i];
+      if (ta > tb) std::swap(ta, tb);
+      if (ta > t0) t0 = ta;
+      if (tb < t1) t1 = tb;
+      if (t0 > t1) return false;
+    }
+    return true;
+  }
+  bool meets(const Vector3d& blo, const Vector3d& bhi) const {
+    double t0, t1;
+    return meets(blo, bhi, t0, t1);
+  }
+};
+
+bool boxes_meet(const Vector3d& alo, const Vector3d& ahi, const Vector3d& blo,
+                const Vector3d& bhi) {
+  return (alo.array() <= bhi.array()).all() && (blo.array() <= ahi.array()).all();
+}
+
+Vector3d robot_of(std::span<const double> q, int r) {
+  return {q[3 * r], q[3 * r + 1], q[3 * r + 2]};
 }
 
 }  // namespace
 
-void SimdChecker::CullBoxes::add(const Vector3d& l, const Vector3d& h) {
-  for (int i = 0; i < 3; ++i) {
-    lo[i].push_back(l[i]);
-    hi[i].push_back(h[i]);
-  }
-  ++count;
-}
-
-void SimdChecker::CullBoxes::pad() {
-  // Empty boxes (lo > hi) never overlap a query.
-  while (lo[0].size() % kLanes != 0)
-    for (int i = 0; i < 3; ++i) {
-      lo[i].push_back(std::numeric_limits<double>::infinity());
-      hi[i].push_back(-std::numeric_limits<double>::infinity());
-    }
-}
-
 void SimdChecker::add_cull(int kind, const Vector3d& lo, const Vector3d& hi) {
-  cull_[kind].add(lo - extent_ - slack(lo), hi + extent_ + slack(hi));
+  cull_[kind].lo.push_back(lo - extent_ - slack(lo));
+  cull_[kind].hi.push_back(hi + extent_ + slack(hi));
+}
+
+std::size_t SimdChecker::kind_size(int kind) const {
+  return cull_[kind].lo.size();
 }
 
 SimdChecker::SimdChecker(const Scene& scene, bool broad_phase)
@@ -90,47 +144,261 @@ SimdChecker::SimdChecker(const Scene& scene, bool broad_phase)
                c.radius * std::sqrt(std::max(0.0, 1 - c.axis[i] * c.axis[i]));
     add_cull(kCylinder, c.center - ext, c.center + ext);
   }
-  for (auto& k : cull_) k.pad();
+  build_bvh();
+  // Few axis-aligned boxes: valid() scans them all in float lanes instead of asking the tree.
+  others_ = false;
+  for (int k = kAabb + 1; k < kKinds; ++k) others_ = others_ || kind_size(k) > 0;
+  if (broad_phase_ && !aabbs_.empty() && aabbs_.size() <= kFlatStates) {
+    const std::size_t w = FLanes::size(), n = (aabbs_.size() + w - 1) / w * w;
+    double scale = 1;
+    for (auto& v : flat_) v.assign(n, 0.0f);
+    for (int a = 0; a < 3; ++a)
+      std::fill(flat_[std::size_t(a)].begin(), flat_[std::size_t(a)].end(), 1e30f);
+    for (std::size_t i = 0; i < aabbs_.size(); ++i)
+      for (int a = 0; a < 3; ++a) {
+        flat_[std::size_t(a)][i] = float(aabbs_[i].center[a]);
+        flat_[std::size_t(3 + a)][i] = float(aabbs_[i].limit[a]);
+        scale = std::max(scale, std::abs(aabbs_[i].center[a]) + aabbs_[i].limit[a]);
+      }
+    for (int a = 0; a < 3; ++a)
+      scale = std::max({scale, std::abs(bounds_.lo[a]), std::abs(bounds_.hi[a])});
+    // Rounding p, c and limit to floats, and the subtraction, move the excess by a few float
+    // ulps of the scene's scale; 64 of them is ample.
+    flat_margin_ = float(64 * scale * std::ldexp(1.0, -24) + 1e-6);
+    first_kind_ = kAabb + 1;
+  }
 }
 
-void SimdChecker::gather(const Vector3d& lo, const Vector3d& hi, Candidates& out, bool cull) const {
-  int n = 0;
-  for (int kind = 0; kind < kKinds; ++kind) {
-    out.begin[kind] = n;
-    out.all[kind] = false;
-    const CullBoxes& cb = cull_[kind];
-    if (!cull || !broad_phase_) {
-      out.all[kind] = cb.count > 0;
-      continue;
+void SimdChecker::build_bvh() {
+  bvh_.clear();
+  if (!broad_phase_) return;
+  std::vector<std::uint32_t> items;  // kind << 28 | index
+  for (int k = 0; k < kKinds; ++k)
+    for (std::size_t i = 0; i < kind_size(k); ++i)
+      items.push_back(std::uint32_t(k) << kKindShift | std::uint32_t(i));
+  if (items.empty()) return;
+  if (items.size() >= (std::size_t(1) << kKindShift))
+    throw std::invalid_argument(fmt::format("scene: {} obstacles, at most 2^28", items.size()));
+  build_node(items, 0, int(items.size()));
+}
+
+// Splits items [lo, hi) into kFanout groups (median splits of the box centres along the widest
+// axis, repeated); a group of one obstacle is a leaf slot, larger groups become child nodes.
+int SimdChecker::build_node(std::vector<std::uint32_t>& items, int lo, int hi) {
+  const int id = int(bvh_.size());
+  bvh_.emplace_back();
+  auto box_lo = [&](std::uint32_t it) -> const Vector3d& {
+    return cull_[it >> kKindShift].lo[it & ((1u << kKindShift) - 1)];
+  };
+  auto box_hi = [&](std::uint32_t it) -> const Vector3d& {
+    return cull_[it >> kKindShift].hi[it & ((1u << kKindShift) - 1)];
+  };
+  auto split = [&](int a, int b) {  // the median of [a, b) along the centres' widest axis
+    if (b - a < 2) return a + (b - a) / 2;
+    Vector3d cmin = Vector3d::Constant(std::numeric_limits<double>::infinity()), cmax = -cmin;
+    for (int i = a; i < b; ++i) {
+      const Vector3d c = box_lo(items[i]) + box_hi(items[i]);
+      cmin = cmin.cwiseMin(c);
+      cmax = cmax.cwiseMax(c);
     }
-    for (std::size_t i = 0; i < cb.lo[0].size(); i += kLanes) {
-      LaneMask m(true);
-      for (int a = 0; a < 3; ++a) {
-        const Lanes l(&cb.lo[a][i], stdx::element_aligned), h(&cb.hi[a][i], stdx::element_aligned);
-        m = m && l <= hi[a] && h >= lo[a];
-      }
-      if (stdx::none_of(m)) continue;
-      for (int k = 0; k < kLanes; ++k) {
-        if (!m[k]) continue;
-        if (n == Candidates::kCapacity) {
-          out.all[kind] = true;
+    int axis = 0;
+    (cmax - cmin).maxCoeff(&axis);
+    const int mid = (a + b) / 2;
+    std::nth_element(items.begin() + a, items.begin() + mid, items.begin() + b,
+                     [&](std::uint32_t x, std::uint32_t y) {
+                       return box_lo(x)[axis] + box_hi(x)[axis] < box_lo(y)[axis] + box_hi(y)[axis];
+                     });
+    return mid;
+  };
+  std::array<int, kFanout + 1> bound;
+  bound[0] = lo;
+  bound[kFanout] = hi;
+  if (hi - lo <= kFanout) {
+    for (int k = 1; k < kFanout; ++k) bound[k] = std::min(lo + k, hi);
+  } else {
+    for (int width = kFanout; width > 1; width /= 2)
+      for (int k = 0; k < kFanout; k += width)
+        bound[k + width / 2] = split(bound[k], bound[k + width]);
+  }
+  for (int k = 0; k < kFanout; ++k) {
+    const int a = bound[k], b = bound[k + 1];
+    std::int32_t child = 0;  // an empty slot: its box (lo > hi) never matches
+    Vector3d l = Vector3d::Constant(std::numeric_limits<double>::infinity()), h = -l;
+    for (int i = a; i < b; ++i) {
+      l = l.cwiseMin(box_lo(items[i]));
+      h = h.cwiseMax(box_hi(items[i]));
+    }
+    if (b - a == 1) child = ~std::int32_t(items[a]);
+    if (b - a > 1) child = build_node(items, a, b);
+    BvhNode& node = bvh_[std::size_t(id)];
+    node.child[k] = child;
+    for (int ax = 0; ax < 3; ++ax) {
+      const bool empty = b == a;
+      node.lo[ax][k] =
+          empty ? std::numeric_limits<float>::infinity() : float_below(l[ax] - float_margin(l[ax]));
+      node.hi[ax][k] = empty ? -std::numeric_limits<float>::infinity()
+                             : float_above(h[ax] + float_margin(h[ax]));
+    }
+  }
+  return id;
+}
+
+template <class HitMask, class Keep>
+void SimdChecker::traverse(HitMask hit_mask, Keep keep, Candidates& out, int first_kind) const {
+  for (int k = 0; k <= kKinds; ++k) out.begin[k] = 0;
+  out.all.fill(false);
+  if (!broad_phase_) {
+    for (int k = 0; k < kKinds; ++k) out.all[k] = kind_size(k) > 0;
+    return;
+  }
+  if (bvh_.empty()) return;
+  // Found obstacles in traversal order, then grouped by kind (most scenes have one kind).
+  std::array<std::uint32_t, Candidates::kCapacity> found;
+  std::array<int, kKinds> count{};
+  int n = 0;
+  bool overflow = false;
+  std::array<std::int32_t, 96> stack;
+  int top = 0;
+  stack[0] = 0;
+  top = 1;
+  while (top > 0 && !overflow) {
+    const BvhNode& node = bvh_[std::size_t(stack[std::size_t(--top)])];
+    const FMask m = hit_mask(node);
+    if (stdx::none_of(m)) continue;
+    std::uint32_t bits = 0;
+    for (int k = 0; k < kFanout; ++k) bits |= std::uint32_t(m[k]) << k;
+    while (bits) {
+      const int k = __builtin_ctz(bits);
+      bits &= bits - 1;
+      const std::int32_t c = node.child[std::size_t(k)];
+      if (c > 0) {
+        if (top == int(stack.size())) {
+          overflow = true;
           break;
         }
-        out.index[n++] = std::uint32_t(i + k);
+        stack[std::size_t(top++)] = c;
+        continue;
       }
-      if (out.all[kind]) break;
+      const std::uint32_t item = std::uint32_t(~c);
+      const int kind = int(item >> kKindShift);
+      const std::uint32_t index = item & ((1u << kKindShift) - 1);
+      if (kind < first_kind) continue;  // tested elsewhere (valid's flat float scan)
+      if (!keep(cull_[kind].lo[index], cull_[kind].hi[index])) continue;
+      if (n == Candidates::kCapacity) {
+        overflow = true;
+        break;
+      }
+      found[std::size_t(n++)] = item;
+      ++count[std::size_t(kind)];
     }
-    if (out.all[kind]) n = out.begin[kind];
   }
-  out.begin[kKinds] = n;
+  if (overflow) {  // too many to list: every obstacle of every kind
+    for (int k = 0; k < kKinds; ++k) out.all[k] = kind_size(k) > 0;
+    return;
+  }
+  int at = 0;
+  std::array<int, kKinds> put;
+  for (int k = 0; k < kKinds; ++k) {
+    out.begin[k] = at;
+    put[std::size_t(k)] = at;
+    at += count[std::size_t(k)];
+  }
+  out.begin[kKinds] = at;
+  for (int i = 0; i < n; ++i) {
+    const std::uint32_t item = found[std::size_t(i)];
+    out.index[std::size_t(put[item >> kKindShift]++)] = item & ((1u << kKindShift) - 1);
+  }
+}
+
+namespace {
+FLanes loadf(const float* v) {
+  return FLanes(v, stdx::vector_aligned);
+}
+}  // namespace
+
+void SimdChecker::gather(const Vector3d& lo, const Vector3d& hi, Candidates& out) const {
+  gather_box(lo, hi, out, 0);
+}
+
+void SimdChecker::gather_box(const Vector3d& lo, const Vector3d& hi, Candidates& out,
+                             int first_kind) const {
+  // Rounding the query to floats moves it by far less than the tree boxes' margin.
+  const std::array<float, 3> flo{float(lo.x()), float(lo.y()), float(lo.z())};
+  const std::array<float, 3> fhi{float(hi.x()), float(hi.y()), float(hi.z())};
+  traverse(
+      [&](const BvhNode& node) {
+        FMask m = loadf(node.lo[0].data()) <= fhi[0] && loadf(node.hi[0].data()) >= flo[0];
+        for (int a = 1; a < 3; ++a)
+          m = m && loadf(node.lo[std::size_t(a)].data()) <= fhi[std::size_t(a)] &&
+              loadf(node.hi[std::size_t(a)].data()) >= flo[std::size_t(a)];
+        return m;
+      },
+      [&](const Vector3d& l, const Vector3d& h) { return boxes_meet(l, h, lo, hi); }, out,
+      first_kind);
+}
+
+void SimdChecker::gather_segment(const Vector3d& a, const Vector3d& b, Candidates& out) const {
+  const Segment seg(a, b);
+  // The segment in floats: its start, its box, and the inverse direction (flat axes by box).
+  std::array<float, 3> fa, finv, flo, fhi;
+  for (int i = 0; i < 3; ++i) {
+    fa[std::size_t(i)] = float(a[i]);
+    finv[std::size_t(i)] = float(seg.inv[i]);
+    flo[std::size_t(i)] = float(seg.lo[i]);  // rounding: far below the boxes' margin
+    fhi[std::size_t(i)] = float(seg.hi[i]);
+  }
+  const bool flat_f[3] = {seg.flat[0] || !std::isfinite(finv[0]),
+                          seg.flat[1] || !std::isfinite(finv[1]),
+                          seg.flat[2] || !std::isfinite(finv[2])};
+  traverse(
+      [&](const BvhNode& node) {
+        FLanes t0(0.0f), t1(1.0f);
+        const FLanes lo0 = loadf(node.lo[0].data()), hi0 = loadf(node.hi[0].data());
+        FMask m = lo0 <= hi0;  // not an empty slot
+        for (int i = 0; i < 3; ++i) {
+          const FLanes lo = i == 0 ? lo0 : loadf(node.lo[std::size_t(i)].data());
+          const FLanes hi = i == 0 ? hi0 : loadf(node.hi[std::size_t(i)].data());
+          // Every axis's box test (exact in floats, the boxes rounded outwards) ...
+          m = m && lo <= fhi[std::size_t(i)] && hi >= flo[std::size_t(i)];
+          if (flat_f[i]) continue;
+          // ... and the slab test's parameters, whose rounding the boxes' margin covers.
+          const FLanes ta = (lo - fa[std::size_t(i)]) * finv[std::size_t(i)];
+          const FLanes tb = (hi - fa[std::size_t(i)]) * finv[std::size_t(i)];
+          t0 = stdx::max(t0, stdx::min(ta, tb));
+          t1 = stdx::min(t1, stdx::max(ta, tb));
+        }
+        return FMask(m && t0 <= t1);
+      },
+      [&](const Vector3d& l, const Vector3d& h) { return seg.meets(l, h); }, out, 0);
+}
+
+// NaN-safe: "in" is written as the comparisons that hold, so a NaN coordinate is out.
+bool SimdChecker::in_bounds(const Vector3d& c) const {
+  const int n = robot_.dims == 2 ? 2 : 3;
+  for (int i = 0; i < n; ++i)
+    if (!(c[i] - extent_[i] >= bounds_.lo[i]) || !(c[i] + extent_[i] <= bounds_.hi[i]))
+      return false;
+  return true;
+}
+
+// Inside the bounds by more than rounding of a sample point between two such ends could undo.
+bool SimdChecker::inside_by_slack(const Vector3d& c) const {
+  const int n = robot_.dims == 2 ? 2 : 3;
+  for (int i = 0; i < n; ++i) {
+    const double s = 1e-9 + 1e-12 * (std::abs(c[i]) + extent_[i] + std::abs(bounds_.lo[i]) +
+                                     std::abs(bounds_.hi[i]));
+    if (!(c[i] - extent_[i] - bounds_.lo[i] > s) || !(bounds_.hi[i] - c[i] - extent_[i] > s))
+      return false;
+  }
+  return true;
 }
 
 LaneMask SimdChecker::out_of_bounds(const P& p) const {
-  LaneMask m = p.x - extent_.x() < bounds_.lo.x() || p.x + extent_.x() > bounds_.hi.x() ||
-               p.y - extent_.y() < bounds_.lo.y() || p.y + extent_.y() > bounds_.hi.y();
+  LaneMask in = p.x - extent_.x() >= bounds_.lo.x() && p.x + extent_.x() <= bounds_.hi.x() &&
+                p.y - extent_.y() >= bounds_.lo.y() && p.y + extent_.y() <= bounds_.hi.y();
   if (robot_.dims == 3)
-    m = m || p.z - extent_.z() < bounds_.lo.z() || p.z + extent_.z() > bounds_.hi.z();
-  return m;
+    in = in && p.z - extent_.z() >= bounds_.lo.z() && p.z + extent_.z() <= bounds_.hi.z();
+  return !in;
 }
 
 // Runs body(i) for each candidate obstacle index of one kind; stops when it returns true.
@@ -224,27 +492,141 @@ LaneMask SimdChecker::invalid(const P& p, const Candidates& cand, bool any_exit)
   return oob || hit;
 }
 
+// The flat float scan of valid(): each axis-aligned box's excess |p - c| - limit per axis in
+// float lanes, classified with a margin beyond the float rounding: clearly clear, clearly
+// overlapping, or too close to tell, which the exact double kernel then decides. Its answers
+// are the double kernels', with twice the lanes.
+bool SimdChecker::flat_aabb_hit(const Vector3d& c) const {
+  const FLanes px(float(c.x())), py(float(c.y())), pz(float(c.z()));
+  const float e = flat_margin_;
+  const bool box_robot = robot_.shape == RobotShape::Box;
+  const float r = float(robot_.radius);
+  for (std::size_t j = 0; j < flat_[0].size(); j += std::size_t(FLanes::size())) {
+    auto load = [&](int a) { return FLanes(&flat_[std::size_t(a)][j], stdx::element_aligned); };
+    const FLanes gx = stdx::abs(px - load(0)) - load(3);
+    const FLanes gy = stdx::abs(py - load(1)) - load(4);
+    const FLanes gz = stdx::abs(pz - load(2)) - load(5);
+    FMask surely, maybe;
+    if (box_robot) {
+      const FLanes g = stdx::max(gx, stdx::max(gy, gz));  // <= 0: overlapping
+      surely = g < -e;
+      maybe = g <= e;
+    } else {
+      auto sq = [](const FLanes& v) { return v * v; };
+      const FLanes zero(0.0f);
+      const FLanes lo =
+          sq(stdx::max(zero, gx - e)) + sq(stdx::max(zero, gy - e)) + sq(stdx::max(zero, gz - e));
+      const FLanes hi =
+          sq(stdx::max(zero, gx + e)) + sq(stdx::max(zero, gy + e)) + sq(stdx::max(zero, gz + e));
+      surely = hi < (r - e) * (r - e);
+      maybe = lo <= (r + e) * (r + e);
+    }
+    if (stdx::any_of(surely)) return true;
+    if (stdx::none_of(maybe)) continue;
+    for (int k = 0; k < int(FLanes::size()); ++k) {
+      if (!maybe[k] || j + std::size_t(k) >= aabbs_.size()) continue;
+      const AabbObs& o = aabbs_[j + std::size_t(k)];
+      const bool hit = box_robot ? kernel::vabs(c.x() - o.center.x()) <= o.limit.x() &&
+                                       kernel::vabs(c.y() - o.center.y()) <= o.limit.y() &&
+                                       kernel::vabs(c.z() - o.center.z()) <= o.limit.z()
+                                 : kernel::sq_excess(c.x() - o.center.x(), c.y() - o.center.y(),
+                                                     c.z() - o.center.z(),
+                                                     o.limit) <= robot_.radius * robot_.radius;
+      if (hit) return true;
+    }
+  }
+  return false;
+}
+
 bool SimdChecker::valid(const Vector3d& c) const {
+  if (!finite3(c) || !in_bounds(c)) return false;
+  if (first_kind_ > kAabb) {
+    if (flat_aabb_hit(c)) return false;
+    if (!others_) return true;  // no obstacle of another kind
+  }
   Candidates cand;
-  gather(c, c, cand);
+  gather_box(c, c, cand, first_kind_);
+  if (cand.count() == 0 && !cand.any_all()) return true;
   return stdx::none_of(invalid(P{Lanes(c.x()), Lanes(c.y()), Lanes(c.z())}, cand, true));
 }
 
 void SimdChecker::valid_many(const double* xs, const double* ys, const double* zs, std::size_t n,
                              bool* out) const {
-  Candidates cand;
-  for (std::size_t i = 0; i < n; i += kLanes) {
-    const std::size_t m = std::min<std::size_t>(kLanes, n - i);
-    // Short final batches repeat their last centre in the spare lanes.
-    P p{Lanes([&](auto k) { return xs[i + std::min<std::size_t>(k, m - 1)]; }),
-        Lanes([&](auto k) { return ys[i + std::min<std::size_t>(k, m - 1)]; }),
-        Lanes([&](auto k) { return zs[i + std::min<std::size_t>(k, m - 1)]; })};
-    const Vector3d lo(stdx::hmin(p.x), stdx::hmin(p.y), stdx::hmin(p.z));
-    const Vector3d hi(stdx::hmax(p.x), stdx::hmax(p.y), stdx::hmax(p.z));
-    gather(lo, hi, cand);
-    const LaneMask bad = invalid(p, cand, false);
-    for (std::size_t k = 0; k < m; ++k) out[i + k] = !bad[k];
+  // States spread over the map share few obstacles, so each takes its own tree query.
+  for (std::size_t i = 0; i < n; ++i) out[i] = valid(Vector3d(xs[i], ys[i], zs[i]));
+}
+
+SimdChecker::P SimdChecker::samples(const Vector3d& a, const Vector3d& b, int n, const Lanes& idx) {
+  const Lanes t = n > 0 ? Lanes(idx / double(n)) : Lanes(0.0);
+  P p{kernel::lerp(a.x(), b.x(), t), kernel::lerp(a.y(), b.y(), t), kernel::lerp(a.z(), b.z(), t)};
+  const LaneMask at_end = idx == double(n);
+  stdx::where(at_end, p.x) = b.x();
+  stdx::where(at_end, p.y) = b.y();
+  stdx::where(at_end, p.z) = b.z();
+  return p;
+}
+
+// Sample points 0..n; lane k owns the chunk [k * stride, (k + 1) * stride) and walks it from
+// its far end back towards its start.
+bool SimdChecker::samples_valid(const Vector3d& a, const Vector3d& b, int n, const Candidates& cand,
+                                std::uint64_t* states) const {
+  const int stride = (n + kLanes) / kLanes;
+  const Lanes first = kLaneIndex * double(stride) + double(stride - 1);
+  for (int j = 0; j < stride; ++j) {
+    const Lanes idx = kernel::vmin(first - double(j), Lanes(double(n)));
+    if (states) *states += kLanes;
+    if (stdx::any_of(invalid(samples(a, b, n, idx), cand, true))) return false;
   }
+  return true;
+}
+
+int SimdChecker::first_invalid(const Vector3d& a, const Vector3d& b, int n, int limit,
+                               const Candidates& cand, std::uint64_t* states) const {
+  for (int base = 0; base <= n && base < limit; base += kLanes) {
+    const Lanes idx = kernel::vmin(kLaneIndex + double(base), Lanes(double(n)));
+    if (states) *states += kLanes;
+    const LaneMask bad = invalid(samples(a, b, n, idx), cand, false);
+    if (stdx::any_of(bad)) return base + stdx::find_first_set(bad);
+  }
+  return n + 1;
+}
+
+bool SimdChecker::free_without_samples(const Vector3d& a, const Vector3d& b,
+                                       const Candidates& cand) const {
+  return cand.count() == 0 && !cand.any_all() && inside_by_slack(a) && inside_by_slack(b);
+}
+
+// Most candidates a segment crosses are hit: the sample nearest the middle of the segment's
+// stretch inside each axis-aligned box's grown box is tested first, exactly as the lanes test
+// it (same sample point, same comparisons), so a hit found here is the scalar checker's too.
+bool SimdChecker::probe_hit(const Vector3d& a, const Vector3d& b, int n, const Candidates& cand,
+                            std::uint64_t* states) const {
+  if (cand.all[kAabb]) return false;
+  const Segment seg(a, b);
+  const double rr = robot_.radius * robot_.radius;
+  for (int j = cand.begin[kAabb]; j < cand.begin[kAabb + 1]; ++j) {
+    const std::uint32_t i = cand.index[j];
+    double t0, t1;
+    if (!seg.meets(cull_[kAabb].lo[i], cull_[kAabb].hi[i], t0, t1)) continue;
+    const double mid = 0.5 * (std::max(t0, 0.0) + std::min(t1, 1.0));
+    const int k = std::clamp(int(std::lround(mid * n)), 0, n);
+    Vector3d p = b;
+    if (k < n) {
+      const double t = n > 0 ? double(k) / double(n) : 0.0;
+      p = {kernel::lerp(a.x(), b.x(), t), kernel::lerp(a.y(), b.y(), t),
+           kernel::lerp(a.z(), b.z(), t)};
+    }
+    if (states) ++*states;
+    const AabbObs& o = aabbs_[i];
+    const bool hit = robot_.shape == RobotShape::Box
+                         ? kernel::vabs(p.x() - o.center.x()) <= o.limit.x() &&
+                               kernel::vabs(p.y() - o.center.y()) <= o.limit.y() &&
+                               kernel::vabs(p.z() - o.center.z()) <= o.limit.z()
+                         : kernel::sq_excess(p.x() - o.center.x(), p.y() - o.center.y(),
+                                             p.z() - o.center.z(), o.limit) <= rr;
+    if (hit) return true;
+  }
+  return false;
 }
 
 bool SimdChecker::motion_valid(const Vector3d& a, const Vector3d& b, double resolution,
@@ -252,54 +634,47 @@ bool SimdChecker::motion_valid(const Vector3d& a, const Vector3d& b, double reso
   if (!(resolution > 0))
     throw std::invalid_argument(
         fmt::format("motion_valid: resolution = {} must be > 0", resolution));
-  const int n = int(std::ceil((b - a).norm() / resolution));
+  if (!finite3(a) || !finite3(b) || !in_bounds(a) || !in_bounds(b)) return false;
+  const int n = motion_segments((b - a).norm(), resolution, "motion_valid");
   Candidates cand;
-  gather(a.cwiseMin(b), a.cwiseMax(b), cand);
-  // Sample points 0..n; lane k owns the chunk [k * stride, (k + 1) * stride) and walks it
-  // from its far end back towards its start.
-  const int stride = (n + kLanes) / kLanes;
-  const Lanes first = kLaneIndex * double(stride) + double(stride - 1);
-  for (int j = 0; j < stride; ++j) {
-    const Lanes idx = kernel::vmin(first - double(j), Lanes(double(n)));
-    const Lanes t = n > 0 ? Lanes(idx / double(n)) : Lanes(0.0);
-    P p = lerp(a, b, t);
-    const LaneMask at_end = idx == double(n);
-    stdx::where(at_end, p.x) = b.x();
-    stdx::where(at_end, p.y) = b.y();
-    stdx::where(at_end, p.z) = b.z();
-    if (states) *states += kLanes;
-    if (stdx::any_of(invalid(p, cand, true))) return false;
-  }
-  return true;
+  gather_segment(a, b, cand);
+  if (free_without_samples(a, b, cand)) return true;
+  if (probe_hit(a, b, n, cand, states)) return false;
+  return samples_valid(a, b, n, cand, states);
 }
 
-bool SimdChecker::team_valid(std::span<const double> q) const {
-  return team_motion_valid(q, q, 1.0);
+int SimdChecker::valid_prefix(const Vector3d& a, const Vector3d& b, double resolution,
+                              int* segments, std::uint64_t* states) const {
+  if (!(resolution > 0))
+    throw std::invalid_argument(
+        fmt::format("valid_prefix: resolution = {} must be > 0", resolution));
+  *segments = 0;
+  if (!finite3(a) || !finite3(b) || !in_bounds(a)) return 0;
+  const int n = motion_segments((b - a).norm(), resolution, "valid_prefix");
+  *segments = n;
+  Candidates cand;
+  gather_segment(a, b, cand);
+  if (in_bounds(b) && free_without_samples(a, b, cand)) return n + 1;
+  return first_invalid(a, b, n, n + 1, cand, states);
 }
 
-namespace {
-constexpr int kMaxTeam = 8;
+// Whether two robots' boxes swept along a -> b and c -> d stay apart by more than rounding.
+static bool swept_apart(const Vector3d& a, const Vector3d& b, const Vector3d& c, const Vector3d& d,
+                        const Vector3d& reach) {
+  const Vector3d s = slack(a.cwiseAbs() + b.cwiseAbs() + c.cwiseAbs() + d.cwiseAbs());
+  return !boxes_meet(a.cwiseMin(b) - reach - s, a.cwiseMax(b) + reach + s, c.cwiseMin(d),
+                     c.cwiseMax(d));
 }
 
-// The lanes' team configurations a + (b - a) idx / n (b exactly at idx = n) that are invalid.
-LaneMask SimdChecker::team_invalid(std::span<const double> a, std::span<const double> b, int n,
-                                   const Lanes& idx, const Candidates* cand) const {
+LaneMask SimdChecker::team_touch(std::span<const double> a, std::span<const double> b, int n,
+                                 const Lanes& idx, std::uint32_t pairs) const {
   const int count = robot_.count;
-  const Lanes t = n > 0 ? Lanes(idx / double(n)) : Lanes(0.0);
-  const LaneMask at_end = idx == double(n);
   std::array<P, kMaxTeam> p;
+  for (int r = 0; r < count; ++r) p[r] = samples(robot_of(a, r), robot_of(b, r), n, idx);
   LaneMask bad(false);
-  for (int r = 0; r < count; ++r) {
-    const Vector3d ar(a[3 * r], a[3 * r + 1], a[3 * r + 2]);
-    const Vector3d br(b[3 * r], b[3 * r + 1], b[3 * r + 2]);
-    p[r] = lerp(ar, br, t);
-    stdx::where(at_end, p[r].x) = br.x();
-    stdx::where(at_end, p[r].y) = br.y();
-    stdx::where(at_end, p[r].z) = br.z();
-    bad = bad || invalid(p[r], cand[r], false);
-  }
-  for (int r = 0; r < count; ++r)
-    for (int s = r + 1; s < count; ++s) {
+  for (int r = 0, bit = 0; r < count; ++r)
+    for (int s = r + 1; s < count; ++s, ++bit) {
+      if (!(pairs >> bit & 1)) continue;
       const Lanes dx = p[r].x - p[s].x, dy = p[r].y - p[s].y, dz = p[r].z - p[s].z;
       if (robot_.shape == RobotShape::Box) {
         bad = bad ||
@@ -313,74 +688,97 @@ LaneMask SimdChecker::team_invalid(std::span<const double> a, std::span<const do
   return bad;
 }
 
-int SimdChecker::team_segments(std::span<const double> a, std::span<const double> b,
-                               double resolution, const char* who, Candidates* cand) const {
-  const int count = robot_.count;
-  check_team_size(a.size(), count);
-  check_team_size(b.size(), count);
-  if (!(resolution > 0))
-    throw std::invalid_argument(fmt::format("{}: resolution = {} must be > 0", who, resolution));
-  if (count > kMaxTeam)
-    throw std::invalid_argument(
-        fmt::format("scene.robot.count = {}: teams of at most {} robots", count, kMaxTeam));
-  for (int r = 0; r < count; ++r) {
-    const Vector3d ar(a[3 * r], a[3 * r + 1], a[3 * r + 2]);
-    const Vector3d br(b[3 * r], b[3 * r + 1], b[3 * r + 2]);
-    gather(ar.cwiseMin(br), ar.cwiseMax(br), cand[r]);
-  }
-  return int(std::ceil(config_distance(a, b) / resolution));
+// The robot pairs (bit per pair, in the order of team_touch) whose swept boxes may meet.
+std::uint32_t SimdChecker::close_pairs(std::span<const double> a, std::span<const double> b) const {
+  std::uint32_t pairs = 0;
+  const Vector3d reach = 2 * extent_;
+  for (int r = 0, bit = 0; r < robot_.count; ++r)
+    for (int s = r + 1; s < robot_.count; ++s, ++bit)
+      if (!swept_apart(robot_of(a, r), robot_of(b, r), robot_of(a, s), robot_of(b, s), reach))
+        pairs |= 1u << bit;
+  return pairs;
 }
 
-bool SimdChecker::team_motion_valid(std::span<const double> a, std::span<const double> b,
-                                    double resolution, std::uint64_t* states) const {
-  std::array<Candidates, kMaxTeam> cand;
-  const int n = team_segments(a, b, resolution, "team_motion_valid", cand.data());
+bool SimdChecker::team_apart(std::span<const double> a, std::span<const double> b, int n,
+                             std::uint64_t* states) const {
+  const std::uint32_t pairs = close_pairs(a, b);
+  if (pairs == 0) return true;
   const int stride = (n + kLanes) / kLanes;
   const Lanes first = kLaneIndex * double(stride) + double(stride - 1);
   for (int j = 0; j < stride; ++j) {
     const Lanes idx = kernel::vmin(first - double(j), Lanes(double(n)));
     if (states) *states += kLanes;
-    if (stdx::any_of(team_invalid(a, b, n, idx, cand.data()))) return false;
+    if (stdx::any_of(team_touch(a, b, n, idx, pairs))) return false;
   }
   return true;
 }
 
-int SimdChecker::team_valid_prefix(std::span<const double> a, std::span<const double> b,
-                                   double resolution, int* segments, std::uint64_t* states) const {
-  std::array<Candidates, kMaxTeam> cand;
-  const int n = team_segments(a, b, resolution, "team_valid_prefix", cand.data());
-  *segments = n;
-  for (int base = 0; base <= n; base += kLanes) {
+int SimdChecker::team_first_touch(std::span<const double> a, std::span<const double> b, int n,
+                                  int limit, std::uint64_t* states) const {
+  const std::uint32_t pairs = close_pairs(a, b);
+  if (pairs == 0) return n + 1;
+  for (int base = 0; base <= n && base < limit; base += kLanes) {
     const Lanes idx = kernel::vmin(kLaneIndex + double(base), Lanes(double(n)));
     if (states) *states += kLanes;
-    const LaneMask bad = team_invalid(a, b, n, idx, cand.data());
+    const LaneMask bad = team_touch(a, b, n, idx, pairs);
     if (stdx::any_of(bad)) return base + stdx::find_first_set(bad);
   }
   return n + 1;
 }
 
-int SimdChecker::valid_prefix(const Vector3d& a, const Vector3d& b, double resolution,
-                              int* segments, std::uint64_t* states) const {
+void SimdChecker::team_checks(std::span<const double> a, std::span<const double> b,
+                              double resolution, const char* who) const {
+  check_team_size(a.size(), robot_.count);
+  check_team_size(b.size(), robot_.count);
   if (!(resolution > 0))
+    throw std::invalid_argument(fmt::format("{}: resolution = {} must be > 0", who, resolution));
+  if (robot_.count > kMaxTeam)
     throw std::invalid_argument(
-        fmt::format("valid_prefix: resolution = {} must be > 0", resolution));
-  const int n = int(std::ceil((b - a).norm() / resolution));
-  *segments = n;
+        fmt::format("scene.robot.count = {}: teams of at most {} robots", robot_.count, kMaxTeam));
+}
+
+bool SimdChecker::team_in_bounds(std::span<const double> q) const {
+  if (!all_finite(q)) return false;
+  for (int r = 0; r < robot_.count; ++r)
+    if (!in_bounds(robot_of(q, r))) return false;
+  return true;
+}
+
+bool SimdChecker::team_valid(std::span<const double> q) const {
+  return team_motion_valid(q, q, 1.0);
+}
+
+bool SimdChecker::team_motion_valid(std::span<const double> a, std::span<const double> b,
+                                    double resolution, std::uint64_t* states) const {
+  team_checks(a, b, resolution, "team_motion_valid");
+  if (!team_in_bounds(a) || !team_in_bounds(b)) return false;
+  const int n = motion_segments(config_distance(a, b), resolution, "team_motion_valid");
   Candidates cand;
-  gather(a.cwiseMin(b), a.cwiseMax(b), cand);
-  for (int base = 0; base <= n; base += kLanes) {
-    const Lanes idx = kernel::vmin(kLaneIndex + double(base), Lanes(double(n)));
-    const Lanes t = n > 0 ? Lanes(idx / double(n)) : Lanes(0.0);
-    P p = lerp(a, b, t);
-    const LaneMask at_end = idx == double(n);
-    stdx::where(at_end, p.x) = b.x();
-    stdx::where(at_end, p.y) = b.y();
-    stdx::where(at_end, p.z) = b.z();
-    if (states) *states += kLanes;
-    const LaneMask bad = invalid(p, cand, false);
-    if (stdx::any_of(bad)) return base + stdx::find_first_set(bad);
+  for (int r = 0; r < robot_.count; ++r) {
+    const Vector3d ar = robot_of(a, r), br = robot_of(b, r);
+    gather_segment(ar, br, cand);
+    if (free_without_samples(ar, br, cand)) continue;
+    if (probe_hit(ar, br, n, cand, states) || !samples_valid(ar, br, n, cand, states)) return false;
   }
-  return n + 1;
+  return team_apart(a, b, n, states);
+}
+
+int SimdChecker::team_valid_prefix(std::span<const double> a, std::span<const double> b,
+                                   double resolution, int* segments, std::uint64_t* states) const {
+  team_checks(a, b, resolution, "team_valid_prefix");
+  *segments = 0;
+  if (!team_in_bounds(a) || !all_finite(b)) return 0;
+  const int n = motion_segments(config_distance(a, b), resolution, "team_valid_prefix");
+  *segments = n;
+  int best = team_first_touch(a, b, n, n + 1, states);
+  Candidates cand;
+  for (int r = 0; r < robot_.count; ++r) {
+    const Vector3d ar = robot_of(a, r), br = robot_of(b, r);
+    gather_segment(ar, br, cand);
+    if (in_bounds(br) && free_without_samples(ar, br, cand)) continue;
+    best = std::min(best, first_invalid(ar, br, n, best, cand, states));
+  }
+  return best;
 }
 
 }  // namespace ropras3::planner::motion
