@@ -10,11 +10,11 @@
 #include <memory>
 
 #include "bench_planner_scenes.h"
-#include "planner/solvers/free_space.h"
-#include "planner/solvers/keepout.h"
-#include "planner/solvers/kit.h"
+#include "planner/agent/free_space.h"
+#include "planner/agent/keepout.h"
+#include "planner/agent/kit.h"
+#include "planner/agent/motion_adapter.h"
 #include "planner/solvers/lattice_planner.h"
-#include "planner/solvers/motion_adapter.h"
 
 namespace ropras3::bench {
 namespace {
@@ -36,13 +36,13 @@ Setup make_setup(const std::string& scenario) {
 void BM_Plan(benchmark::State& state, std::string scenario, std::string solver_name,
              std::string heuristic, std::string sbmp) {
   const Setup setup = make_setup(scenario);
-  solvers::KitOptions ko;
+  agent::KitOptions ko;
   ko.heuristic = heuristic;
-  const solvers::MotionWiring w = solvers::wire_motion(setup.scene);
-  const Scene keepout = solvers::keepout_scene(setup.scene);
+  const agent::MotionWiring w = agent::wire_motion(setup.scene);
+  const Scene keepout = agent::keepout_scene(setup.scene);
   const solvers::PlanFn plan_fn =
-      sbmp == "rrt" ? w.sbmp : solvers::lattice_plan_fn(keepout, solvers::simd_free_space(keepout));
-  const solvers::PlannerKit kit(setup.scene, w.free, plan_fn, ko);
+      sbmp == "rrt" ? w.sbmp : solvers::lattice_plan_fn(keepout, agent::simd_free_space(keepout));
+  const agent::PlannerKit kit(setup.scene, w.free, plan_fn, ko);
   Rng rng(1);
   const pomdp::ParticleBelief belief = kit.initial_belief(1000, rng);
   auto solver = kit.make_solver(solver_name);

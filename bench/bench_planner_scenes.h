@@ -8,12 +8,12 @@
 
 #include <cmath>
 
+#include "planner/agent/free_space.h"
 #include "planner/heuristics/distance_field.h"
 #include "planner/pomdp/rules.h"
 #include "planner/random.h"
 #include "planner/scene.h"
 #include "planner/scene_builder.h"
-#include "planner/solvers/free_space.h"
 
 namespace ropras3::bench {
 
@@ -87,7 +87,7 @@ inline Scene random3d_scene(std::uint64_t seed, int obstacles = 100, int dangers
     }
     s.regions.push_back(make_region(RegionKind::Goal, goal, {1.6, 1.6, 1.6}));
     s.regions.push_back(make_region(RegionKind::Spawn, spawn, {0.1, 0.1, 0.1}));
-    const pomdp::FreeSpace free = solvers::simd_free_space(s);
+    const pomdp::FreeSpace free = agent::simd_free_space(s);
     if (!free.valid(spawn)) continue;
     const heuristics::DistanceField field(s, spawn, free.step_valid);
     const double d = field.moves_to_goal(spawn);

@@ -10,14 +10,15 @@
 #include <vector>
 
 #include "planner/random.h"
-#include "sim/mujoco_errors.h"
 #include "sim/render/recorder.h"
+#include "sim/world/mujoco_errors.h"
 
 namespace ropras3::bench {
 namespace {
 
 namespace fs = std::filesystem;
-using namespace ropras3::sim;
+using namespace ropras3::sim::render;
+using ropras3::sim::world::install_mujoco_handlers;
 
 struct Loaded {
   std::unique_ptr<mjModel, void (*)(mjModel*)> m{nullptr, mj_deleteModel};

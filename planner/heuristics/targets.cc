@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "planner/pomdp/dronetag_model.h"
 #include "planner/pomdp/rules.h"
+#include "planner/scenarios/dronetag_model.h"
 
 namespace ropras3::planner::heuristics {
 
@@ -117,7 +117,7 @@ void TargetSampler::sample(const pomdp::State& s, double entropy, Rng& rng,
     return;
   }
   if (kind_ == "drone") {
-    const auto& dt = static_cast<const pomdp::DroneTagModel&>(model_);
+    const auto& dt = static_cast<const scenarios::DroneTagModel&>(model_);
     const Eigen::Vector3d target = dt.target_position(s);
     int nearest = 0;
     double best = std::numeric_limits<double>::infinity();

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
-#include "planner/pomdp/dronetag_model.h"
-#include "planner/pomdp/lightdark_model.h"
 #include "planner/pomdp/rules.h"
+#include "planner/scenarios/dronetag_model.h"
+#include "planner/scenarios/lightdark_model.h"
 
 namespace ropras3::planner::heuristics {
 namespace {
@@ -76,7 +76,7 @@ CaptureValue::CaptureValue(const pomdp::Model& model) : model_(model) {}
 
 double CaptureValue::value(const pomdp::State& s, Rng&) const {
   if (s.terminal) return 0;
-  const auto& dt = static_cast<const pomdp::DroneTagModel&>(model_);
+  const auto& dt = static_cast<const scenarios::DroneTagModel&>(model_);
   const auto& r = dt.rules();
   const Eigen::Vector3d target = dt.target_position(s);
   double dmin = std::numeric_limits<double>::infinity();
@@ -92,7 +92,7 @@ double CaptureValue::value(const pomdp::State& s, Rng&) const {
 }
 
 MovesToGoal lightdark_moves_to_goal(const pomdp::Model& model) {
-  const auto& ld = static_cast<const pomdp::LightDarkModel&>(model);
+  const auto& ld = static_cast<const scenarios::LightDarkModel&>(model);
   const Eigen::Vector2d goal = ld.episode().goal;
   const double step = model.params().step_size;
   const double radius = pomdp::rules::LightDarkRules::from_params(model.params()).goal_radius;

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "planner/pomdp/dronetag_model.h"
-#include "planner/pomdp/lightdark_model.h"
-#include "planner/pomdp/navigation_model.h"
+#include "planner/scenarios/dronetag_model.h"
+#include "planner/scenarios/lightdark_model.h"
+#include "planner/scenarios/navigation_model.h"
 
 namespace ropras3::planner::pomdp {
 
@@ -55,9 +55,9 @@ MacroStep Model::step_macro(const State& s, const MacroAction& a, Rng& rng) cons
 
 std::unique_ptr<Model> make_model(const Scene& scene, const FreeSpace& free) {
   const std::string& s = scene.params.scenario;
-  if (s == "lightdark") return std::make_unique<LightDarkModel>(scene);
-  if (s == "navigation") return std::make_unique<NavigationModel>(scene, free);
-  if (s == "dronetag") return std::make_unique<DroneTagModel>(scene, free);
+  if (s == "lightdark") return std::make_unique<scenarios::LightDarkModel>(scene);
+  if (s == "navigation") return std::make_unique<scenarios::NavigationModel>(scene, free);
+  if (s == "dronetag") return std::make_unique<scenarios::DroneTagModel>(scene, free);
   throw std::invalid_argument(fmt::format(
       "unknown scenario \"{}\" in the scene's params (valid: lightdark, navigation, dronetag)", s));
 }

@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 namespace {
 
 std::string custom_text(const mjModel* m, const char* name) {
@@ -263,4 +263,4 @@ std::optional<Eigen::Vector2d> project(const mjvScene& scene, int width, int hei
   return Eigen::Vector2d(0.5 * (ndc_x + 1.0) * width, 0.5 * (1.0 - ndc_y) * height);
 }
 
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

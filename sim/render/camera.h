@@ -10,7 +10,7 @@
 #include <optional>
 #include <string>
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 
 // Which scenario a world file describes, as far as rendering cares.
 enum class WorldKind { LightDark, Maze2D, Random3D, DroneTag, Unknown };
@@ -48,4 +48,4 @@ mjvCamera make_camera(const mjModel* model, const mjData* data, CameraPreset pre
 std::optional<Eigen::Vector2d> project(const mjvScene& scene, int width, int height,
                                        const Eigen::Vector3d& point);
 
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 
 FrameClock::FrameClock(double fps, double start_time) : fps_(fps), start_(start_time) {
   if (!(fps > 0 && fps <= 1000))
@@ -23,4 +23,4 @@ bool FrameClock::due(double t) {
   return true;
 }
 
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

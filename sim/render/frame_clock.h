@@ -2,7 +2,7 @@
 // simulated time, whatever the control rate, so motion looks smooth and plays in real time.
 #pragma once
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 
 class FrameClock {
  public:
@@ -26,4 +26,4 @@ class FrameClock {
   int frames_ = 0;
 };
 
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

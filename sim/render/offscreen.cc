@@ -10,9 +10,9 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "sim/mujoco_errors.h"
+#include "sim/world/mujoco_errors.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 
 struct OffscreenRenderer::GlContext {
   OSMesaContext ctx = nullptr;
@@ -25,7 +25,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
   if (width <= 0 || height <= 0 || width > 8192 || height > 8192)
     throw std::invalid_argument("render size must be between 1x1 and 8192x8192, got " +
                                 std::to_string(width) + "x" + std::to_string(height));
-  install_mujoco_handlers();
+  world::install_mujoco_handlers();
   gl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!gl_->ctx) throw std::runtime_error("OSMesa: could not create an off-screen GL context");
   gl_->buffer.resize(std::size_t(width) * height * 4);
@@ -134,4 +134,4 @@ void write_png(const Image& image, const std::string& path) {
     throw std::runtime_error("cannot write PNG '" + path + "': close failed");
 }
 
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 
 // An RGB image, 3 bytes per pixel, rows top to bottom.
 struct Image {
@@ -68,4 +68,4 @@ class OffscreenRenderer {
 // Write an image as PNG; throws std::runtime_error naming the file on failure.
 void write_png(const Image& image, const std::string& path);
 
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <numeric>
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 namespace {
 
 // Appends one decor geom, or returns nullptr when the scene is full.
@@ -128,4 +128,4 @@ int add_overlay(mjvScene& scene, const OverlayData& o, const OverlayStyle& style
   return scene.ngeom - before;
 }
 
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

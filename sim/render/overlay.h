@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 
 // One position reading: the measured position, and (when known) where the sensor was, so
 // a line shows who saw what (a landmark reading at the robot, a drone sensing the target).
@@ -61,4 +61,4 @@ std::string status_line(const OverlayData& overlay);
 // The particle colour for a weight relative to the heaviest (0 → cool blue, 1 → hot red).
 void weight_color(double relative, float rgba[4]);
 
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

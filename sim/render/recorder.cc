@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 namespace {
 
 using DataPtr = std::unique_ptr<mjData, void (*)(mjData*)>;
@@ -117,4 +117,4 @@ int replay(const mjModel* model, const EpisodeTrace& trace, const RecordOptions&
   return int(trace.frames.size());
 }
 
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

@@ -15,7 +15,7 @@
 #include "sim/render/trace.h"
 #include "sim/render/video.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 
 // Everything a user chooses about a recording (the CLI's --video/--frames/--camera/… flags).
 struct RecordOptions {
@@ -84,4 +84,4 @@ class Recorder {
 int replay(const mjModel* model, const EpisodeTrace& trace, const RecordOptions& options,
            FrameSink& sink);
 
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 namespace {
 
 using nlohmann::json;
@@ -209,4 +209,4 @@ void apply_sites(mjModel* model, const EpisodeTrace& trace) {
   for (std::size_t i = 0; i < trace.site_pos.size(); ++i) model->site_pos[i] = trace.site_pos[i];
 }
 
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

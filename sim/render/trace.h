@@ -11,7 +11,7 @@
 
 #include "sim/render/overlay.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 
 // One captured frame: simulated time, joint positions, mocap bodies (the Drone Tag target),
 // and which of the trace's overlays was drawn.
@@ -56,4 +56,4 @@ EpisodeTrace trace_from_json(const nlohmann::json& j);
 void save_trace(const EpisodeTrace& trace, const std::string& path);
 EpisodeTrace load_trace(const std::string& path);
 
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

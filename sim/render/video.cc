@@ -16,7 +16,7 @@
 
 extern char** environ;
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 namespace {
 
 void make_parent_dirs(const std::string& path) {
@@ -166,4 +166,4 @@ void PngSequenceWriter::write(const Image& frame) {
   ++frames_;
 }
 
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

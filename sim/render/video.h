@@ -9,7 +9,7 @@
 
 #include "sim/render/offscreen.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 
 // A destination for a stream of same-sized frames. finish() flushes and reports failure by
 // exception; a sink destroyed without finish() cleans up without throwing.
@@ -73,4 +73,4 @@ class PngSequenceWriter final : public FrameSink {
   int frames_ = 0;
 };
 
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

@@ -4,12 +4,13 @@
 #include <map>
 
 #include "planner/pomdp/belief.h"
-#include "planner/pomdp/lightdark_model.h"
-#include "planner/pomdp/navigation_model.h"
+#include "planner/scenarios/lightdark_model.h"
+#include "planner/scenarios/navigation_model.h"
 #include "pomdp_scenes.h"
 
 namespace ropras3::planner::pomdp {
 namespace {
+using namespace planner::scenarios;
 
 State at(double x, double y) {
   State s;

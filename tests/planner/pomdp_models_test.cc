@@ -3,13 +3,14 @@
 #include <array>
 #include <cmath>
 
-#include "planner/pomdp/dronetag_model.h"
-#include "planner/pomdp/lightdark_model.h"
-#include "planner/pomdp/navigation_model.h"
+#include "planner/scenarios/dronetag_model.h"
+#include "planner/scenarios/lightdark_model.h"
+#include "planner/scenarios/navigation_model.h"
 #include "pomdp_scenes.h"
 
 namespace ropras3::planner::pomdp {
 namespace {
+using namespace planner::scenarios;
 
 State at(double x, double y, double z = 0) {
   State s;
@@ -155,6 +156,7 @@ TEST(DroneTagModel, TargetStartsUniformAndDronesAtTheCentre) {
 
 namespace ropras3::planner::pomdp {
 namespace {
+using namespace planner::scenarios;
 
 // arrive() on a state the environment read from MuJoCo judges it like the model's own step.
 TEST(Model, ArriveJudgesAReachedStateLikeStep) {

@@ -2,13 +2,14 @@
 
 #include <cmath>
 
-#include "planner/solvers/kit.h"
+#include "planner/agent/kit.h"
+#include "planner/agent/motion_adapter.h"
 #include "planner/solvers/lattice_planner.h"
-#include "planner/solvers/motion_adapter.h"
 #include "pomdp_scenes.h"
 
 namespace ropras3::planner::solvers {
 namespace {
+using namespace planner::agent;
 
 struct Case {
   const char* name;

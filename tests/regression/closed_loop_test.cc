@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/batch.h"
+#include "sim/experiment/batch.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::experiment {
 namespace {
 
 struct Gate {
@@ -76,4 +76,4 @@ TEST(ClosedLoop, Maze2dRopRas3) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::experiment

@@ -13,10 +13,10 @@
 
 #include "planner/motion/scalar_checker.h"
 #include "planner/random.h"
-#include "sim/world.h"
+#include "sim/world/world.h"
 #include "world_test_util.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::world {
 namespace {
 
 constexpr double kBand = 1e-3;
@@ -113,4 +113,4 @@ TEST_P(CollisionAgreement, PlannerSceneMatchesMujocoContacts) {
 INSTANTIATE_TEST_SUITE_P(All, CollisionAgreement, ::testing::ValuesIn(testing::committed_worlds()));
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::world

@@ -7,10 +7,10 @@
 
 #include "planner/heuristics/distance_field.h"
 #include "planner/motion/scalar_checker.h"
-#include "sim/world.h"
+#include "sim/world/world.h"
 #include "world_test_util.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::world {
 namespace {
 
 using planner::RegionKind;
@@ -122,9 +122,9 @@ TEST(Random3dWorlds, GoalIsReachableAndFarFromTheCentreSpawn) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::world
 
-namespace ropras3::sim {
+namespace ropras3::sim::world {
 namespace {
 
 TEST(WorldHandles, DroneTeamAndTargetIds) {
@@ -160,4 +160,4 @@ TEST(WorldHandles, RegionSitesFollowSceneOrder) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::world

@@ -2,18 +2,18 @@
 // slip off a primitive move lands where the model says (within kTolerance), a blocked move
 // leaves the robot in place, and region membership and readings computed from MuJoCo's own
 // site geometry agree with the planner's regions.
-#include "sim/environment.h"
+#include "sim/physics/environment.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <string>
 
+#include "planner/agent/kit.h"
 #include "planner/pomdp/rules.h"
-#include "planner/solvers/kit.h"
-#include "sim/episode.h"
+#include "sim/experiment/episode.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::physics {
 namespace {
 namespace pomdp = planner::pomdp;
 
@@ -58,7 +58,7 @@ planner::Scene slip_free_scene(Environment& env, planner::Rng& rng) {
 }
 struct SlipFreeWorld {
   SlipFreeWorld(const std::string& name, std::uint64_t seed)
-      : world(World::load(world_path(name))),
+      : world(world::World::load(world_path(name))),
         planning(world),
         rng(seed),
         env(world),
@@ -66,17 +66,17 @@ struct SlipFreeWorld {
         kit(scene, planning.free(), planning.sbmp()) {
     env.reset(kit.model(), rng);
   }
-  World world;
-  WorldPlanning planning;
+  world::World world;
+  experiment::WorldPlanning planning;
   planner::Rng rng;
   Environment env;
   planner::Scene scene;
-  planner::solvers::PlannerKit kit;
+  planner::agent::PlannerKit kit;
 };
 
 TEST_P(EnvironmentAgreement, MovesLandWhereTheModelSaysWithSlipOff) {
   SlipFreeWorld w(GetParam(), 11);
-  const World& world = w.world;
+  const world::World& world = w.world;
   Environment& env = w.env;
   planner::Rng& rng = w.rng;
   const planner::Scene& scene = w.scene;
@@ -110,7 +110,7 @@ TEST_P(EnvironmentAgreement, MovesLandWhereTheModelSaysWithSlipOff) {
       const int tb = world.target_body();
       const Eigen::Vector3d target(d->xpos[3 * tb], d->xpos[3 * tb + 1], d->xpos[3 * tb + 2]);
       const double radius = pomdp::rules::DroneTagRules::from_scene(scene).sense_radius;
-      for (const RobotHandle& h : world.robots()) {
+      for (const world::RobotHandle& h : world.robots()) {
         const Eigen::Vector3d p(d->xpos[3 * h.body], d->xpos[3 * h.body + 1],
                                 d->xpos[3 * h.body + 2]);
         expect_reading = expect_reading || (p - target).norm() <= radius;
@@ -133,12 +133,12 @@ TEST_P(EnvironmentAgreement, MovesLandWhereTheModelSaysWithSlipOff) {
 }
 
 TEST_P(EnvironmentAgreement, RegionsAndReadingsAgreeWithMujocoSites) {
-  const World world = World::load(world_path(GetParam()));
-  const WorldPlanning planning(world);
+  const world::World world = world::World::load(world_path(GetParam()));
+  const experiment::WorldPlanning planning(world);
   planner::Rng rng(5);
   Environment env(world);
   const planner::Scene scene = env.draw_scene(rng);
-  const planner::solvers::PlannerKit kit(scene, planning.free(), planning.sbmp());
+  const planner::agent::PlannerKit kit(scene, planning.free(), planning.sbmp());
   env.reset(kit.model(), rng);
   const mjModel* m = env.model();
   const mjData* d = env.data();
@@ -208,4 +208,4 @@ INSTANTIATE_TEST_SUITE_P(Worlds, EnvironmentAgreement,
                                            "dronetag_pillars"));
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::physics

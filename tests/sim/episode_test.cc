@@ -1,17 +1,17 @@
 // Episodes run end to end against MuJoCo at a small fixed simulation budget; the same seed
 // gives the same trajectory; an interrupted batch resumes without duplicates.
-#include "sim/episode.h"
+#include "sim/experiment/episode.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <set>
 
-#include "sim/batch.h"
-#include "sim/results.h"
+#include "sim/experiment/batch.h"
+#include "sim/experiment/results.h"
 #include "world_test_util.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::experiment {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -38,7 +38,7 @@ json strip_timing(json traj) {
 }
 
 TEST(Episode, LightDarkRunsToTheEndAndIsDeterministic) {
-  const World world = World::load(world_path("lightdark"));
+  const world::World world = world::World::load(world_path("lightdark"));
   const WorldPlanning planning(world);
   const json a = run_episode(world, planning, small(50), 1234);
   ASSERT_GT(a["steps"].get<int>(), 0);
@@ -60,7 +60,7 @@ TEST(Episode, LightDarkRunsToTheEndAndIsDeterministic) {
 }
 
 TEST(Episode, Maze2dClosesTheLoop) {
-  const World world = World::load(world_path("maze2d"));
+  const world::World world = world::World::load(world_path("maze2d"));
   const WorldPlanning planning(world);
   EpisodeSettings s = small(20);
   s.max_steps = 60;  // enough to plan, act, sense and replan many times, in seconds
@@ -114,21 +114,21 @@ TEST(Batch, InterruptedRunResumesWithoutDuplicates) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::experiment
 
-namespace ropras3::sim {
+namespace ropras3::sim::experiment {
 namespace {
 using nlohmann::json;
 
 TEST(WorldPlanning, ReadsTheReferencePlannerSettingsFromTheWorld) {
-  const World maze = World::load(testing::world_path("maze2d"));
+  const world::World maze = world::World::load(testing::world_path("maze2d"));
   const WorldPlanning planning(maze);
   const auto& s = planning.motion().settings();
   EXPECT_EQ(s.max_iterations, 30000);
   EXPECT_DOUBLE_EQ(s.range, 4.0);
   EXPECT_TRUE(s.extend_to_collision);
   EXPECT_LE(s.max_seconds, 0) << "no clock cap: the same seed plans the same";
-  const World plain = World::load(testing::world_path("random3d_1"));
+  const world::World plain = world::World::load(testing::world_path("random3d_1"));
   const WorldPlanning plain_planning(plain);
   EXPECT_EQ(plain_planning.motion().settings().max_iterations, 4000);
 }
@@ -136,7 +136,7 @@ TEST(WorldPlanning, ReadsTheReferencePlannerSettingsFromTheWorld) {
 TEST(WorldPlanning, RefusesABadIterationCapByName) {
   const std::string path = testing::write_temp_world(
       testing::mini_world("", R"(<numeric name="rrt_max_iterations" data="0"/>)"));
-  const World w = World::load(path);
+  const world::World w = world::World::load(path);
   try {
     WorldPlanning p(w);
     FAIL() << "rrt_max_iterations = 0 was accepted";
@@ -147,7 +147,7 @@ TEST(WorldPlanning, RefusesABadIterationCapByName) {
 }
 
 TEST(Episode, DroneTagEndsAfterTheWorldsPlanningCalls) {
-  const World world = World::load(testing::world_path("dronetag"));
+  const world::World world = world::World::load(testing::world_path("dronetag"));
   const WorldPlanning planning(world);
   EpisodeSettings s;
   s.budget = planner::solvers::Budget::sims(4);
@@ -164,15 +164,15 @@ TEST(Episode, DroneTagEndsAfterTheWorldsPlanningCalls) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::experiment
 
-namespace ropras3::sim {
+namespace ropras3::sim::experiment {
 namespace {
 
 TEST(WorldPlanning, ABadWorldEntryNamesTheFileWhenAnEpisodeStarts) {
   const std::string path = testing::write_temp_world(
       testing::mini_world("", R"(<numeric name="max_plans" data="2.5"/>)"));
-  const World w = World::load(path);
+  const world::World w = world::World::load(path);
   const WorldPlanning planning(w);
   EpisodeSettings s;
   s.budget = planner::solvers::Budget::sims(2);
@@ -188,4 +188,4 @@ TEST(WorldPlanning, ABadWorldEntryNamesTheFileWhenAnEpisodeStarts) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::experiment

@@ -1,6 +1,6 @@
-// sim::extract_scene: each geom type becomes the right planner obstacle, regions and
+// sim::world::extract_scene: each geom type becomes the right planner obstacle, regions and
 // parameters are read, and mesh obstacles are bounded by their exact oriented box.
-#include "sim/extract_scene.h"
+#include "sim/world/extract_scene.h"
 
 #include <gtest/gtest.h>
 
@@ -8,11 +8,11 @@
 #include <cmath>
 #include <filesystem>
 
-#include "sim/world.h"
-#include "sim/worldgen.h"
+#include "sim/world/world.h"
+#include "sim/worldgen/worldgen.h"
 #include "world_test_util.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::world {
 namespace {
 
 using testing::mini_world;
@@ -86,7 +86,7 @@ TEST(ExtractScene, RobotRegionsAndParams) {
 }
 
 TEST(ExtractScene, TightestFaceBoxOfARotatedBoxIsExact) {
-  TriMesh m;
+  worldgen::TriMesh m;
   const Eigen::Matrix3f rot = (Eigen::AngleAxisf(0.4f, Eigen::Vector3f::UnitZ()) *
                                Eigen::AngleAxisf(0.3f, Eigen::Vector3f::UnitX()))
                                   .toRotationMatrix();
@@ -99,8 +99,8 @@ TEST(ExtractScene, TightestFaceBoxOfARotatedBoxIsExact) {
 }
 
 TEST(ExtractScene, GeneratedMeshesAreClosedAndOutward) {
-  EXPECT_NEAR(pillar_mesh().volume(), 0.8 * 0.8 * 4, 1e-4);
-  const TriMesh drone = drone_mesh();
+  EXPECT_NEAR(worldgen::pillar_mesh().volume(), 0.8 * 0.8 * 4, 1e-4);
+  const worldgen::TriMesh drone = worldgen::drone_mesh();
   EXPECT_GT(drone.volume(), 0);
   // Every part is closed, so every edge is shared by exactly two triangles in opposite order.
   std::map<std::pair<int, int>, int> edges;
@@ -116,7 +116,7 @@ TEST(ExtractScene, MeshObstacleIsBoundedByItsBox) {
   // A crate written here through assimp, placed rotated: the bound must be the exact box.
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ropras3_world_tests";
   std::filesystem::create_directories(dir);
-  write_stl(pillar_mesh(), dir / "test_crate.stl");
+  worldgen::write_stl(worldgen::pillar_mesh(), dir / "test_crate.stl");
   std::string xml =
       mini_world(R"(<geom name="crate" type="mesh" mesh="crate" pos="5 5 0" euler="0 0 20"/>)");
   xml.replace(xml.find("<custom>"), 8,
@@ -141,7 +141,7 @@ TEST(ExtractScene, UnnamedMeshIsFoundByItsFileStem) {
   // MuJoCo names a <mesh> without a name after its file; the extractor's index must agree.
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ropras3_world_tests";
   std::filesystem::create_directories(dir);
-  write_stl(pillar_mesh(), dir / "test_crate2.stl");
+  worldgen::write_stl(worldgen::pillar_mesh(), dir / "test_crate2.stl");
   std::string xml =
       mini_world(R"(<geom name="crate" type="mesh" mesh="test_crate2" pos="5 5 0"/>)");
   xml.replace(xml.find("<custom>"), 8,
@@ -152,4 +152,4 @@ TEST(ExtractScene, UnnamedMeshIsFoundByItsFileStem) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::world

@@ -7,10 +7,10 @@
 #include <cstring>
 #include <memory>
 
-#include "sim/mujoco_errors.h"
 #include "sim/render/offscreen.h"
+#include "sim/world/mujoco_errors.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 namespace {
 
 constexpr char kScene[] = R"(
@@ -31,7 +31,7 @@ struct ModelDeleter {
 };
 
 TEST(OffscreenRender, RedBoxProjectsToFrameCentre) {
-  install_mujoco_handlers();
+  world::install_mujoco_handlers();
   std::array<char, 512> err{};
   mjVFS vfs;
   mj_defaultVFS(&vfs);
@@ -66,10 +66,10 @@ TEST(OffscreenRender, RedBoxProjectsToFrameCentre) {
 }
 
 TEST(MujocoHandlers, ErrorsRaiseInsteadOfExiting) {
-  install_mujoco_handlers();
-  EXPECT_THROW(mju_error("boom"), MujocoError);
-  EXPECT_THROW(mju_warning("careful"), MujocoError);
+  world::install_mujoco_handlers();
+  EXPECT_THROW(mju_error("boom"), world::MujocoError);
+  EXPECT_THROW(mju_warning("careful"), world::MujocoError);
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

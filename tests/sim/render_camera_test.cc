@@ -5,7 +5,7 @@
 #include "render_test_util.h"
 #include "sim/render/camera.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 namespace {
 
 using testing::chroma_at;
@@ -130,4 +130,4 @@ TEST(TopDown, WholeFloorFitsInTheFrame) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

@@ -7,7 +7,7 @@
 #include "sim/render/overlay.h"
 #include "sim/render/recorder.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 namespace {
 
 using testing::chroma_at;
@@ -141,4 +141,4 @@ TEST(Overlay, WeightColourRunsFromBlueToRed) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

@@ -8,7 +8,7 @@
 #include "sim/render/recorder.h"
 #include "sim/render/trace.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 namespace {
 
 using testing::DataPtr;
@@ -138,4 +138,4 @@ TEST(Trace, RejectsFilesThatAreNotTraces) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

@@ -11,8 +11,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/mujoco_errors.h"
 #include "sim/render/offscreen.h"
+#include "sim/world/mujoco_errors.h"
 
 namespace ropras3::sim::testing {
 
@@ -26,7 +26,7 @@ using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
 inline ModelPtr load_inline(const std::string& xml) {
-  install_mujoco_handlers();
+  world::install_mujoco_handlers();
   std::array<char, 1024> err{};
   mjVFS vfs;
   mj_defaultVFS(&vfs);
@@ -40,7 +40,7 @@ inline ModelPtr load_inline(const std::string& xml) {
 }
 
 inline ModelPtr load_file(const std::string& path) {
-  install_mujoco_handlers();
+  world::install_mujoco_handlers();
   std::array<char, 1024> err{};
   mjModel* m = mj_loadXML(path.c_str(), nullptr, err.data(), int(err.size()));
   if (!m) throw std::runtime_error(path + ": " + err.data());
@@ -52,7 +52,7 @@ inline Eigen::Vector3d chroma(double r, double g, double b) {
   const double s = r + g + b + 1e-9;
   return Eigen::Vector3d(r / s, g / s, b / s);
 }
-inline Eigen::Vector3d chroma_at(const Image& img, int x, int y) {
+inline Eigen::Vector3d chroma_at(const render::Image& img, int x, int y) {
   const auto* p = img.at(x, y);
   return chroma(p[0], p[1], p[2]);
 }
@@ -61,7 +61,7 @@ inline Eigen::Vector3d chroma_of(const float* rgba) {
 }
 
 // Mean absolute channel difference of two images in a (2r+1)² window.
-inline double window_diff(const Image& a, const Image& b, int x, int y, int r) {
+inline double window_diff(const render::Image& a, const render::Image& b, int x, int y, int r) {
   double sum = 0;
   int n = 0;
   for (int yy = std::max(0, y - r); yy <= std::min(a.height - 1, y + r); ++yy)

@@ -11,7 +11,7 @@
 #include "sim/render/recorder.h"
 #include "sim/render/video.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 namespace {
 
 namespace fs = std::filesystem;
@@ -193,4 +193,4 @@ TEST(Recorder, NeedsAnOutput) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

@@ -10,7 +10,7 @@
 #include "sim/render/camera.h"
 #include "sim/render/offscreen.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::render {
 namespace {
 
 namespace fs = std::filesystem;
@@ -150,4 +150,4 @@ INSTANTIATE_TEST_SUITE_P(Render, RenderedWorld, ::testing::ValuesIn(committed_wo
                          });
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::render

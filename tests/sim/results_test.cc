@@ -1,11 +1,11 @@
-#include "sim/results.h"
+#include "sim/experiment/results.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-namespace ropras3::sim {
+namespace ropras3::sim::experiment {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -98,4 +98,4 @@ TEST(Report, AggregatesThePapersColumns) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::experiment

@@ -1,12 +1,12 @@
-// sim::World refuses worlds that break the contract, naming the file, the element and the
+// sim::world::World refuses worlds that break the contract, naming the file, the element and the
 // problem. Each case is a small MJCF written to a temporary file.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "sim/world.h"
+#include "sim/world/world.h"
 #include "world_test_util.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::world {
 namespace {
 
 using ::testing::AllOf;
@@ -155,4 +155,4 @@ TEST(WorldErrors, DronetagNeedsDrones) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::world

@@ -1,6 +1,6 @@
 // The Random3D generator is deterministic in its seed and honours its spec; the written world
 // loads and its goal is where the generator says.
-#include "sim/worldgen.h"
+#include "sim/worldgen/worldgen.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sim/world.h"
+#include "sim/world/world.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::worldgen {
 namespace {
 
 TEST(Random3dGenerator, SameSeedSameWorldOtherSeedOtherWorld) {
@@ -35,7 +35,7 @@ TEST(Random3dGenerator, WrittenWorldLoadsWithTheRequestedCounts) {
   const auto rel = std::filesystem::relative(std::filesystem::path(ROPRAS3_SOURCE_DIR) / "models",
                                              file.parent_path());
   std::ofstream(file) << generate_random3d(spec, rel.string());
-  const World w = World::load(file.string());
+  const world::World w = world::World::load(file.string());
   EXPECT_EQ(w.scene().obstacle_count(), 125u);  // + floor and four walls
   EXPECT_EQ(w.scene().regions_of(planner::RegionKind::Danger).size(), 6u);
   EXPECT_EQ(w.scene().regions_of(planner::RegionKind::Landmark).size(), 9u);
@@ -53,4 +53,4 @@ TEST(Random3dGenerator, RefusesImpossibleSpecs) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::worldgen

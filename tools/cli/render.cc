@@ -10,12 +10,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/mujoco_errors.h"
+#include "sim/experiment/results.h"
 #include "sim/render/camera.h"
 #include "sim/render/offscreen.h"
 #include "sim/render/recorder.h"
 #include "sim/render/trace.h"
-#include "sim/results.h"
+#include "sim/world/mujoco_errors.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/render_options.h"
 
@@ -42,7 +42,7 @@ bool is_trace_file(const std::string& path) {
 
 // The trace file episode K of a results file points at.
 std::string trace_of_episode(const std::string& results, int episode) {
-  const auto records = sim::read_results(results);
+  const auto records = sim::experiment::read_results(results);
   if (episode < 0) {
     if (records.size() != 1)
       throw std::invalid_argument(results + " holds " + std::to_string(records.size()) +
@@ -63,8 +63,8 @@ std::string trace_of_episode(const std::string& results, int episode) {
 
 // A world file: one still of it at its "home" keyframe (the robot at its spawn), as the
 // chosen camera preset frames it. What renders/examples/ holds.
-void render_still(const std::string& world, const std::string& out, sim::RecordOptions o) {
-  sim::install_mujoco_handlers();
+void render_still(const std::string& world, const std::string& out, sim::render::RecordOptions o) {
+  sim::world::install_mujoco_handlers();
   std::array<char, 1024> err{};
   std::unique_ptr<mjModel, void (*)(mjModel*)> m(
       mj_loadXML(world.c_str(), nullptr, err.data(), int(err.size())), mj_deleteModel);
@@ -72,21 +72,22 @@ void render_still(const std::string& world, const std::string& out, sim::RecordO
   std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m.get()), mj_deleteData);
   if (m->nkey > 0) mj_resetDataKeyframe(m.get(), d.get(), 0);
   mj_forward(m.get(), d.get());
-  sim::OffscreenRenderer r(m.get(), o.width, o.height, o.quality);
-  mjvCamera cam = sim::make_camera(m.get(), d.get(), o.camera, double(o.width) / o.height);
-  const sim::Image img = r.render(m.get(), d.get(), cam);
+  sim::render::OffscreenRenderer r(m.get(), o.width, o.height, o.quality);
+  mjvCamera cam = sim::render::make_camera(m.get(), d.get(), o.camera, double(o.width) / o.height);
+  const sim::render::Image img = r.render(m.get(), d.get(), cam);
   const auto parent = fs::path(out).parent_path();
   if (!parent.empty()) fs::create_directories(parent);
-  sim::write_png(img, out);
-  std::printf("wrote %s (%dx%d, camera %s) from %s\n", out.c_str(), o.width, o.height,
-              sim::to_string(o.camera == sim::CameraPreset::Auto
-                                 ? sim::auto_preset(sim::world_kind(m.get()))
+  sim::render::write_png(img, out);
+  std::printf(
+      "wrote %s (%dx%d, camera %s) from %s\n", out.c_str(), o.width, o.height,
+      sim::render::to_string(o.camera == sim::render::CameraPreset::Auto
+                                 ? sim::render::auto_preset(sim::render::world_kind(m.get()))
                                  : o.camera),
-              world.c_str());
+      world.c_str());
 }
 
 void run_render(RenderArgs& a) {
-  sim::RecordOptions o = finish_record_flags(a.flags);
+  sim::render::RecordOptions o = finish_record_flags(a.flags);
   if (fs::path(a.input).extension() == ".xml") {
     if (fs::path(a.out).extension() != ".png")
       throw std::invalid_argument("a still of a world file needs -o FILE.png");
@@ -97,19 +98,20 @@ void run_render(RenderArgs& a) {
   o.video = a.out;
   const std::string trace_path =
       is_trace_file(a.input) ? a.input : trace_of_episode(a.input, a.episode);
-  const sim::EpisodeTrace trace = sim::load_trace(trace_path);
+  const sim::render::EpisodeTrace trace = sim::render::load_trace(trace_path);
   const std::string world = a.world.empty() ? trace.world : a.world;
   if (world.empty()) throw std::invalid_argument(trace_path + " names no world: pass --world FILE");
   o.fps = trace.fps;  // the frames were taken at this rate: play them back at it
 
-  sim::install_mujoco_handlers();
+  sim::world::install_mujoco_handlers();
   std::array<char, 1024> err{};
   std::unique_ptr<mjModel, void (*)(mjModel*)> m(
       mj_loadXML(world.c_str(), nullptr, err.data(), int(err.size())), mj_deleteModel);
   if (!m) throw std::runtime_error(world + ": " + err.data());
-  sim::apply_sites(m.get(), trace);  // the episode's own layout (Light-Dark's stripe and goal)
-  auto sink = sim::make_sink(o);
-  const int n = sim::replay(m.get(), trace, o, *sink);
+  sim::render::apply_sites(m.get(),
+                           trace);  // the episode's own layout (Light-Dark's stripe and goal)
+  auto sink = sim::render::make_sink(o);
+  const int n = sim::render::replay(m.get(), trace, o, *sink);
   sink->finish();
   std::printf("wrote %s: %d frames (%dx%d at %g fps) from %s\n", sink->describe().c_str(), n,
               o.width, o.height, o.fps, trace_path.c_str());

@@ -5,7 +5,7 @@
 namespace ropras3::cli {
 
 void add_record_flags(CLI::App& cmd, RecordFlags& f, bool with_fps) {
-  sim::RecordOptions& o = f.options;
+  sim::render::RecordOptions& o = f.options;
   cmd.add_option("--width", o.width, "frame width in pixels")
       ->capture_default_str()
       ->check(CLI::Range(16, 8192));
@@ -35,8 +35,8 @@ void add_record_flags(CLI::App& cmd, RecordFlags& f, bool with_fps) {
   cmd.add_option("--frames", o.frames_dir, "write numbered PNG frames into DIR instead of a video");
 }
 
-sim::RecordOptions finish_record_flags(RecordFlags& f) {
-  f.options.camera = sim::parse_camera_preset(f.camera);
+sim::render::RecordOptions finish_record_flags(RecordFlags& f) {
+  f.options.camera = sim::render::parse_camera_preset(f.camera);
   if (f.quality == "high") {
     f.options.quality.shadows = true;
     f.options.quality.reflections = true;

@@ -1,5 +1,5 @@
 // The recording flags shared by `ropras3 run --video` and `ropras3 render`: size, camera
-// preset, frame rate, quality and overlays, parsed into sim::RecordOptions.
+// preset, frame rate, quality and overlays, parsed into sim::render::RecordOptions.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -16,13 +16,13 @@ namespace ropras3::cli {
 // differs per command: `run` adds --video FILE, `render` adds -o FILE.) Call
 // finish_record_flags() in the command's callback to apply the combined choices.
 struct RecordFlags {
-  sim::RecordOptions options;
+  sim::render::RecordOptions options;
   std::string camera = "auto";
   std::string quality = "fast";
 };
 void add_record_flags(CLI::App& cmd, RecordFlags& flags, bool with_fps = true);
 // Resolves --camera and --quality into flags.options; throws std::invalid_argument naming a
 // bad value.
-sim::RecordOptions finish_record_flags(RecordFlags& flags);
+sim::render::RecordOptions finish_record_flags(RecordFlags& flags);
 
 }  // namespace ropras3::cli

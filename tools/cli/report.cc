@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/results.h"
+#include "sim/experiment/results.h"
 #include "tools/cli/commands.h"
 
 namespace ropras3::cli {
@@ -24,11 +24,12 @@ void add_report(CLI::App& app) {
   cmd->callback([args] {
     std::vector<nlohmann::json> all;
     for (const auto& f : args->files) {
-      auto recs = sim::read_results(f);
+      auto recs = sim::experiment::read_results(f);
       all.insert(all.end(), recs.begin(), recs.end());
     }
     const std::string table =
-        sim::format_report(all, args->csv ? sim::ReportFormat::Csv : sim::ReportFormat::Markdown);
+        sim::experiment::format_report(all, args->csv ? sim::experiment::ReportFormat::Csv
+                                                      : sim::experiment::ReportFormat::Markdown);
     std::fputs(table.c_str(), stdout);
   });
 }

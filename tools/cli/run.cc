@@ -11,10 +11,10 @@
 
 #include "planner/heuristics/targets.h"
 #include "planner/solvers/solver.h"
-#include "sim/batch.h"
+#include "sim/experiment/batch.h"
+#include "sim/experiment/results.h"
+#include "sim/experiment/step_overlay.h"
 #include "sim/render/recorder.h"
-#include "sim/render/step_overlay.h"
-#include "sim/results.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/render_options.h"
 
@@ -69,19 +69,19 @@ std::string video_path(const std::string& file, int k, int episodes) {
 
 // Per-episode recording through the episode hooks. A video that fails (ffmpeg missing or
 // failing) is reported and noted in the record; the episode's results are saved regardless.
-sim::HooksFor video_hooks(const RunArgs& a, const sim::BatchSettings& s) {
+sim::experiment::HooksFor video_hooks(const RunArgs& a, const sim::experiment::BatchSettings& s) {
   const bool frames = !a.record.options.frames_dir.empty();
   if (a.video.empty() && !frames) return {};
   RecordFlags flags = a.record;
-  const sim::RecordOptions base = finish_record_flags(flags);
+  const sim::render::RecordOptions base = finish_record_flags(flags);
   const std::string out_dir = fs::path(s.out).parent_path().string();
   return [=](int k, nlohmann::json& extra) {
     struct Live {
-      std::unique_ptr<sim::Recorder> recorder;
-      std::unique_ptr<sim::StepOverlay> overlay;
+      std::unique_ptr<sim::render::Recorder> recorder;
+      std::unique_ptr<sim::experiment::StepOverlay> overlay;
     };
     auto live = std::make_shared<Live>();
-    sim::RecordOptions o = base;
+    sim::render::RecordOptions o = base;
     o.world = s.world;
     if (frames) {
       o.frames_dir = s.episodes == 1
@@ -101,14 +101,14 @@ sim::HooksFor video_hooks(const RunArgs& a, const sim::BatchSettings& s) {
       extra["video_error"] = e.what();
       extra.erase("trace");
     };
-    sim::EpisodeHooks h;
+    sim::experiment::EpisodeHooks h;
     h.on_start = [live, o, fail, planner = s.episode.planner](const mjModel* m, const mjData* d,
                                                               const planner::Scene& scene) {
       try {
-        live->recorder = std::make_unique<sim::Recorder>(m, d, o);
-        live->overlay =
-            std::make_unique<sim::StepOverlay>(planner, scene.params.step_size, scene.robot.fixed_z,
-                                               scene.params.scenario == "dronetag");
+        live->recorder = std::make_unique<sim::render::Recorder>(m, d, o);
+        live->overlay = std::make_unique<sim::experiment::StepOverlay>(
+            planner, scene.params.step_size, scene.robot.fixed_z,
+            scene.params.scenario == "dronetag");
       } catch (const std::exception& e) {
         live->recorder.reset();
         fail(e);
@@ -150,7 +150,7 @@ int run(RunArgs a) {
   if (a.particles == 0) throw std::invalid_argument("--particles must be > 0");
   if (a.epsilon < 0 || a.epsilon > 1) throw std::invalid_argument("--epsilon must be in [0, 1]");
 
-  sim::BatchSettings s;
+  sim::experiment::BatchSettings s;
   s.world = resolve_world(a.world);
   const std::string stem = fs::path(s.world).stem().string();
   const bool lightdark = stem.find("lightdark") != std::string::npos;
@@ -180,10 +180,13 @@ int run(RunArgs a) {
       a.sims > 0 ? fmt::format("{} simulations", a.sims).c_str()
                  : fmt::format("{:g} s", s.episode.budget.seconds).c_str(),
       s.episodes, s.jobs, s.out.c_str());
-  const sim::BatchSummary summary = sim::run_batch(s, video_hooks(a, s));
+  const sim::experiment::BatchSummary summary = sim::experiment::run_batch(s, video_hooks(a, s));
   std::fprintf(stderr, "ran %d episodes (%d already done) -> %s\n", summary.ran, summary.skipped,
                s.out.c_str());
-  std::fputs(sim::format_report(summary.records, sim::ReportFormat::Markdown).c_str(), stdout);
+  std::fputs(
+      sim::experiment::format_report(summary.records, sim::experiment::ReportFormat::Markdown)
+          .c_str(),
+      stdout);
   return 0;
 }
 

@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/mujoco_errors.h"
 #include "sim/render/offscreen.h"
+#include "sim/world/mujoco_errors.h"
 #include "tools/cli/commands.h"
 
 namespace ropras3::cli {
@@ -22,21 +22,21 @@ struct FrameArgs {
 };
 
 int run_frame(const FrameArgs& a) {
-  sim::install_mujoco_handlers();
+  sim::world::install_mujoco_handlers();
   std::array<char, 1024> err{};
   mjModel* m = mj_loadXML(a.world.c_str(), nullptr, err.data(), int(err.size()));
   if (!m) throw std::runtime_error(a.world + ": " + err.data());
   mjData* d = mj_makeData(m);
   try {
     mj_forward(m, d);
-    sim::OffscreenRenderer renderer(m, a.width, a.height);
+    sim::render::OffscreenRenderer renderer(m, a.width, a.height);
     mjvCamera cam;
     mjv_defaultFreeCamera(m, &cam);
     cam.elevation = -60;
-    const sim::Image img = renderer.render(m, d, cam);
+    const sim::render::Image img = renderer.render(m, d, cam);
     const auto parent = std::filesystem::path(a.out).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);
-    sim::write_png(img, a.out);
+    sim::render::write_png(img, a.out);
     std::printf("wrote %s (%dx%d) from %s\n", a.out.c_str(), img.width, img.height,
                 a.world.c_str());
   } catch (...) {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "sim/worldgen.h"
+#include "sim/worldgen/worldgen.h"
 #include "tools/cli/commands.h"
 
 namespace ropras3::cli {
@@ -14,7 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct GenArgs {
-  sim::Random3dSpec spec;
+  sim::worldgen::Random3dSpec spec;
   std::string out;
   std::string kind;
 };
@@ -29,13 +29,13 @@ void run_random3d(const GenArgs& a) {
   const fs::path models = fs::path(ROPRAS3_SOURCE_DIR) / "models";
   // A relative include keeps committed worlds relocatable with the repository.
   const fs::path rel = fs::relative(models, out.parent_path());
-  sim::Random3dSpec spec = a.spec;
+  sim::worldgen::Random3dSpec spec = a.spec;
   spec.name = out.stem().string();
   // MuJoCo 2.2.2 resolves <include> only relative to the main file, so the path must be relative.
   if (rel.empty())
     throw std::runtime_error(
         fmt::format("{}: no relative path from there to {}", out.string(), models.string()));
-  const std::string xml = sim::generate_random3d(spec, rel.string());
+  const std::string xml = sim::worldgen::generate_random3d(spec, rel.string());
   std::ofstream f(out);
   f << xml;
   if (!f) throw std::runtime_error(fmt::format("{}: cannot write", out.string()));
@@ -45,8 +45,9 @@ void run_random3d(const GenArgs& a) {
 
 void run_mesh(const GenArgs& a) {
   ensure_parent(a.out);
-  const sim::TriMesh mesh = a.kind == "drone" ? sim::drone_mesh() : sim::pillar_mesh();
-  sim::write_stl(mesh, a.out);
+  const sim::worldgen::TriMesh mesh =
+      a.kind == "drone" ? sim::worldgen::drone_mesh() : sim::worldgen::pillar_mesh();
+  sim::worldgen::write_stl(mesh, a.out);
   fmt::print("wrote {} ({} mesh: {} vertices, {} triangles)\n", a.out, a.kind, mesh.vertices.size(),
              mesh.triangles.size());
 }

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "sim/world.h"
+#include "sim/world/world.h"
 #include "tools/cli/commands.h"
 
 namespace ropras3::cli {
@@ -14,7 +14,7 @@ std::string vec(const Eigen::Vector3d& v) {
 }
 
 void run_inspect(const std::string& file) {
-  const sim::World world = sim::World::load(file);
+  const sim::world::World world = sim::world::World::load(file);
   const planner::Scene& s = world.scene();
   const planner::TaskParams& p = s.params;
   fmt::print("world     {}\n", file);

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "planner/agent/keepout.h"
 #include "planner/motion/motion_planner.h"
 #include "planner/random.h"
-#include "planner/solvers/keepout.h"
-#include "sim/episode.h"
-#include "sim/world.h"
+#include "sim/experiment/episode.h"
+#include "sim/world/world.h"
 #include "tools/cli/commands.h"
 
 namespace ropras3::cli {
@@ -60,11 +60,11 @@ void measure(const char* label, const planner::Scene& keepout,
 }
 
 void run_reference(const ReferenceArgs& a) {
-  const sim::World world = sim::World::load(a.file);
+  const sim::world::World world = sim::world::World::load(a.file);
   const planner::Scene& s = world.scene();
   if (s.robot.count != 1)
     throw std::invalid_argument(a.file + ": `world reference` measures single-robot worlds");
-  const planner::Scene keepout = planner::solvers::keepout_scene(s);
+  const planner::Scene keepout = planner::agent::keepout_scene(s);
   const auto checker = planner::motion::MotionPlanner::create_single(keepout, {});
   // Starts on the move lattice through the first spawn (where beliefs live), valid in the
   // keep-out scene, drawn uniformly.
@@ -85,11 +85,13 @@ void run_reference(const ReferenceArgs& a) {
   const auto targets = targets_of(s);
   fmt::print("{}: {} starts x {} targets (goals, landmarks, lights), seed {}\n", a.file,
              starts.size(), targets.size(), a.seed);
-  measure("world", keepout, sim::reference_rrt_settings(world), starts, targets, a.seed);
+  measure("world", keepout, sim::experiment::reference_rrt_settings(world), starts, targets,
+          a.seed);
   planner::Scene plain = s;  // the same world without its rrt_* entries
   for (const char* name : {"rrt_max_iterations", "rrt_range", "rrt_extend"})
     plain.params.extra.erase(name);
-  measure("defaults", keepout, sim::reference_rrt_settings(plain), starts, targets, a.seed);
+  measure("defaults", keepout, sim::experiment::reference_rrt_settings(plain), starts, targets,
+          a.seed);
 }
 
 }  // namespace

@@ -1,0 +1,78 @@
+#include "sim/experiment/batch.h"
+
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "sim/experiment/progress.h"
+#include "sim/experiment/results.h"
+#include "sim/world/world.h"
+
+namespace ropras3::sim::experiment {
+using nlohmann::json;
+
+json batch_identity(const BatchSettings& s) {
+  json budget = s.episode.budget.simulations > 0 ? json{{"sims", s.episode.budget.simulations}}
+                                                 : json{{"seconds", s.episode.budget.seconds}};
+  return {{"world", s.world},
+          {"planner", s.episode.planner},
+          {"heuristic", s.episode.heuristic.empty() ? std::string("default") : s.episode.heuristic},
+          {"budget", budget},
+          {"seed", s.seed}};
+}
+
+BatchSummary run_batch(const BatchSettings& s, const HooksFor& hooks_for) {
+  const world::World world = world::World::load(s.world);
+  const WorldPlanning planning(world);
+  ResultsFile results(s.out, batch_identity(s));
+
+  std::vector<int> pending;
+  for (int k = 0; k < s.episodes; ++k)
+    if (!results.done().count(k)) pending.push_back(k);
+  BatchSummary summary;
+  summary.skipped = s.episodes - int(pending.size());
+
+  Progress progress(s.episodes, summary.skipped, stderr);
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;
+  std::exception_ptr failure;
+  std::atomic<bool> stop{false};
+
+  auto worker = [&] {
+    while (!stop) {
+      const std::size_t i = next++;
+      if (i >= pending.size()) return;
+      const int k = pending[i];
+      try {
+        json extra = json::object();
+        const EpisodeHooks hooks = hooks_for ? hooks_for(k, extra) : EpisodeHooks{};
+        json rec = run_episode(world, planning, s.episode, episode_seed(s.seed, k), hooks);
+        rec["episode"] = k;
+        for (auto& [key, v] : extra.items()) rec[key] = v;
+        const bool success = rec.value("success", false);
+        const double reward = rec.value("total_reward", 0.0);
+        results.append(rec);
+        std::lock_guard lock(mutex);
+        ++summary.ran;
+        summary.successes += success ? 1 : 0;
+        if (s.progress) progress.episode_done(success, reward);
+      } catch (...) {
+        std::lock_guard lock(mutex);
+        if (!failure) failure = std::current_exception();
+        stop = true;
+      }
+    }
+  };
+  const int jobs = std::max(1, std::min<int>(s.jobs, int(pending.size())));
+  std::vector<std::thread> threads;
+  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  if (s.progress) progress.finish();
+  if (failure) std::rethrow_exception(failure);
+  summary.records = read_results(s.out);
+  return summary;
+}
+
+}  // namespace ropras3::sim::experiment

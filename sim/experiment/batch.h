@@ -1,0 +1,39 @@
+// Runs the episodes of one experiment (one world, planner, heuristic, budget, base seed) in
+// parallel threads, appending each record to the results file as it ends and skipping the
+// episodes the file already holds (resume).
+#pragma once
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "sim/experiment/episode.h"
+
+namespace ropras3::sim::experiment {
+
+struct BatchSettings {
+  std::string world;  // path of the MJCF file
+  EpisodeSettings episode;
+  int episodes = 1;
+  std::uint64_t seed = 1;
+  int jobs = 1;
+  std::string out;  // results file (JSON lines)
+  bool progress = true;
+};
+
+// The identity every record of the batch carries (see ResultsFile).
+nlohmann::json batch_identity(const BatchSettings& settings);
+
+struct BatchSummary {
+  int ran = 0, skipped = 0, successes = 0;
+  std::vector<nlohmann::json> records;  // all records of the file, old and new
+};
+
+// Per-episode hooks (a recorder for episode k, say); may be empty.
+using HooksFor = std::function<EpisodeHooks(int episode, nlohmann::json& record_extra)>;
+
+// Throws what loading the world or opening the results file throws; an episode that fails
+// stops the batch after the episodes in flight end (their records are kept) and rethrows.
+BatchSummary run_batch(const BatchSettings& settings, const HooksFor& hooks_for = {});
+
+}  // namespace ropras3::sim::experiment

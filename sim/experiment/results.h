@@ -1,0 +1,48 @@
+// Results files: JSON lines, one record per finished episode, appended as each episode ends,
+// so an interrupted run loses only the episodes in flight and a re-run resumes.
+//
+// Every record carries its run's identity (world, planner, heuristic, budget, base seed): a
+// results file holds one run, and resuming with other settings is refused rather than mixed.
+#pragma once
+
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace ropras3::sim::experiment {
+
+// Append-only, thread-safe writer over one results file.
+class ResultsFile {
+ public:
+  // Opens `path` (creating its folder and the file). Reads the complete records already there;
+  // a truncated last line (a run killed mid-write) is cut off. Throws std::runtime_error when
+  // the file cannot be written, is not JSON lines, or holds a different run than `identity`.
+  ResultsFile(std::string path, nlohmann::json identity);
+
+  const std::string& path() const { return path_; }
+  // Indices of the episodes already recorded.
+  const std::set<int>& done() const { return done_; }
+  const std::vector<nlohmann::json>& existing() const { return existing_; }
+
+  // Append one record (its "episode" field must be set); written as one line and flushed to
+  // disk before returning.
+  void append(nlohmann::json record);
+
+ private:
+  std::string path_;
+  nlohmann::json identity_;
+  std::set<int> done_;
+  std::vector<nlohmann::json> existing_;
+  std::mutex mutex_;
+};
+
+// Read every record of a results file; errors name the file and line.
+std::vector<nlohmann::json> read_results(const std::string& path);
+
+// The paper's table: one row per (world, planner, heuristic, budget).
+enum class ReportFormat { Markdown, Csv };
+std::string format_report(const std::vector<nlohmann::json>& records, ReportFormat format);
+
+}  // namespace ropras3::sim::experiment
