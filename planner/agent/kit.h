@@ -1,6 +1,7 @@
 // PlannerKit: everything the solvers of one scene share, built once and read-only after:
-// the generative model, the distance field (navigation), the leaf value and the sampling
-// heuristic. Episode threads share one kit and each makes its own solver from it.
+// the generative model, the leaf value (with its distance field where the scenario has one)
+// and the sampling heuristic, each as the scene's scenario (planner/scenarios/) says. Episode
+// threads share one kit and each makes its own solver from it.
 //
 //   pomdp::FreeSpace free = agent::simd_free_space(scene);   // the motion core's checks
 //   // the SBMP plans on keepout_scene(scene) so that it avoids danger zones
@@ -14,16 +15,16 @@
 #include <string>
 
 #include "planner/heuristics/distance_field.h"
+#include "planner/scenarios/scenario.h"
 #include "planner/solvers/solver.h"
 
 namespace ropras3::planner::agent {
 
 struct KitOptions {
-  // Sampling heuristic: uniform | distance | entropy | drone; empty: entropy, or drone for
-  // Drone Tag.
+  // Sampling heuristic: uniform | distance | entropy | drone; empty: the scenario's default.
   std::string heuristic;
   heuristics::TargetOptions targets;
-  bool rollout = false;  // leaf value by a greedy distance-field rollout first (navigation)
+  bool rollout = false;  // leaf value by a greedy rollout down the moves to the goal first
   int rollout_steps = 20;
   // Danger zones are keep-out space for the distance field and the sampling heuristic (see
   // keepout.h; give the SBMP keepout_scene(scene) too).
@@ -49,6 +50,7 @@ class PlannerKit {
   pomdp::ParticleBelief initial_belief(std::size_t particles, Rng& rng) const;
 
  private:
+  const scenarios::Scenario* scenario_;  // the scene's (planner/scenarios/)
   std::unique_ptr<pomdp::Model> model_;
   std::unique_ptr<heuristics::DistanceField> field_;
   solvers::SolverContext context_;

@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "planner/pomdp/rules.h"
-#include "planner/scenarios/dronetag_model.h"
 
 namespace ropras3::planner::heuristics {
 
@@ -27,9 +26,10 @@ TargetSampler::TargetSampler(const pomdp::Model& model, pomdp::FreeSpace free, s
   if (std::find(k.begin(), k.end(), kind_) == k.end())
     throw std::invalid_argument(fmt::format(
         "unknown sampling heuristic \"{}\" (valid: uniform, distance, entropy, drone)", kind_));
-  if (kind_ == "drone" && model.name() != "dronetag")
-    throw std::invalid_argument(fmt::format(
-        "sampling heuristic \"drone\" needs the dronetag scenario, not {}", model.name()));
+  if (kind_ == "drone" && !model.tracks_target())
+    throw std::invalid_argument(
+        fmt::format("sampling heuristic \"drone\" needs a scenario with a target to chase, not {}",
+                    model.name()));
   goals_ = model.scene().regions_of(RegionKind::Goal);
   for (RegionKind kk : {RegionKind::Landmark, RegionKind::Light})
     for (const Region* r : model.scene().regions_of(kk)) informative_.push_back(r);
@@ -117,12 +117,11 @@ void TargetSampler::sample(const pomdp::State& s, double entropy, Rng& rng,
     return;
   }
   if (kind_ == "drone") {
-    const auto& dt = static_cast<const scenarios::DroneTagModel&>(model_);
-    const Eigen::Vector3d target = dt.target_position(s);
+    const Eigen::Vector3d target = model_.uncertain_position(s);  // the target's
     int nearest = 0;
     double best = std::numeric_limits<double>::infinity();
     for (int i = 0; i < n; ++i) {
-      const double d = (dt.robot_position(s, i) - target).norm();
+      const double d = (model_.robot_position(s, i) - target).norm();
       if (d < best) best = d, nearest = i;
     }
     for (int i = 0; i < n; ++i) targets[i] = i == nearest ? target : free_point(rng);

@@ -6,8 +6,9 @@
 //             inversely proportional to its distance from the robot (1 / (d + step));
 //  entropy  - a goal with probability 1 - H (H: the node's normalised belief entropy), else an
 //             informative region as `distance` does;
-//  drone    - Drone Tag: the drone nearest the particle's target heads for it, the others
-//             for uniformly sampled free positions.
+//  drone    - a team chasing a target (Model::tracks_target, Drone Tag): the robot nearest
+//             the particle's target heads for it, the others for uniformly sampled free
+//             positions.
 // Any of them with epsilon > 0: with probability epsilon every target is a uniformly sampled
 // free configuration instead (the paper's epsilon-exploration ablation).
 // Goal and informative targets are uniform points of the region that are free (rejection;
@@ -31,7 +32,7 @@ struct TargetOptions {
 
 class TargetSampler {
  public:
-  // Throws std::invalid_argument when the scene has no goal (or, for drone, is not Drone Tag).
+  // Throws std::invalid_argument when the scene has no goal (or, for drone, no target to chase).
   TargetSampler(const pomdp::Model& model, pomdp::FreeSpace free, std::string kind,
                 TargetOptions options);
 

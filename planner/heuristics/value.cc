@@ -5,19 +5,11 @@
 #include <cmath>
 #include <limits>
 
-#include "planner/pomdp/rules.h"
-#include "planner/scenarios/dronetag_model.h"
-#include "planner/scenarios/lightdark_model.h"
-
 namespace ropras3::planner::heuristics {
-namespace {
 
-// sum_{k<n} gamma^k
 double geometric(double gamma, double n) {
   return gamma == 1.0 ? n : (1 - std::pow(gamma, n)) / (1 - gamma);
 }
-
-}  // namespace
 
 GoalDistanceValue::GoalDistanceValue(const pomdp::Model& model, MovesToGoal moves,
                                      double horizon_reward)
@@ -70,37 +62,6 @@ double RolloutValue::value(const pomdp::State& s0, Rng& rng) const {
   }
   if (!s.terminal) total += gk * tail_->value(s, rng);
   return total;
-}
-
-CaptureValue::CaptureValue(const pomdp::Model& model) : model_(model) {}
-
-double CaptureValue::value(const pomdp::State& s, Rng&) const {
-  if (s.terminal) return 0;
-  const auto& dt = static_cast<const scenarios::DroneTagModel&>(model_);
-  const auto& r = dt.rules();
-  const Eigen::Vector3d target = dt.target_position(s);
-  double dmin = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < dt.robots(); ++i)
-    dmin = std::min(dmin, (dt.robot_position(s, i) - target).norm());
-  const double k = std::ceil(std::max(0.0, dmin - r.capture_radius) / r.step);
-  const int remaining = std::max(0, model_.params().max_steps - s.t);
-  const double g = model_.discount();
-  const double steps = model_.params().step_reward;
-  if (k > remaining) return steps * geometric(g, remaining);
-  return steps * geometric(g, std::max(k, 1.0)) +
-         std::pow(g, std::max(k - 1, 0.0)) * r.capture_reward;
-}
-
-MovesToGoal lightdark_moves_to_goal(const pomdp::Model& model) {
-  const auto& ld = static_cast<const scenarios::LightDarkModel&>(model);
-  const Eigen::Vector2d goal = ld.episode().goal;
-  const double step = model.params().step_size;
-  const double radius = pomdp::rules::LightDarkRules::from_params(model.params()).goal_radius;
-  return [goal, step, radius](const Eigen::Vector3d& p) {
-    const double manhattan = std::abs(p.x() - goal.x()) + std::abs(p.y() - goal.y());
-    // Within the radius the goal is reached; the last move only has to cross its edge.
-    return std::ceil(std::max(0.0, manhattan - radius) / step);
-  };
 }
 
 }  // namespace ropras3::planner::heuristics

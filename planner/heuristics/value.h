@@ -57,18 +57,7 @@ class RolloutValue final : public ValueHeuristic {
   int steps_;
 };
 
-// Drone Tag: the capture reward discounted by the steps the closest drone needs to come within
-// capture radius (distance / step, the target standing still), minus the step costs.
-class CaptureValue final : public ValueHeuristic {
- public:
-  explicit CaptureValue(const pomdp::Model& model);
-  double value(const pomdp::State& s, Rng& rng) const override;
-
- private:
-  const pomdp::Model& model_;
-};
-
-// Light-Dark's moves to its goal: the Manhattan distance to within the goal radius, in steps.
-MovesToGoal lightdark_moves_to_goal(const pomdp::Model& model);
+// sum_{k<n} gamma^k: the discounted count of n steps (the scenarios' leaf values use it too).
+double geometric(double gamma, double n);
 
 }  // namespace ropras3::planner::heuristics

@@ -5,10 +5,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "planner/scenarios/dronetag_model.h"
-#include "planner/scenarios/lightdark_model.h"
-#include "planner/scenarios/navigation_model.h"
-
 namespace ropras3::planner::pomdp {
 
 Model::Model(const Scene& scene) : scene_(scene) {
@@ -51,15 +47,6 @@ MacroStep Model::step_macro(const State& s, const MacroAction& a, Rng& rng) cons
   summary.terminal = out.next.terminal;
   out.key = key(summary);
   return out;
-}
-
-std::unique_ptr<Model> make_model(const Scene& scene, const FreeSpace& free) {
-  const std::string& s = scene.params.scenario;
-  if (s == "lightdark") return std::make_unique<scenarios::LightDarkModel>(scene);
-  if (s == "navigation") return std::make_unique<scenarios::NavigationModel>(scene, free);
-  if (s == "dronetag") return std::make_unique<scenarios::DroneTagModel>(scene, free);
-  throw std::invalid_argument(fmt::format(
-      "unknown scenario \"{}\" in the scene's params (valid: lightdark, navigation, dronetag)", s));
 }
 
 }  // namespace ropras3::planner::pomdp

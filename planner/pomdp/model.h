@@ -68,6 +68,9 @@ class Model {
   // The part of the state the agent is unsure of, for entropy and summaries: the robot's
   // position, or the target's for Drone Tag.
   virtual Eigen::Vector3d uncertain_position(const State& s) const = 0;
+  // Whether uncertain_position is a target's that the robots chase (Drone Tag's) rather than
+  // robot 0's own: the pursuit heuristic needs one, and records show it apart from the robots.
+  virtual bool tracks_target() const { return false; }
 
   // One joint primitive action (robots() moves, robot 0 first) from a non-terminal state.
   virtual Step step(const State& s, std::span<const Move> joint, Rng& rng) const = 0;
@@ -112,10 +115,6 @@ class Model {
   Scene scene_;  // a copy: the model owns what it reads
   double obs_resolution_ = 1.0;
 };
-
-// The model for scene.params.scenario ("lightdark", "navigation", "dronetag"). Throws
-// std::invalid_argument naming the scenario when it is unknown or the scene does not fit it.
-std::unique_ptr<Model> make_model(const Scene& scene, const FreeSpace& free);
 
 // Hash mixing for observation keys.
 inline ObsKey mix_key(ObsKey h, std::uint64_t v) {

@@ -40,6 +40,7 @@ class DroneTagModel final : public Model {
     for (int a = 0; a < 3; ++a) s.x[std::size_t(3 * robots() + a)] = p[a];
   }
   Eigen::Vector3d uncertain_position(const State& s) const override { return target_position(s); }
+  bool tracks_target() const override { return true; }
   Step step(const State& s, std::span<const Move> joint, Rng& rng) const override;
   Step arrive(const State& next, Rng& rng) const override;
   double log_likelihood(const Observation& o, const State& next) const override;

@@ -6,6 +6,7 @@
 #include "planner/scenarios/dronetag_model.h"
 #include "planner/scenarios/lightdark_model.h"
 #include "planner/scenarios/navigation_model.h"
+#include "planner/scenarios/scenario.h"
 #include "pomdp_scenes.h"
 
 namespace ropras3::planner::pomdp {

@@ -1,0 +1,46 @@
+// Navigation (Maze2D, Random3D): one robot on slipping cardinal moves, position readings in
+// landmarks, a goal and danger zones. Its leaf value reads a distance field over the move
+// lattice from the first spawn.
+#include "planner/scenarios/navigation_model.h"
+#include "planner/scenarios/scenario.h"
+
+namespace ropras3::planner::scenarios {
+namespace {
+
+class Navigation final : public Scenario {
+ public:
+  std::string name() const override { return "navigation"; }
+  WorldNeeds needs() const override { return {false, {RegionKind::Goal, RegionKind::Spawn}}; }
+  std::unique_ptr<pomdp::Model> make_model(const Scene& scene,
+                                           const pomdp::FreeSpace& free) const override {
+    return std::make_unique<NavigationModel>(scene, free);
+  }
+  solvers::SolverOptions default_options() const override {
+    solvers::SolverOptions o;
+    o.depth = 6;
+    o.max_macro_steps = 10;
+    o.primitive_depth = 40;
+    return o;
+  }
+  LeafValue leaf_value(const pomdp::Model& m,
+                       const pomdp::FreeSpace& reference_free) const override {
+    LeafValue leaf;
+    const auto spawns = m.scene().regions_of(RegionKind::Spawn);
+    Eigen::Vector3d anchor = spawns.front()->center;
+    if (m.robot_dims() == 2) anchor.z() = m.scene().robot.fixed_z;
+    leaf.field =
+        std::make_unique<heuristics::DistanceField>(m.scene(), anchor, reference_free.step_valid);
+    const heuristics::DistanceField* f = leaf.field.get();
+    leaf.moves = [f](const Eigen::Vector3d& p) { return f->moves_to_goal(p); };
+    return leaf;
+  }
+};
+
+}  // namespace
+
+const Scenario& navigation() {
+  static const Navigation scenario;
+  return scenario;
+}
+
+}  // namespace ropras3::planner::scenarios
