@@ -11,29 +11,30 @@
 
 #include "planner/random.h"
 #include "sim/render/recorder.h"
-#include "sim/world/mujoco_errors.h"
+#include "sim/scenarios/scenario.h"
+#include "sim/world/world.h"
 
 namespace ropras3::bench {
 namespace {
 
 namespace fs = std::filesystem;
 using namespace ropras3::sim::render;
-using ropras3::sim::world::install_mujoco_handlers;
 
+// A committed world at its first keyframe, and the camera `auto` gives it.
 struct Loaded {
-  std::unique_ptr<mjModel, void (*)(mjModel*)> m{nullptr, mj_deleteModel};
+  ropras3::sim::world::World world;
+  const mjModel* m;
   std::unique_ptr<mjData, void (*)(mjData*)> d{nullptr, mj_deleteData};
+  CameraPreset camera;
 };
 
 Loaded load(const std::string& path) {
-  install_mujoco_handlers();
-  char err[1024] = {};
-  Loaded l;
-  l.m.reset(mj_loadXML(path.c_str(), nullptr, err, sizeof err));
-  if (!l.m) throw std::runtime_error(path + ": " + err);
-  l.d.reset(mj_makeData(l.m.get()));
-  if (l.m->nkey > 0) mj_resetDataKeyframe(l.m.get(), l.d.get(), 0);
-  mj_forward(l.m.get(), l.d.get());
+  Loaded l{ropras3::sim::world::World::load(path), nullptr};
+  l.m = l.world.model();
+  l.d.reset(mj_makeData(l.m));
+  if (l.m->nkey > 0) mj_resetDataKeyframe(l.m, l.d.get(), 0);
+  mj_forward(l.m, l.d.get());
+  l.camera = ropras3::sim::scenarios::camera_for(l.world.scene(), CameraPreset::Auto);
   return l;
 }
 
@@ -59,14 +60,14 @@ OverlayData overlay_near_robot(const mjModel* m, const mjData* d) {
 
 void frame(benchmark::State& state, const std::string& path, bool overlays) {
   Loaded l = load(path);
-  OffscreenRenderer r(l.m.get(), 640, 480);
-  mjvCamera cam = make_camera(l.m.get(), l.d.get(), CameraPreset::Auto, 640.0 / 480.0);
-  const OverlayData o = overlay_near_robot(l.m.get(), l.d.get());
+  OffscreenRenderer r(l.m, 640, 480);
+  mjvCamera cam = make_camera(l.m, l.d.get(), l.camera, 640.0 / 480.0);
+  const OverlayData o = overlay_near_robot(l.m, l.d.get());
   OverlayStyle style;
-  style.scale = overlay_scale(l.m.get(), l.d.get());
+  style.scale = overlay_scale(l.m, l.d.get());
   Image img;
   for (auto _ : state) {
-    render_frame(r, l.m.get(), l.d.get(), cam, overlays ? &o : nullptr, style, img);
+    render_frame(r, l.m, l.d.get(), cam, overlays ? &o : nullptr, style, img);
     benchmark::DoNotOptimize(img.rgb.data());
   }
   state.counters["fps"] =
@@ -90,13 +91,14 @@ class NullSink final : public FrameSink {
 void record_second(benchmark::State& state, const std::string& path, bool record) {
   Loaded l = load(path);
   RecordOptions opt;
-  const OverlayData o = overlay_near_robot(l.m.get(), l.d.get());
-  Recorder rec(l.m.get(), l.d.get(), opt, std::make_unique<NullSink>(), l.d->time);
+  opt.camera = l.camera;
+  const OverlayData o = overlay_near_robot(l.m, l.d.get());
+  Recorder rec(l.m, l.d.get(), opt, std::make_unique<NullSink>(), l.d->time);
   const int substeps = int(std::lround(1.0 / l.m->opt.timestep));
   for (auto _ : state) {
     for (int i = 0; i < substeps; ++i) {
-      mj_step(l.m.get(), l.d.get());
-      if (record) rec.on_substep(l.m.get(), l.d.get(), o);
+      mj_step(l.m, l.d.get());
+      if (record) rec.on_substep(l.m, l.d.get(), o);
     }
   }
   state.counters["frames/s_sim"] = double(rec.frames()) / double(state.iterations());

@@ -8,6 +8,7 @@
 
 #include "sim/experiment/progress.h"
 #include "sim/experiment/results.h"
+#include "sim/scenarios/scenario.h"
 #include "sim/world/world.h"
 
 namespace ropras3::sim::experiment {
@@ -23,8 +24,27 @@ json batch_identity(const BatchSettings& s) {
           {"seed", s.seed}};
 }
 
-BatchSummary run_batch(const BatchSettings& s, const HooksFor& hooks_for) {
-  const world::World world = world::World::load(s.world);
+namespace {
+
+BatchSettings resolved(BatchSettings s, const world::World& world) {
+  if (s.episode.budget.seconds <= 0 && s.episode.budget.simulations <= 0)
+    s.episode.budget = planner::solvers::Budget::time(scenarios::plan_seconds(world));
+  return s;
+}
+
+}  // namespace
+
+Batch::Batch(BatchSettings settings)
+    : world_(world::World::load(settings.world)),
+      settings_(resolved(std::move(settings), world_)) {}
+
+BatchSummary run_batch(const BatchSettings& settings, const HooksFor& hooks_for) {
+  return Batch(settings).run(hooks_for);
+}
+
+BatchSummary Batch::run(const HooksFor& hooks_for) const {
+  const BatchSettings& s = settings_;
+  const world::World& world = world_;
   const WorldPlanning planning(world);
   ResultsFile results(s.out, batch_identity(s));
 

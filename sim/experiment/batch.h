@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sim/experiment/episode.h"
+#include "sim/world/world.h"
 
 namespace ropras3::sim::experiment {
 
@@ -32,8 +33,25 @@ struct BatchSummary {
 // Per-episode hooks (a recorder for episode k, say); may be empty.
 using HooksFor = std::function<EpisodeHooks(int episode, nlohmann::json& record_extra)>;
 
-// Throws what loading the world or opening the results file throws; an episode that fails
-// stops the batch after the episodes in flight end (their records are kept) and rethrows.
+// One batch with its world loaded and its defaults resolved: a budget left unset (no seconds,
+// no simulations) becomes the world's planning time (scenarios::plan_seconds).
+class Batch {
+ public:
+  // Throws what loading the world throws, and std::invalid_argument for a bad world entry.
+  explicit Batch(BatchSettings settings);
+  const BatchSettings& settings() const { return settings_; }
+  const world::World& world() const { return world_; }
+
+  // Throws what opening the results file throws; an episode that fails stops the batch after
+  // the episodes in flight end (their records are kept) and rethrows.
+  BatchSummary run(const HooksFor& hooks_for = {}) const;
+
+ private:
+  world::World world_;  // before settings_: resolving them reads it
+  BatchSettings settings_;
+};
+
+// Batch(settings).run(hooks_for).
 BatchSummary run_batch(const BatchSettings& settings, const HooksFor& hooks_for = {});
 
 }  // namespace ropras3::sim::experiment

@@ -6,8 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "planner/pomdp/rules.h"
-#include "planner/scenarios/dronetag_model.h"
+#include "sim/scenarios/scenario.h"
 
 namespace ropras3::sim::experiment {
 namespace pomdp = planner::pomdp;
@@ -72,12 +71,11 @@ std::string moves_text(std::span<const planner::Move> moves) {
 // The true state as positions: robots, then the target (Drone Tag).
 json true_positions(const pomdp::Model& model, const pomdp::State& s) {
   json out = json::object();
-  const int dims = model.name() == "dronetag" ? 3 : model.robot_dims();
+  const int dims = model.robot_dims();
   json robots = json::array();
   for (int r = 0; r < model.robots(); ++r) robots.push_back(vec(model.robot_position(s, r), dims));
   out["robots"] = robots;
-  if (const auto* tag = dynamic_cast<const planner::scenarios::DroneTagModel*>(&model))
-    out["target"] = vec(tag->target_position(s), 3);
+  if (model.tracks_target()) out["target"] = vec(model.uncertain_position(s), 3);
   return out;
 }
 
@@ -112,21 +110,6 @@ json plan_record(const solvers::Plan& plan) {
           {"value", s.root_value}};
 }
 
-std::string outcome_of(const pomdp::Model& model, const pomdp::State& s, double last_reward,
-                       bool terminal) {
-  if (!terminal) return "unfinished";
-  const auto& p = model.params();
-  if (model.name() == "dronetag") return last_reward > 0 ? "captured" : "timeout";
-  const Eigen::Vector3d pos = model.robot_position(s, 0);
-  const bool planar = model.robot_dims() == 2;
-  if (pomdp::rules::in_any(model.scene().regions_of(planner::RegionKind::Goal), pos, planar))
-    return "goal";
-  if (pomdp::rules::in_any(model.scene().regions_of(planner::RegionKind::Danger), pos, planar))
-    return "danger";
-  (void)p;
-  return "timeout";
-}
-
 }  // namespace
 
 static json episode_body(const world::World& world, const WorldPlanning& planning,
@@ -139,7 +122,8 @@ static json episode_body(const world::World& world, const WorldPlanning& plannin
   planner::Rng root(seed);
   planner::Rng world_rng = root.split(), agent_rng = root.split(), plan_seeds = root.split();
 
-  physics::Environment env(world, settings.settle);
+  const scenarios::Scenario& scenario = scenarios::of(world);
+  physics::Environment env(world, scenario, settings.settle);
   const planner::Scene scene = env.draw_scene(world_rng);
   agent::KitOptions kit_options;
   kit_options.heuristic = settings.heuristic;
@@ -156,12 +140,7 @@ static json episode_body(const world::World& world, const WorldPlanning& plannin
   record["episode_seed"] = seed;
   record["scenario"] = scene.params.scenario;
   record["heuristic_used"] = kit.heuristic();
-  if (scene.params.scenario == "lightdark") {
-    const auto ep = pomdp::rules::lightdark_episode_of(scene);
-    record["layout"] = {{"start_mean", {ep.start_mean.x(), ep.start_mean.y()}},
-                        {"goal", {ep.goal.x(), ep.goal.y()}},
-                        {"light_x", ep.light_x}};
-  }
+  if (json layout = scenario.layout(scene); !layout.is_null()) record["layout"] = layout;
   record["start"] = true_positions(model, env.state());
   json trajectory = json::array();
 
@@ -235,10 +214,11 @@ static json episode_body(const world::World& world, const WorldPlanning& plannin
       if (settings.replan_on_reading && truth.obs.reading) break;
     }
   }
-  const std::string outcome = outcome_of(model, env.state(), last_reward, terminal);
-  if (hooks.on_end) hooks.on_end(env.model(), env.physics().mutable_data(), outcome);
-  record["outcome"] = outcome;
-  record["success"] = outcome == "goal" || outcome == "captured";
+  const scenarios::Outcome outcome = terminal ? scenario.outcome(model, env.state(), last_reward)
+                                              : scenarios::Outcome{"unfinished", false};
+  if (hooks.on_end) hooks.on_end(env.model(), env.physics().mutable_data(), outcome.name);
+  record["outcome"] = outcome.name;
+  record["success"] = outcome.success;
   record["total_reward"] = total;
   record["discounted_reward"] = discounted;
   record["steps"] = steps;

@@ -2,42 +2,24 @@
 
 #include <stdexcept>
 
-#include "planner/pomdp/rules.h"
-#include "planner/scenarios/dronetag_model.h"
-
 namespace ropras3::sim::physics {
-namespace rules = planner::pomdp::rules;
 using planner::pomdp::State;
 
-Environment::Environment(const world::World& world, SettleSettings settle)
-    : world_(world), physics_(world, settle), scene_(world.scene()) {}
+planner::Scene ScenarioPhysics::draw_scene(const world::World& world, planner::Rng&,
+                                           const std::function<mjModel*()>&) const {
+  return world.scene();
+}
+
+Environment::Environment(const world::World& world, const ScenarioPhysics& scenario,
+                         SettleSettings settle)
+    : world_(world), scenario_(scenario), physics_(world, settle), scene_(world.scene()) {}
 
 planner::Scene Environment::draw_scene(planner::Rng& rng) {
-  scene_ = world_.scene();
-  if (scene_.params.scenario != "lightdark") return scene_;
-  const rules::LightDarkRules ld = rules::LightDarkRules::from_params(scene_.params);
-  const rules::LightDarkEpisode ep = rules::draw_lightdark_episode(scene_.bounds, rng, ld);
-  rules::apply_lightdark_episode(scene_, ep);
-  // Move the world's own light and goal sites to the episode's layout in a private copy of
-  // the model, so the video shows the episode the agent faces.
-  if (!episode_model_) episode_model_.reset(mj_copyModel(nullptr, world_.model()));
-  mjModel* m = episode_model_.get();
-  const auto& regions = world_.scene().regions;
-  for (std::size_t i = 0; i < regions.size(); ++i) {
-    const int site = world_.region_site(i);
-    if (site < 0) continue;
-    // Sizes too: the world's light_half_width / goal_radius may differ from its sites'.
-    if (regions[i].kind == planner::RegionKind::Light) {
-      m->site_pos[3 * site] = ep.light_x;
-      m->site_size[3 * site] = ld.light_half_width;
-    }
-    if (regions[i].kind == planner::RegionKind::Goal) {
-      m->site_pos[3 * site] = ep.goal.x();
-      m->site_pos[3 * site + 1] = ep.goal.y();
-      m->site_size[3 * site] = ld.goal_radius;
-    }
-  }
-  physics_.use_model(m);
+  scene_ = scenario_.draw_scene(world_, rng, [this] {
+    if (!episode_model_) episode_model_.reset(mj_copyModel(nullptr, world_.model()));
+    return episode_model_.get();
+  });
+  if (episode_model_) physics_.use_model(episode_model_.get());
   return scene_;
 }
 
@@ -53,8 +35,7 @@ void Environment::reset(const planner::pomdp::Model& model, planner::Rng& rng) {
         world_.path() + ": the world has " + std::to_string(world_.robots().size()) +
         " robots but the scenario's model has " + std::to_string(model.robots()));
   physics_.place(robots);
-  if (const auto* tag = dynamic_cast<const planner::scenarios::DroneTagModel*>(&model))
-    physics_.set_target(tag->target_position(state_));
+  scenario_.place_props(physics_, model, state_);
   // The true state is what MuJoCo holds, not what was asked for.
   const int t = state_.t;
   state_ = read_state();
@@ -72,8 +53,7 @@ bool Environment::in_bounds(const Eigen::Vector3d& p) const {
 State Environment::read_state() const {
   State s = state_;
   for (int r = 0; r < model_->robots(); ++r) model_->set_robot_position(s, r, physics_.position(r));
-  if (const auto* tag = dynamic_cast<const planner::scenarios::DroneTagModel*>(model_))
-    tag->set_target_position(s, physics_.target());
+  scenario_.read_props(physics_, *model_, s);
   return s;
 }
 
@@ -85,8 +65,7 @@ TrueStep Environment::step(std::span<const planner::Move> intended, planner::Rng
   TrueStep out;
   out.actual.assign(intended.begin(), intended.begin() + n);
   // The slip is drawn here, from the world, by the scenario's rule.
-  if (params.scenario == "navigation")
-    for (auto& m : out.actual) m = rules::draw_slip(m, model_->robot_dims(), params.slip_prob, rng);
+  scenario_.slip(out.actual, *model_, params, rng);
 
   // A move off the map is refused before physics (the map's edge is not always a wall).
   std::vector<planner::Move> commanded = out.actual;
@@ -101,14 +80,7 @@ TrueStep Environment::step(std::span<const planner::Move> intended, planner::Rng
   out.blocked = physics_.move(joint, params.step_size, on_substep, refused);
   for (int r = 0; r < n; ++r) out.blocked[r] = out.blocked[r] || refused[r];
 
-  if (const auto* tag = dynamic_cast<const planner::scenarios::DroneTagModel*>(model_)) {
-    // The target answers the drones' new positions, by the same rule the model predicts with.
-    const std::vector<Eigen::Vector3d> drones = physics_.positions();
-    const auto tag_rules = rules::DroneTagRules::from_scene(scene_);
-    const Eigen::Vector3d next =
-        rules::target_step(tag_rules, physics_.target(), drones, rng, tag->free_space().valid);
-    physics_.set_target(next);
-  }
+  scenario_.move_props(physics_, scene_, *model_, rng);
   State next = read_state();
   next.t = state_.t + 1;
   next.terminal = false;

@@ -9,12 +9,6 @@
 namespace ropras3::sim::render {
 namespace {
 
-std::string custom_text(const mjModel* m, const char* name) {
-  const int id = mj_name2id(m, mjOBJ_TEXT, name);
-  if (id < 0) return {};
-  return std::string(m->text_data + m->text_adr[id]);
-}
-
 Eigen::Matrix3d rot_of(const mjtNum* mat) {
   Eigen::Matrix3d r;
   for (int i = 0; i < 3; ++i)
@@ -72,32 +66,6 @@ double fovy_rad(const mjModel* m) {
 
 }  // namespace
 
-WorldKind world_kind(const mjModel* m) {
-  const std::string scenario = custom_text(m, "scenario");
-  const bool drones = mj_name2id(m, mjOBJ_BODY, "drone0") >= 0;
-  if (scenario == "lightdark") return WorldKind::LightDark;
-  if (scenario == "dronetag" || (scenario.empty() && drones)) return WorldKind::DroneTag;
-  if (scenario == "navigation")
-    return mj_name2id(m, mjOBJ_JOINT, "robot_z") >= 0 ? WorldKind::Random3D : WorldKind::Maze2D;
-  return WorldKind::Unknown;
-}
-
-const char* to_string(WorldKind kind) {
-  switch (kind) {
-    case WorldKind::LightDark:
-      return "lightdark";
-    case WorldKind::Maze2D:
-      return "maze2d";
-    case WorldKind::Random3D:
-      return "random3d";
-    case WorldKind::DroneTag:
-      return "dronetag";
-    case WorldKind::Unknown:
-      break;
-  }
-  return "unknown";
-}
-
 CameraPreset parse_camera_preset(const std::string& name) {
   if (name == "auto") return CameraPreset::Auto;
   if (name == "top") return CameraPreset::TopDown;
@@ -122,21 +90,6 @@ const char* to_string(CameraPreset preset) {
       return "free";
   }
   return "auto";
-}
-
-CameraPreset auto_preset(WorldKind kind) {
-  switch (kind) {
-    case WorldKind::LightDark:
-    case WorldKind::Maze2D:
-      return CameraPreset::TopDown;
-    case WorldKind::Random3D:
-      return CameraPreset::Follow;
-    case WorldKind::DroneTag:
-      return CameraPreset::Wide;
-    case WorldKind::Unknown:
-      break;
-  }
-  return CameraPreset::Wide;
 }
 
 // Half extents along the world axes of a geom or site of MuJoCo type `type` and size `s`,
@@ -184,7 +137,7 @@ Extent world_extent(const mjModel* m, const mjData* d) {
 }
 
 mjvCamera make_camera(const mjModel* m, const mjData* d, CameraPreset preset, double aspect) {
-  if (preset == CameraPreset::Auto) preset = auto_preset(world_kind(m));
+  if (preset == CameraPreset::Auto) preset = CameraPreset::Wide;  // see camera.h
   mjvCamera cam;
   mjv_defaultFreeCamera(m, &cam);
   if (preset == CameraPreset::Free) return cam;

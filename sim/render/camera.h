@@ -1,7 +1,8 @@
 // Camera presets for rendering a world, and projecting world points to pixels.
 //
-// A preset is chosen per world kind (top-down over Maze2D and Light-Dark, an angled view
-// following the robot in Random3D, a wide view over the Drone Tag arena) or by a flag.
+// A preset is chosen by a flag, or for `auto` by the world's scenario (sim/scenarios/:
+// top-down over Maze2D and Light-Dark, an angled view following the robot in Random3D, a wide
+// view over the Drone Tag arena).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -12,22 +13,11 @@
 
 namespace ropras3::sim::render {
 
-// Which scenario a world file describes, as far as rendering cares.
-enum class WorldKind { LightDark, Maze2D, Random3D, DroneTag, Unknown };
-
-// Reads the `scenario` custom text and whether the robot has a `robot_z` joint or the world
-// has drones: lightdark → LightDark, dronetag (or drone0) → DroneTag, navigation → Maze2D or
-// Random3D (3-D robot), anything else → Unknown.
-WorldKind world_kind(const mjModel* model);
-const char* to_string(WorldKind kind);
-
 enum class CameraPreset { Auto, TopDown, Follow, Wide, Free };
 
 // Parses "auto", "top", "follow", "wide", "free"; throws std::invalid_argument naming the value.
 CameraPreset parse_camera_preset(const std::string& name);
 const char* to_string(CameraPreset preset);
-// The preset Auto stands for in a world of this kind.
-CameraPreset auto_preset(WorldKind kind);
 
 // Axis-aligned box around everything static worth seeing: finite floor planes, world-body
 // geoms and all sites. Used to frame the top-down and wide views.
@@ -40,7 +30,8 @@ Extent world_extent(const mjModel* model, const mjData* data);
 
 // An mjvCamera set up for one preset. `aspect` is width / height of the image, so the
 // top-down view can fit the whole map. Follow tracks the body `robot` (or `drone0`); a
-// world without one falls back to Wide.
+// world without one falls back to Wide. Auto is resolved by the caller, who knows the world's
+// scenario (scenarios::camera_for); left unresolved it is Wide.
 mjvCamera make_camera(const mjModel* model, const mjData* data, CameraPreset preset, double aspect);
 
 // Where a world point lands in the last frame drawn from `scene` (after update_scene), in

@@ -1,10 +1,12 @@
 // Task parameters from the world file's <custom> block (names and defaults: worlds/README.md).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
 
+#include "planner/scenarios/scenario.h"
 #include "sim/world/extract_scene.h"
 #include "sim/world/world.h"
 
@@ -48,10 +50,10 @@ planner::TaskParams extract_params(const mjModel* m, const std::string& path) {
     const std::string name = mj_id2name(m, mjOBJ_TEXT, i) ? mj_id2name(m, mjOBJ_TEXT, i) : "";
     if (name != "scenario") continue;
     const std::string value = m->text_data + m->text_adr[i];
-    if (value != "lightdark" && value != "navigation" && value != "dronetag")
-      throw WorldError(fmt::format(
-          "{}: custom text 'scenario': unknown scenario '{}' (lightdark, navigation, dronetag)",
-          path, value));
+    const std::vector<std::string> known = planner::scenarios::names();
+    if (std::find(known.begin(), known.end(), value) == known.end())
+      throw WorldError(fmt::format("{}: custom text 'scenario': unknown scenario '{}' ({})", path,
+                                   value, fmt::join(known, ", ")));
     p.scenario = value;
     have_scenario = true;
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "planner/scenarios/scenario.h"
 #include "sim/world/extract_scene.h"
 #include "sim/world/mujoco_errors.h"
 
@@ -131,21 +132,23 @@ World World::load(const std::string& path) {
   opt.robot_fixed_z = w.robots_.front().home.z();
   w.scene_ = extract_scene(m, opt, &w.region_sites_);
 
+  // What the world's scenario needs beyond the contract (planner/scenarios/).
   const std::string& scenario = w.scene_.params.scenario;
-  if ((scenario == "dronetag") != has_drones)
+  const planner::scenarios::WorldNeeds needs = planner::scenarios::find(scenario).needs();
+  if (needs.team != has_drones) {
+    std::vector<std::string> teams;
+    for (const std::string& name : planner::scenarios::names())
+      if (planner::scenarios::find(name).needs().team) teams.push_back(name);
     refuse(path, "custom text 'scenario'",
-           fmt::format("'{}' does not match the world's {}", scenario,
-                       has_drones ? "drones (use dronetag)" : "robot (dronetag needs drones)"));
-  auto need = [&](planner::RegionKind kind) {
+           has_drones ? fmt::format("'{}' does not match the world's drones (use {})", scenario,
+                                    fmt::join(teams, " or "))
+                      : fmt::format("'{}' does not match the world's robot ({} needs drones)",
+                                    scenario, scenario));
+  }
+  for (planner::RegionKind kind : needs.regions)
     if (w.scene_.regions_of(kind).empty())
       refuse(path, fmt::format("site '{}*'", planner::to_string(kind)),
              fmt::format("missing (a {} world needs at least one)", scenario));
-  };
-  if (scenario != "dronetag") {
-    need(planner::RegionKind::Goal);
-    need(planner::RegionKind::Spawn);
-  }
-  if (scenario == "lightdark") need(planner::RegionKind::Light);
 
   w.home_key_ = mj_name2id(m, mjOBJ_KEY, "home");
 

@@ -12,6 +12,7 @@
 #include "planner/agent/kit.h"
 #include "planner/pomdp/rules.h"
 #include "sim/experiment/episode.h"
+#include "sim/scenarios/scenario.h"
 
 namespace ropras3::sim::physics {
 namespace {
@@ -61,7 +62,7 @@ struct SlipFreeWorld {
       : world(world::World::load(world_path(name))),
         planning(world),
         rng(seed),
-        env(world),
+        env(world, scenarios::of(world)),
         scene(slip_free_scene(env, rng)),
         kit(scene, planning.free(), planning.sbmp()) {
     env.reset(kit.model(), rng);
@@ -136,7 +137,7 @@ TEST_P(EnvironmentAgreement, RegionsAndReadingsAgreeWithMujocoSites) {
   const world::World world = world::World::load(world_path(GetParam()));
   const experiment::WorldPlanning planning(world);
   planner::Rng rng(5);
-  Environment env(world);
+  Environment env(world, scenarios::of(world));
   const planner::Scene scene = env.draw_scene(rng);
   const planner::agent::PlannerKit kit(scene, planning.free(), planning.sbmp());
   env.reset(kit.model(), rng);

@@ -33,17 +33,6 @@ std::string scene(const std::string& scenario, bool z_joint) {
 </mujoco>)";
 }
 
-TEST(WorldKind, ReadsScenarioAndRobotJoints) {
-  EXPECT_EQ(world_kind(load_inline(scene("lightdark", false)).get()), WorldKind::LightDark);
-  EXPECT_EQ(world_kind(load_inline(scene("navigation", false)).get()), WorldKind::Maze2D);
-  EXPECT_EQ(world_kind(load_inline(scene("navigation", true)).get()), WorldKind::Random3D);
-  EXPECT_EQ(world_kind(load_inline(scene("dronetag", false)).get()), WorldKind::DroneTag);
-  EXPECT_EQ(world_kind(load_inline(scene("other", false)).get()), WorldKind::Unknown);
-  EXPECT_EQ(auto_preset(WorldKind::Maze2D), CameraPreset::TopDown);
-  EXPECT_EQ(auto_preset(WorldKind::Random3D), CameraPreset::Follow);
-  EXPECT_EQ(auto_preset(WorldKind::DroneTag), CameraPreset::Wide);
-}
-
 TEST(CameraPreset, ParsesNamesAndRejectsOthers) {
   for (CameraPreset p : {CameraPreset::Auto, CameraPreset::TopDown, CameraPreset::Follow,
                          CameraPreset::Wide, CameraPreset::Free})
@@ -115,7 +104,7 @@ TEST(TopDown, WholeFloorFitsInTheFrame) {
   mj_forward(m.get(), d.get());
   const int w = 320, h = 240;
   OffscreenRenderer r(m.get(), w, h);
-  mjvCamera cam = make_camera(m.get(), d.get(), CameraPreset::Auto, double(w) / h);
+  mjvCamera cam = make_camera(m.get(), d.get(), CameraPreset::TopDown, double(w) / h);
   r.update_scene(m.get(), d.get(), cam);
   const auto lo = project(r.scene(), w, h, {0, 0, 0});
   const auto hi = project(r.scene(), w, h, {10, 6, 0});

@@ -9,6 +9,8 @@
 #include "render_test_util.h"
 #include "sim/render/camera.h"
 #include "sim/render/offscreen.h"
+#include "sim/scenarios/scenario.h"
+#include "sim/world/world.h"
 
 namespace ropras3::sim::render {
 namespace {
@@ -92,7 +94,10 @@ TEST_P(RenderedWorld, RobotAndGoalShowTheirColoursWhereTheyProject) {
 
   const int w = 320, h = 240;
   OffscreenRenderer r(m.get(), w, h);
-  for (CameraPreset preset : {CameraPreset::Auto, CameraPreset::TopDown}) {
+  // `auto`, as the world's scenario resolves it, and top-down.
+  const CameraPreset automatic =
+      scenarios::camera_for(world::World::load(GetParam()).scene(), CameraPreset::Auto);
+  for (CameraPreset preset : {automatic, CameraPreset::TopDown}) {
     SCOPED_TRACE(std::string(fs::path(GetParam()).filename()) + " camera " + to_string(preset));
     mjvCamera cam = make_camera(m.get(), d.get(), preset, double(w) / h);
     // Spawn markers surround the robot at its start; they are not what is under test.
@@ -134,8 +139,7 @@ TEST_P(RenderedWorld, RobotAndGoalShowTheirColoursWhereTheyProject) {
     EXPECT_TRUE(check(*robot, "robot", mjOBJ_BODY, robot->body)) << "robot off-frame";
     const bool goal_seen = check(*goal, "goal", goal->site ? mjOBJ_SITE : mjOBJ_BODY, goal->id);
     // The follow view shows the robot's neighbourhood; the goal is far (≥ 40 m in Random3D).
-    if (preset == CameraPreset::TopDown ||
-        auto_preset(world_kind(m.get())) != CameraPreset::Follow) {
+    if (preset != CameraPreset::Follow) {
       EXPECT_TRUE(goal_seen) << "goal off-frame";
     }
   }

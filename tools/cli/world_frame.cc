@@ -1,14 +1,10 @@
 // `ropras3 world frame FILE -o PNG`: render one off-screen frame of a world as it loads.
-#include <mujoco/mujoco.h>
-
-#include <array>
 #include <cstdio>
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 
-#include "sim/render/offscreen.h"
-#include "sim/world/mujoco_errors.h"
+#include "sim/render/still.h"
+#include "sim/world/world.h"
 #include "tools/cli/commands.h"
 
 namespace ropras3::cli {
@@ -22,30 +18,18 @@ struct FrameArgs {
 };
 
 int run_frame(const FrameArgs& a) {
-  sim::world::install_mujoco_handlers();
-  std::array<char, 1024> err{};
-  mjModel* m = mj_loadXML(a.world.c_str(), nullptr, err.data(), int(err.size()));
-  if (!m) throw std::runtime_error(a.world + ": " + err.data());
-  mjData* d = mj_makeData(m);
-  try {
-    mj_forward(m, d);
-    sim::render::OffscreenRenderer renderer(m, a.width, a.height);
-    mjvCamera cam;
-    mjv_defaultFreeCamera(m, &cam);
-    cam.elevation = -60;
-    const sim::render::Image img = renderer.render(m, d, cam);
-    const auto parent = std::filesystem::path(a.out).parent_path();
-    if (!parent.empty()) std::filesystem::create_directories(parent);
-    sim::render::write_png(img, a.out);
-    std::printf("wrote %s (%dx%d) from %s\n", a.out.c_str(), img.width, img.height,
-                a.world.c_str());
-  } catch (...) {
-    mj_deleteData(d);
-    mj_deleteModel(m);
-    throw;
-  }
-  mj_deleteData(d);
-  mj_deleteModel(m);
+  const sim::world::World world = sim::world::World::load(a.world);
+  sim::render::StillOptions still;
+  still.width = a.width;
+  still.height = a.height;
+  still.camera = sim::render::CameraPreset::Free;
+  still.first_keyframe = false;  // as the world loads
+  still.elevation = -60;
+  const sim::render::Image img = sim::render::render_still(world, still);
+  const auto parent = std::filesystem::path(a.out).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  sim::render::write_png(img, a.out);
+  std::printf("wrote %s (%dx%d) from %s\n", a.out.c_str(), img.width, img.height, a.world.c_str());
   return 0;
 }
 

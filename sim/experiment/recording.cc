@@ -1,0 +1,94 @@
+#include "sim/experiment/recording.h"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "sim/experiment/step_overlay.h"
+#include "sim/scenarios/scenario.h"
+
+namespace ropras3::sim::experiment {
+namespace fs = std::filesystem;
+
+namespace {
+
+// The video file of episode k: FILE itself for a single episode, else FILE-epK.EXT.
+std::string video_path(const std::string& file, int k, int episodes) {
+  if (episodes == 1) return file;
+  const fs::path p(file);
+  return (p.parent_path() / fmt::format("{}-ep{}{}", p.stem().string(), k, p.extension().string()))
+      .string();
+}
+
+}  // namespace
+
+// Per-episode recording through the episode hooks. A video that fails (ffmpeg missing or
+// failing) is reported and noted in the record; the episode's results are saved regardless.
+HooksFor recording_hooks(const render::RecordOptions& base, const std::string& video,
+                         const BatchSettings& s) {
+  const bool frames = !base.frames_dir.empty();
+  if (video.empty() && !frames) return {};
+  const std::string out_dir = fs::path(s.out).parent_path().string();
+  return [=](int k, nlohmann::json& extra) {
+    struct Live {
+      std::unique_ptr<render::Recorder> recorder;
+      std::unique_ptr<StepOverlay> overlay;
+    };
+    auto live = std::make_shared<Live>();
+    render::RecordOptions o = base;
+    o.world = s.world;
+    if (frames) {
+      o.frames_dir = s.episodes == 1
+                         ? base.frames_dir
+                         : (fs::path(base.frames_dir) / fmt::format("ep{}", k)).string();
+      o.trace = (fs::path(o.frames_dir) / "trace.json").string();
+    } else {
+      o.video = video_path(video, k, s.episodes);
+      o.trace = o.video + ".trace.json";
+    }
+    extra["trace"] =
+        fs::relative(fs::absolute(o.trace), fs::absolute(out_dir.empty() ? "." : out_dir)).string();
+    if (!o.video.empty()) extra["video"] = o.video;
+    auto fail = [&extra, k](const std::exception& e) {
+      std::fprintf(stderr, "\nepisode %d: recording failed, results kept: %s\n", k, e.what());
+      extra["video_error"] = e.what();
+      extra.erase("trace");
+    };
+    EpisodeHooks h;
+    h.on_start = [live, o, fail, planner = s.episode.planner](const mjModel* m, const mjData* d,
+                                                              const planner::Scene& scene) {
+      try {
+        render::RecordOptions framed = o;
+        framed.camera = scenarios::camera_for(scene, o.camera);
+        live->recorder = std::make_unique<render::Recorder>(m, d, framed);
+        live->overlay = std::make_unique<StepOverlay>(
+            planner, scene.params.step_size, scene.robot.fixed_z,
+            planner::scenarios::find(scene.params.scenario).needs().team);
+      } catch (const std::exception& e) {
+        live->recorder.reset();
+        fail(e);
+      }
+    };
+    h.on_substep = [live](const mjModel* m, mjData* d, const nlohmann::json& step) {
+      if (live->recorder) live->recorder->on_substep(m, d, live->overlay->during(step));
+    };
+    h.on_step = [live](const mjModel*, mjData*, const nlohmann::json& step) {
+      if (live->recorder) live->overlay->after(step);
+    };
+    h.on_end = [live, fail](const mjModel* m, mjData* d, const std::string& outcome) {
+      if (!live->recorder) return;
+      try {
+        live->recorder->capture(m, d, live->overlay->finished(outcome));
+        live->recorder->finish();
+      } catch (const std::exception& e) {
+        fail(e);
+      }
+      live->recorder.reset();
+    };
+    return h;
+  };
+}
+
+}  // namespace ropras3::sim::experiment

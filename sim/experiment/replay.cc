@@ -1,0 +1,73 @@
+#include "sim/experiment/replay.h"
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+#include "sim/experiment/results.h"
+#include "sim/render/trace.h"
+#include "sim/scenarios/scenario.h"
+#include "sim/world/world.h"
+
+namespace ropras3::sim::experiment {
+namespace {
+namespace fs = std::filesystem;
+
+bool is_trace_file(const std::string& path) {
+  std::ifstream in(path);
+  std::string head(256, '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  head.resize(std::size_t(in.gcount()));
+  return head.find("\"format\":\"ropras3-trace-1\"") != std::string::npos;
+}
+
+// The trace file episode K of a results file points at.
+std::string trace_of_episode(const std::string& results, int episode) {
+  const auto records = read_results(results);
+  if (episode < 0) {
+    if (records.size() != 1)
+      throw std::invalid_argument(results + " holds " + std::to_string(records.size()) +
+                                  " episodes: choose one with --episode K");
+    episode = records.front().at("episode").get<int>();
+  }
+  for (const auto& r : records) {
+    if (r.at("episode").get<int>() != episode) continue;
+    if (!r.contains("trace") || !r["trace"].is_string())
+      throw std::runtime_error(results + ": episode " + std::to_string(episode) +
+                               " was run without recording (no \"trace\" field); run it again "
+                               "with --video FILE or --trace");
+    const fs::path t = r["trace"].get<std::string>();
+    return t.is_absolute() ? t.string() : (fs::path(results).parent_path() / t).string();
+  }
+  throw std::invalid_argument(results + " has no episode " + std::to_string(episode));
+}
+
+}  // namespace
+
+std::string trace_to_replay(const std::string& input, int episode) {
+  return is_trace_file(input) ? input : trace_of_episode(input, episode);
+}
+
+Replayed replay_trace(const std::string& trace_path, const std::string& world_file,
+                      render::RecordOptions o) {
+  const render::EpisodeTrace trace = render::load_trace(trace_path);
+  const std::string file = world_file.empty() ? trace.world : world_file;
+  if (file.empty()) throw std::invalid_argument(trace_path + " names no world: pass --world FILE");
+  const world::World world = world::World::load(file);
+  o.fps = trace.fps;  // the frames were taken at this rate: play them back at it
+  o.camera = scenarios::camera_for(world.scene(), o.camera);
+  // A private copy with the episode's own layout (sites moved per episode).
+  std::unique_ptr<mjModel, void (*)(mjModel*)> m(mj_copyModel(nullptr, world.model()),
+                                                 mj_deleteModel);
+  render::apply_sites(m.get(), trace);
+  auto sink = render::make_sink(o);
+  Replayed out;
+  out.frames = render::replay(m.get(), trace, o, *sink);
+  sink->finish();
+  out.sink = sink->describe();
+  out.fps = o.fps;
+  return out;
+}
+
+}  // namespace ropras3::sim::experiment
