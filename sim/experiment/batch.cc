@@ -68,7 +68,7 @@ BatchSummary Batch::run(const HooksFor& hooks_for) const {
       try {
         json extra = json::object();
         const EpisodeHooks hooks = hooks_for ? hooks_for(k, extra) : EpisodeHooks{};
-        json rec = run_episode(world, planning, s.episode, episode_seed(s.seed, k), hooks);
+        json rec = to_json(run_episode(world, planning, s.episode, episode_seed(s.seed, k), hooks));
         rec["episode"] = k;
         for (auto& [key, v] : extra.items()) rec[key] = v;
         const bool success = rec.value("success", false);

@@ -1,53 +1,16 @@
 #include "sim/experiment/episode.h"
 
-#include <fmt/format.h>
-
 #include <chrono>
-#include <cmath>
 #include <stdexcept>
 
+#include "planner/agent/kit.h"
+#include "planner/pomdp/belief.h"
 #include "sim/scenarios/scenario.h"
 
 namespace ropras3::sim::experiment {
 namespace pomdp = planner::pomdp;
 namespace solvers = planner::solvers;
 namespace agent = planner::agent;
-using nlohmann::json;
-
-// No wall-clock cap on RRT-Connect: an iteration cap bounds every call instead, since a
-// search that ends by the clock would make the same seed and simulation budget plan
-// differently on a busy machine. 4000 iterations (about 1 ms) keeps a failing query, e.g.
-// towards a target the danger keep-out has cut off, from eating the budget. A world tunes its
-// reference planner in <custom>: `rrt_max_iterations`, `rrt_range` (longest tree edge, m) and
-// `rrt_extend` (1: a blocked extension keeps its free part). The maze sets all three;
-// `ropras3 world reference worlds/maze2d.xml` measures its failure rate with and without them.
-planner::motion::RrtSettings reference_rrt_settings(const planner::Scene& scene) {
-  planner::motion::RrtSettings s;
-  s.max_seconds = 0;
-  const planner::TaskParams& p = scene.params;
-  s.max_iterations = int(p.extra_or("rrt_max_iterations", 4000, 1, 1e7, true));
-  s.range = p.extra_or("rrt_range", s.range, 0, std::numeric_limits<double>::infinity());
-  s.extend_to_collision = p.extra_or("rrt_extend", 0, 0, 1, true) != 0;
-  return s;
-}
-
-// A world entry out of range surfaces as std::invalid_argument naming the entry; callers see
-// the world file's name in front of it.
-template <class F>
-auto naming_world(const world::World& world, F&& f) {
-  try {
-    return f();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(world.path() + ": " + e.what());
-  }
-}
-
-planner::motion::RrtSettings reference_rrt_settings(const world::World& world) {
-  return naming_world(world, [&] { return reference_rrt_settings(world.scene()); });
-}
-
-WorldPlanning::WorldPlanning(const world::World& world)
-    : wiring_(agent::wire_motion(world.scene(), reference_rrt_settings(world))) {}
 
 std::uint64_t episode_seed(std::uint64_t seed, int k) {
   planner::Rng mix(seed * 0x9e3779b97f4a7c15ULL + std::uint64_t(k) + 1);
@@ -56,65 +19,35 @@ std::uint64_t episode_seed(std::uint64_t seed, int k) {
 
 namespace {
 
-json vec(const Eigen::Vector3d& p, int dims) {
-  json a = json::array();
-  for (int i = 0; i < dims; ++i) a.push_back(std::round(p[i] * 1e4) / 1e4);
-  return a;
-}
-
-std::string moves_text(std::span<const planner::Move> moves) {
-  std::string s;
-  for (planner::Move m : moves) s += planner::move_name(m);
-  return s;
-}
-
 // The true state as positions: robots, then the target (Drone Tag).
-json true_positions(const pomdp::Model& model, const pomdp::State& s) {
-  json out = json::object();
-  const int dims = model.robot_dims();
-  json robots = json::array();
-  for (int r = 0; r < model.robots(); ++r) robots.push_back(vec(model.robot_position(s, r), dims));
-  out["robots"] = robots;
-  if (model.tracks_target()) out["target"] = vec(model.uncertain_position(s), 3);
+Positions true_positions(const pomdp::Model& model, const pomdp::State& s) {
+  Positions out;
+  out.dims = model.robot_dims();
+  for (int r = 0; r < model.robots(); ++r) out.robots.push_back(model.robot_position(s, r));
+  if (model.tracks_target()) out.target = model.uncertain_position(s);
   return out;
 }
 
-json belief_record(const pomdp::Model& model, const pomdp::ParticleBelief& b, int keep,
-                   planner::Rng& rng) {
+BeliefRecord belief_record(const pomdp::Model& model, const pomdp::ParticleBelief& b, int keep,
+                           planner::Rng& rng) {
   const pomdp::BeliefSummary sum = b.summary(model);
-  json out;
-  out["mean"] = vec(sum.mean, 3);
-  out["spread"] = vec(sum.spread, 3);
-  out["entropy"] = std::round(sum.entropy * 1e4) / 1e4;
-  out["ess"] = std::round(sum.ess * 10) / 10;
+  BeliefRecord out;
+  out.mean = sum.mean;
+  out.spread = sum.spread;
+  out.entropy = sum.entropy;
+  out.ess = sum.ess;
+  out.of_target = model.tracks_target();
   // An even sample of particles drawn by weight (what the video shows as the belief).
-  json particles = json::array();
   for (int i = 0; i < keep && b.size() > 0; ++i)
-    particles.push_back(vec(model.uncertain_position(b.sample(rng)), 3));
-  out["particles"] = particles;
+    out.particles.push_back(model.uncertain_position(b.sample(rng)));
   return out;
-}
-
-json plan_record(const solvers::Plan& plan) {
-  const solvers::PlanStats& s = plan.stats;
-  return {{"macro", moves_text(plan.action.moves)},
-          {"robots", plan.action.robots},
-          {"simulations", s.simulations},
-          {"tree_nodes", s.tree_nodes},
-          {"depth", s.depth_reached},
-          {"root_actions", s.root_actions},
-          {"sbmp_calls", s.sbmp_calls},
-          {"sbmp_failures", s.sbmp_failures},
-          {"sbmp_seconds", s.sbmp_seconds},
-          {"seconds", s.total_seconds},
-          {"value", s.root_value}};
 }
 
 }  // namespace
 
-static json episode_body(const world::World& world, const WorldPlanning& planning,
-                         const EpisodeSettings& settings, std::uint64_t seed,
-                         const EpisodeHooks& hooks) {
+static EpisodeRecord episode_body(const world::World& world, const WorldPlanning& planning,
+                                  const EpisodeSettings& settings, std::uint64_t seed,
+                                  const EpisodeHooks& hooks) {
   const auto wall_start = std::chrono::steady_clock::now();
   // Independent streams: the world's randomness (layout, start, slips, readings), the
   // agent's (belief updates, recording) and the planner's seeds never share draws, so
@@ -136,50 +69,41 @@ static json episode_body(const world::World& world, const WorldPlanning& plannin
   if (hooks.on_start) hooks.on_start(env.model(), env.data(), scene);
   pomdp::ParticleBelief belief = kit.initial_belief(settings.particles, agent_rng);
 
-  json record;
-  record["episode_seed"] = seed;
-  record["scenario"] = scene.params.scenario;
-  record["heuristic_used"] = kit.heuristic();
-  if (json layout = scenario.layout(scene); !layout.is_null()) record["layout"] = layout;
-  record["start"] = true_positions(model, env.state());
-  json trajectory = json::array();
+  EpisodeRecord record;
+  record.episode_seed = seed;
+  record.scenario = scene.params.scenario;
+  record.heuristic_used = kit.heuristic();
+  record.layout = scenario.layout(scene);
+  record.start = true_positions(model, env.state());
 
   const double gamma = model.discount();
-  double total = 0, discounted = 0, discount = 1;
-  long sbmp_calls = 0, sbmp_failures = 0;
-  int plans = 0, steps = 0;
-  double plan_seconds = 0;
+  double discount = 1;
   bool terminal = false;
   double last_reward = 0;
   const int n = model.robots();
-  const int max_steps = settings.max_steps > 0
-                            ? std::min(settings.max_steps, scene.params.max_steps)
-                            : scene.params.max_steps;
+  record.max_steps = settings.max_steps > 0 ? std::min(settings.max_steps, scene.params.max_steps)
+                                            : scene.params.max_steps;
+  record.max_plans = settings.max_plans >= 0
+                         ? settings.max_plans
+                         : int(scene.params.extra_or("max_plans", 0, 0, 1e9, true));
 
-  const int max_plans = settings.max_plans >= 0
-                            ? settings.max_plans
-                            : int(scene.params.extra_or("max_plans", 0, 0, 1e9, true));
-  record["max_plans"] = max_plans;
-  record["max_steps"] = max_steps;
-
-  while (!terminal && steps < max_steps) {
-    if (max_plans > 0 && plans >= max_plans) break;
+  while (!terminal && record.steps < record.max_steps) {
+    if (record.max_plans > 0 && record.plans >= record.max_plans) break;
     const solvers::Plan plan = solver->plan(belief, settings.budget, plan_seeds());
-    ++plans;
-    sbmp_calls += plan.stats.sbmp_calls;
-    sbmp_failures += plan.stats.sbmp_failures;
-    plan_seconds += plan.stats.total_seconds;
+    ++record.plans;
+    record.sbmp_calls += plan.stats.sbmp_calls;
+    record.sbmp_failures += plan.stats.sbmp_failures;
+    record.plan_seconds += plan.stats.total_seconds;
     if (plan.action.steps() == 0)
       throw std::logic_error(solver->name() + " returned an empty macro action");
-    json plan_json = plan_record(plan);
-    for (int k = 0; k < plan.action.steps() && !terminal && steps < max_steps; ++k) {
+    for (int k = 0; k < plan.action.steps() && !terminal && record.steps < record.max_steps; ++k) {
       const std::span<const planner::Move> joint(&plan.action.moves[std::size_t(k) * n],
                                                  std::size_t(n));
-      json step;
-      step["t"] = steps;
-      if (k == 0) step["plan"] = plan_json;
-      step["action"] = moves_text(joint);
-      step["belief"] = belief_record(model, belief, settings.recorded_particles, agent_rng);
+      StepRecord step;
+      step.t = record.steps;
+      if (k == 0) step.plan = PlanRecord{plan.action, plan.stats};
+      step.action.assign(joint.begin(), joint.end());
+      step.belief = belief_record(model, belief, settings.recorded_particles, agent_rng);
       physics::SubstepCallback substep;
       if (hooks.on_substep)
         substep = [&](const mjData& d) {
@@ -188,54 +112,40 @@ static json episode_body(const world::World& world, const WorldPlanning& plannin
       const physics::TrueStep truth = env.step(joint, world_rng, substep);
       belief.update(model, joint, truth.obs, agent_rng);
 
-      total += truth.reward;
-      discounted += discount * truth.reward;
+      record.total_reward += truth.reward;
+      record.discounted_reward += discount * truth.reward;
       discount *= gamma;
       last_reward = truth.reward;
       terminal = truth.terminal;
-      ++steps;
+      ++record.steps;
 
-      step["actual"] = moves_text(truth.actual);
-      json blocked = json::array();
-      for (bool b : truth.blocked) blocked.push_back(b);
-      step["blocked"] = blocked;
-      step["true"] = true_positions(model, truth.state);
-      step["reward"] = truth.reward;
-      step["sim_time"] = env.data()->time;
-      json obs = {{"reading", truth.obs.reading}, {"terminal", truth.obs.terminal}};
-      if (truth.obs.reading) {
-        json v = json::array();
-        for (int i = 0; i < truth.obs.n; ++i) v.push_back(std::round(truth.obs.v[i] * 1e4) / 1e4);
-        obs["v"] = v;
-      }
-      step["obs"] = obs;
+      step.actual = truth.actual;
+      step.blocked = truth.blocked;
+      step.truth = true_positions(model, truth.state);
+      step.reward = truth.reward;
+      step.sim_time = env.data()->time;
+      step.obs = truth.obs;
       if (hooks.on_step) hooks.on_step(env.model(), const_cast<mjData*>(env.data()), step);
-      trajectory.push_back(std::move(step));
+      record.trajectory.push_back(std::move(step));
       if (settings.replan_on_reading && truth.obs.reading) break;
     }
   }
   const scenarios::Outcome outcome = terminal ? scenario.outcome(model, env.state(), last_reward)
                                               : scenarios::Outcome{"unfinished", false};
   if (hooks.on_end) hooks.on_end(env.model(), env.physics().mutable_data(), outcome.name);
-  record["outcome"] = outcome.name;
-  record["success"] = outcome.success;
-  record["total_reward"] = total;
-  record["discounted_reward"] = discounted;
-  record["steps"] = steps;
-  record["plans"] = plans;
-  record["sbmp_calls"] = sbmp_calls;
-  record["sbmp_failures"] = sbmp_failures;
-  record["plan_seconds"] = plan_seconds;
-  record["sim_seconds"] = env.data()->time;
-  record["wall_seconds"] =
+  record.outcome = outcome.name;
+  record.success = outcome.success;
+  record.sim_seconds = env.data()->time;
+  record.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  record["trajectory"] = std::move(trajectory);
   return record;
 }
 
-json run_episode(const world::World& world, const WorldPlanning& planning,
-                 const EpisodeSettings& settings, std::uint64_t seed, const EpisodeHooks& hooks) {
-  return naming_world(world, [&] { return episode_body(world, planning, settings, seed, hooks); });
+EpisodeRecord run_episode(const world::World& world, const WorldPlanning& planning,
+                          const EpisodeSettings& settings, std::uint64_t seed,
+                          const EpisodeHooks& hooks) {
+  return world::naming_file(world,
+                            [&] { return episode_body(world, planning, settings, seed, hooks); });
 }
 
 }  // namespace ropras3::sim::experiment

@@ -1,4 +1,4 @@
-// sim::Episode: one closed-loop run of an agent in a MuJoCo world.
+// sim::experiment::run_episode: one closed-loop run of an agent in a MuJoCo world.
 //
 //   initial belief → plan a macro action with the budget → execute it primitive by primitive
 //   in MuJoCo, updating the belief after every observation → replan → … until termination.
@@ -16,43 +16,19 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 
-#include "planner/agent/kit.h"
-#include "planner/agent/motion_adapter.h"
-#include "planner/motion/motion_planner.h"
-#include "planner/pomdp/belief.h"
 #include "planner/solvers/solver.h"
+#include "sim/experiment/record.h"
+#include "sim/experiment/world_planning.h"
 #include "sim/physics/environment.h"
 #include "sim/world/world.h"
 
 namespace ropras3::sim::experiment {
 
-// What the agent plans with in one world, built once and shared by every episode thread:
-// the motion core's checks for the generative model and its RRT-Connect as the reference
-// policy's SBMP (planning around danger zones), from agent::wire_motion.
-// The reference planner's RRT-Connect settings for a world: no clock cap (an iteration cap
-// instead, so a seed replans alike on a busy machine), tuned by the world's optional <custom>
-// entries rrt_max_iterations, rrt_range and rrt_extend. Throws naming the file and entry.
-planner::motion::RrtSettings reference_rrt_settings(const world::World& world);
-// The same read off a scene (errors name the entry only).
-planner::motion::RrtSettings reference_rrt_settings(const planner::Scene& scene);
-
-class WorldPlanning {
- public:
-  explicit WorldPlanning(const world::World& world);
-  const planner::pomdp::FreeSpace& free() const { return wiring_.free; }
-  const planner::solvers::PlanFn& sbmp() const { return wiring_.sbmp; }
-  const planner::motion::MotionPlanner& motion() const { return *wiring_.model_space; }
-
- private:
-  planner::agent::MotionWiring wiring_;
-};
-
 struct EpisodeSettings {
   std::string planner = "rop";
-  std::string heuristic;  // empty: the kit's default (entropy; drone for Drone Tag)
+  std::string heuristic;  // empty: the scenario's default
   double epsilon = 0;     // epsilon-exploration of the sampling heuristic
   planner::solvers::Budget budget = planner::solvers::Budget::time(1.0);
   std::size_t particles = 1000;
@@ -70,19 +46,18 @@ struct EpisodeHooks {
   std::function<void(const mjModel*, const mjData*, const planner::Scene&)> on_start;
   // After the last step, with the outcome ("goal", "danger", "captured", "timeout", …).
   std::function<void(const mjModel*, mjData*, const std::string& outcome)> on_end;
-  // After every physics sub-step, with the step's record so far (belief before the update).
-  std::function<void(const mjModel*, mjData*, const nlohmann::json& step)> on_substep;
+  // After every physics sub-step, with the step's record so far (see StepRecord).
+  std::function<void(const mjModel*, mjData*, const StepRecord& step)> on_substep;
   // After every primitive step, with its record.
-  std::function<void(const mjModel*, mjData*, const nlohmann::json& step)> on_step;
+  std::function<void(const mjModel*, mjData*, const StepRecord& step)> on_step;
 };
 
-// Runs one episode and returns its record: the summary fields the report reads
-// (success, outcome, total_reward, discounted_reward, steps, plans, sbmp_calls, sbmp_failures,
-// wall_seconds) and `trajectory`, one entry per primitive step. `seed` decides everything:
-// the episode's layout, the true start, the slips, the noise and the planner's seeds.
-nlohmann::json run_episode(const world::World& world, const WorldPlanning& planning,
-                           const EpisodeSettings& settings, std::uint64_t seed,
-                           const EpisodeHooks& hooks = {});
+// Runs one episode and returns its record (record.h; to_json gives the results file's form).
+// `seed` decides everything: the episode's layout, the true start, the slips, the noise and
+// the planner's seeds. Errors from a world entry out of range name the world file.
+EpisodeRecord run_episode(const world::World& world, const WorldPlanning& planning,
+                          const EpisodeSettings& settings, std::uint64_t seed,
+                          const EpisodeHooks& hooks = {});
 
 // The seed of episode k of a run with base seed `seed` (well mixed, so episodes differ).
 std::uint64_t episode_seed(std::uint64_t seed, int k);

@@ -63,18 +63,17 @@ HooksFor recording_hooks(const render::RecordOptions& base, const std::string& v
         render::RecordOptions framed = o;
         framed.camera = scenarios::camera_for(scene, o.camera);
         live->recorder = std::make_unique<render::Recorder>(m, d, framed);
-        live->overlay = std::make_unique<StepOverlay>(
-            planner, scene.params.step_size, scene.robot.fixed_z,
-            planner::scenarios::find(scene.params.scenario).needs().team);
+        live->overlay =
+            std::make_unique<StepOverlay>(planner, scene.params.step_size, scene.robot.fixed_z);
       } catch (const std::exception& e) {
         live->recorder.reset();
         fail(e);
       }
     };
-    h.on_substep = [live](const mjModel* m, mjData* d, const nlohmann::json& step) {
+    h.on_substep = [live](const mjModel* m, mjData* d, const StepRecord& step) {
       if (live->recorder) live->recorder->on_substep(m, d, live->overlay->during(step));
     };
-    h.on_step = [live](const mjModel*, mjData*, const nlohmann::json& step) {
+    h.on_step = [live](const mjModel*, mjData*, const StepRecord& step) {
       if (live->recorder) live->overlay->after(step);
     };
     h.on_end = [live, fail](const mjModel* m, mjData* d, const std::string& outcome) {

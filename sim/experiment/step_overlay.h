@@ -1,39 +1,37 @@
-// Builds the overlay of each frame from the episode's per-step records (sim::run_episode's
-// `trajectory` entries, as passed to its on_substep/on_step hooks), so recording needs no
-// planner types: belief particles, the macro action still to execute, the last reading, the
-// drone target's believed position and the status line.
+// Builds the overlay of each frame from the episode's step records (as run_episode passes them
+// to its on_substep/on_step hooks), so rendering needs no planner types: belief particles, the
+// macro action still to execute, the last reading, a chased target's believed position and the
+// status line.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
+#include "sim/experiment/record.h"
 #include "sim/render/overlay.h"
 
 namespace ropras3::sim::experiment {
 
 class StepOverlay {
  public:
-  // `planner` is shown in the status line; `step_size` turns move letters into the plan's
-  // polyline; 2-D worlds draw at height `plane_z`; `drone_tag` shows the belief as the
-  // target's believed position.
-  StepOverlay(std::string planner, double step_size, double plane_z, bool drone_tag);
+  // `planner` is shown in the status line; `step_size` turns moves into the plan's polyline;
+  // 2-D worlds draw at height `plane_z`.
+  StepOverlay(std::string planner, double step_size, double plane_z);
 
   // During a step's sub-steps: its record so far (belief before the update, the plan when
   // the step starts one).
-  const render::OverlayData& during(const nlohmann::json& step);
+  const render::OverlayData& during(const StepRecord& step);
   // After the step: its full record (true position, reward, observation).
-  const render::OverlayData& after(const nlohmann::json& step);
+  const render::OverlayData& after(const StepRecord& step);
   // The episode's end: the status line shows the outcome.
   const render::OverlayData& finished(const std::string& outcome);
 
   const render::OverlayData& current() const { return o_; }
 
  private:
-  Eigen::Vector3d point(const nlohmann::json& a) const;
-  void set_plan(const nlohmann::json& plan, const Eigen::Vector3d& from);
+  void set_plan(const PlanRecord& plan, const Eigen::Vector3d& from);
 
   double step_size_, plane_z_;
-  bool drone_tag_;
   render::OverlayData o_;
   int plan_start_t_ = 0;  // the step at which the shown plan began
   std::vector<Eigen::Vector3d> full_plan_;

@@ -85,4 +85,15 @@ class World {
   std::vector<int> geom_robot_;
 };
 
+// Runs f() and returns what it returns; a std::invalid_argument it throws (an optional world
+// entry out of range, naming the entry) comes out with the world file's name in front.
+template <class F>
+auto naming_file(const World& world, F&& f) {
+  try {
+    return f();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(world.path() + ": " + e.what());
+  }
+}
+
 }  // namespace ropras3::sim::world

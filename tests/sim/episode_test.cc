@@ -40,7 +40,7 @@ json strip_timing(json traj) {
 TEST(Episode, LightDarkRunsToTheEndAndIsDeterministic) {
   const world::World world = world::World::load(world_path("lightdark"));
   const WorldPlanning planning(world);
-  const json a = run_episode(world, planning, small(50), 1234);
+  const json a = to_json(run_episode(world, planning, small(50), 1234));
   ASSERT_GT(a["steps"].get<int>(), 0);
   EXPECT_NE(a["outcome"], "unfinished");
   EXPECT_EQ(a["trajectory"].size(), a["steps"].get<std::size_t>());
@@ -53,9 +53,9 @@ TEST(Episode, LightDarkRunsToTheEndAndIsDeterministic) {
   for (const auto& s : a["trajectory"]) total += s["reward"].get<double>();
   EXPECT_NEAR(total, a["total_reward"].get<double>(), 1e-9);
 
-  const json b = run_episode(world, planning, small(50), 1234);
+  const json b = to_json(run_episode(world, planning, small(50), 1234));
   EXPECT_EQ(strip_timing(a["trajectory"]), strip_timing(b["trajectory"]));
-  const json c = run_episode(world, planning, small(50), 99);
+  const json c = to_json(run_episode(world, planning, small(50), 99));
   EXPECT_NE(strip_timing(a["trajectory"]), strip_timing(c["trajectory"]));
 }
 
@@ -64,14 +64,14 @@ TEST(Episode, Maze2dClosesTheLoop) {
   const WorldPlanning planning(world);
   EpisodeSettings s = small(20);
   s.max_steps = 60;  // enough to plan, act, sense and replan many times, in seconds
-  const json a = run_episode(world, planning, s, 7);
+  const json a = to_json(run_episode(world, planning, s, 7));
   EXPECT_GT(a["plans"].get<int>(), 1);
   EXPECT_GT(a["sbmp_calls"].get<long>(), 0);
   // The robot really moved in MuJoCo.
   const auto& start = a["start"]["robots"][0];
   const auto& end = a["trajectory"].back()["true"]["robots"][0];
   EXPECT_NE(start, end);
-  const json b = run_episode(world, planning, s, 7);
+  const json b = to_json(run_episode(world, planning, s, 7));
   EXPECT_EQ(strip_timing(a["trajectory"]), strip_timing(b["trajectory"]));
 }
 
@@ -152,7 +152,7 @@ TEST(Episode, DroneTagEndsAfterTheWorldsPlanningCalls) {
   EpisodeSettings s;
   s.budget = planner::solvers::Budget::sims(4);
   s.particles = 100;
-  const json a = run_episode(world, planning, s, 3);
+  const json a = to_json(run_episode(world, planning, s, 3));
   EXPECT_EQ(a["max_plans"].get<int>(), 40) << "worlds/dronetag.xml: max_plans";
   EXPECT_LE(a["plans"].get<int>(), 40);
   if (a["outcome"] != "captured") {
@@ -160,7 +160,7 @@ TEST(Episode, DroneTagEndsAfterTheWorldsPlanningCalls) {
   }
   EXPECT_GT(a["steps"].get<int>(), 40) << "macro actions of several steps per planning call";
   s.max_plans = 3;  // an explicit cap wins over the world's
-  EXPECT_LE(run_episode(world, planning, s, 3)["plans"].get<int>(), 3);
+  EXPECT_LE(run_episode(world, planning, s, 3).plans, 3);
 }
 
 }  // namespace

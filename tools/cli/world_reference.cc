@@ -10,8 +10,9 @@
 
 #include "planner/agent/keepout.h"
 #include "planner/motion/motion_planner.h"
+#include "planner/motion/reference_settings.h"
 #include "planner/random.h"
-#include "sim/experiment/episode.h"
+#include "sim/experiment/world_planning.h"
 #include "sim/world/world.h"
 #include "tools/cli/commands.h"
 
@@ -90,7 +91,7 @@ void run_reference(const ReferenceArgs& a) {
   planner::Scene plain = s;  // the same world without its rrt_* entries
   for (const char* name : {"rrt_max_iterations", "rrt_range", "rrt_extend"})
     plain.params.extra.erase(name);
-  measure("defaults", keepout, sim::experiment::reference_rrt_settings(plain), starts, targets,
+  measure("defaults", keepout, planner::motion::reference_rrt_settings(plain), starts, targets,
           a.seed);
 }
 
