@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "sim/world/extract_scene_mesh.h"
-#include "sim/world/world.h"
+#include "sim/world/world_error.h"
 
 namespace ropras3::sim::world {
 namespace {

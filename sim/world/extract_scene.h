@@ -25,7 +25,7 @@ struct ExtractOptions {
   double robot_fixed_z = 0.5;
 };
 
-// Throws WorldError (sim/world.h) naming the file, the element and what is wrong.
+// Throws WorldError (world_error.h) naming the file, the element and what is wrong.
 // `region_sites`, if given, receives the site id of each region of the result, in order.
 planner::Scene extract_scene(const mjModel* m, const ExtractOptions& options,
                              std::vector<int>* region_sites = nullptr);
@@ -33,10 +33,5 @@ planner::Scene extract_scene(const mjModel* m, const ExtractOptions& options,
 // The task parameters of the world's <custom> block, with SCENARIOS.md's defaults and range
 // checks (slip_prob in [0, 1], discount in (0, 1], step_size > 0, …).
 planner::TaskParams extract_params(const mjModel* m, const std::string& path);
-
-// A mesh obstacle's bound: the oriented box, in the mesh's file frame, of least volume among
-// those aligned with a face and one of its edges (exact for boxes and prisms' hulls).
-planner::Box tightest_face_box(const std::vector<Eigen::Vector3d>& points,
-                               const std::vector<Eigen::Vector3i>& triangles);
 
 }  // namespace ropras3::sim::world

@@ -11,8 +11,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "sim/world/extract_scene.h"
-#include "sim/world/world.h"
+#include "sim/world/world_error.h"
 
 namespace ropras3::sim::world {
 namespace fs = std::filesystem;

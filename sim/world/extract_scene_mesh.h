@@ -12,10 +12,16 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "planner/scene.h"
 
 namespace ropras3::sim::world {
+
+// A mesh obstacle's bound: the oriented box, in the mesh's file frame, of least volume among
+// those aligned with a face and one of its edges (exact for boxes and prisms' hulls).
+planner::Box tightest_face_box(const std::vector<Eigen::Vector3d>& points,
+                               const std::vector<Eigen::Vector3i>& triangles);
 
 class MeshIndex {
  public:

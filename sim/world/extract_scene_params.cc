@@ -8,7 +8,7 @@
 
 #include "planner/scenarios/scenario.h"
 #include "sim/world/extract_scene.h"
-#include "sim/world/world.h"
+#include "sim/world/world_error.h"
 
 namespace ropras3::sim::world {
 namespace {

@@ -15,14 +15,9 @@
 #include <vector>
 
 #include "planner/scene.h"
+#include "sim/world/world_error.h"
 
 namespace ropras3::sim::world {
-
-// A world file that cannot be used: malformed MJCF, a missing robot, an unknown scenario, an
-// unsupported region shape, a parameter out of range. what() is "FILE: ELEMENT: problem".
-struct WorldError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 // One controllable robot body (the robot, or drone k) and its ids in the mjModel.
 // Axis a (0 x, 1 y, 2 z) is present when joint[a] >= 0; 2-D robots have joint[2] == -1.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "sim/world/extract_scene_mesh.h"
 #include "sim/world/world.h"
 #include "sim/worldgen/worldgen.h"
 #include "world_test_util.h"
