@@ -1,5 +1,6 @@
-// bench_motion: the motion core on the problems (a 50 x 50 maze; 50 x 50 x 6 with
-// 100 to 400 random boxes; four drones among pillars), against itself (SIMD against scalar
+// bench_motion: the motion core on the committed worlds (the 50 x 50 corridor maze; Random3D
+// #1-#4, 50 x 50 x 6 with 100 to 400 boxes; four drones among Drone Tag's pillars), seeded
+// start/goal pairs in each (bench_motion_worlds.h), against itself (SIMD against scalar
 // checks, broad phase on and off) and against OMPL 1.5's RRTConnect using our scalar checker
 // as its state validity checker at our collision resolution and range.
 //
@@ -25,15 +26,16 @@
 #include <string>
 #include <vector>
 
+#include "bench_motion_worlds.h"
 #include "planner/motion/motion_planner.h"
 #include "planner/motion/scalar_checker.h"
 #include "planner/motion/simd_checker.h"
-#include "planner/motion/synthetic_scenes.h"
 
 namespace {
 
 using namespace ropras3::planner;
 using namespace ropras3::planner::motion;
+using ropras3::bench::Problem;
 // Thread CPU time: the machine's two cores are shared with other builds, and CPU time is what
 // the planner itself spends (wall time includes waiting for a core).
 double cpu_now() {
@@ -290,16 +292,11 @@ int main(int argc, char** argv) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(12345);
   std::vector<ProblemSet> sets;
-  auto add = [&](std::string name, auto make) {
-    ProblemSet s{std::move(name), {}};
-    for (int k = 0; k < kScenes; ++k) s.problems.push_back(make(std::uint64_t(k + 1)));
-    sets.push_back(std::move(s));
-  };
-  add("maze2d", [](std::uint64_t seed) { return maze_problem(seed); });
-  for (int n : {100, 200, 300, 400})
-    add("random3d_" + std::to_string(n),
-        [n](std::uint64_t seed) { return random3d_problem(n, seed); });
-  add("drones12d", [](std::uint64_t seed) { return drones_problem(seed); });
+  // The committed worlds: the corridor maze, Random3D #1-#4 (100 to 400 boxes) and the four
+  // drones among Drone Tag's pillars (a 12-D team).
+  for (const char* world :
+       {"maze2d", "random3d_1", "random3d_2", "random3d_3", "random3d_4", "dronetag_pillars"})
+    sets.push_back({world, ropras3::bench::world_problems(world, kScenes)});
 
   std::map<std::string, Row> rows;
   for (const ProblemSet& s : sets) {

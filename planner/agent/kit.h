@@ -3,9 +3,9 @@
 // and the sampling heuristic, each as the scene's scenario (planner/scenarios/) says. Episode
 // threads share one kit and each makes its own solver from it.
 //
-//   pomdp::FreeSpace free = agent::simd_free_space(scene);   // the motion core's checks
-//   // the SBMP plans on keepout_scene(scene) so that it avoids danger zones
-//   agent::PlannerKit kit(scene, free, sbmp, {.heuristic = "entropy"});
+//   // the motion core's checks, and RRT-Connect on keepout_scene(scene) as the SBMP
+//   agent::MotionWiring w = agent::wire_motion(scene, motion::reference_rrt_settings(scene));
+//   agent::PlannerKit kit(scene, w.free, w.sbmp, {.heuristic = "entropy"});
 //   auto solver = kit.make_solver("rop");             // one per thread
 //   auto belief = kit.initial_belief(1000, rng);
 //   auto plan = solver->plan(belief, solvers::Budget::time(1.0), seed);

@@ -1,7 +1,8 @@
 // The motion core's MotionPlanner as the POMDP side needs it: a FreeSpace for the generative
-// models (valid, step_valid: a move that fails leaves the robot in place) and a solvers::PlanFn for
-// the reference policy (RRT-Connect paths fashioned into cardinal moves). Both hold a shared_ptr,
-// so they stay valid wherever they are copied; the planner is thread-safe (motion_planner.h).
+// models (valid, step_valid: a move that fails leaves the robot in place; the one way a
+// FreeSpace is made from the motion core) and a solvers::PlanFn for the reference policy
+// (RRT-Connect paths fashioned into cardinal moves). Both hold a shared_ptr, so they stay valid
+// wherever they are copied; the planner is thread-safe (motion_planner.h).
 //
 // Typical wiring for one scene:
 //   auto model_space = MotionPlanner::create_single(scene);                 // the true scene
