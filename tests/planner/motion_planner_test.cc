@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "planner/motion/scalar_checker.h"
-#include "planner/motion/synthetic_scenes.h"
+#include "tests/planner/motion_problems.h"
 
 namespace ropras3::planner::motion {
 namespace {

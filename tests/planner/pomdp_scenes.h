@@ -8,7 +8,7 @@
 #include "planner/pomdp/model.h"
 #include "planner/pomdp/rules.h"
 #include "planner/scene.h"
-#include "planner/scene_builder.h"
+#include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::testing {
 

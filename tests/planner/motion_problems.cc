@@ -1,4 +1,4 @@
-#include "planner/motion/synthetic_scenes.h"
+#include "tests/planner/motion_problems.h"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "planner/scene_builder.h"
+#include "tests/planner/scene_builder.h"
 
 #include "planner/pomdp/rules.h"
 #include "planner/random.h"
