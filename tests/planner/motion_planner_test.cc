@@ -7,12 +7,16 @@
 #include <thread>
 
 #include "planner/motion/scalar_checker.h"
-#include "tests/planner/motion_problems.h"
+#include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::motion {
 namespace {
 
 using Eigen::Vector3d;
+using planner::testing::drones_problem;
+using planner::testing::maze_problem;
+using planner::testing::Problem;
+using planner::testing::random3d_problem;
 
 Vector3d centre_of(const std::vector<double>& q, int dims, double fixed_z, int robot = 0) {
   return {q[3 * robot], q[3 * robot + 1], dims == 2 ? fixed_z : q[3 * robot + 2]};

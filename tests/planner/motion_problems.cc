@@ -1,12 +1,13 @@
-#include "tests/planner/motion_problems.h"
-
+// The motion core tests' seeded problems (declared in scene_builder.h).
 #include <algorithm>
 #include <array>
 
 #include "planner/motion/scalar_checker.h"
 #include "planner/random.h"
+#include "tests/planner/scene_builder.h"
 
-namespace ropras3::planner::motion {
+namespace ropras3::planner::testing {
+using motion::ScalarChecker;
 
 namespace {
 
@@ -152,4 +153,4 @@ Problem drones_problem(std::uint64_t seed) {
   return p;
 }
 
-}  // namespace ropras3::planner::motion
+}  // namespace ropras3::planner::testing

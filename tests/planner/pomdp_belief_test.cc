@@ -6,7 +6,7 @@
 #include "planner/pomdp/belief.h"
 #include "planner/scenarios/lightdark_model.h"
 #include "planner/scenarios/navigation_model.h"
-#include "pomdp_scenes.h"
+#include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::pomdp {
 namespace {

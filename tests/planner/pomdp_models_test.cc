@@ -7,7 +7,7 @@
 #include "planner/scenarios/lightdark_model.h"
 #include "planner/scenarios/navigation_model.h"
 #include "planner/scenarios/scenario.h"
-#include "pomdp_scenes.h"
+#include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::pomdp {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "planner/pomdp/rules.h"
-#include "pomdp_scenes.h"
+#include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::pomdp {
 namespace {

@@ -11,7 +11,7 @@
 #include "planner/pomdp/belief.h"
 #include "planner/pomdp/model.h"
 #include "planner/solvers/rop.h"
-#include "pomdp_scenes.h"
+#include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::solvers {
 namespace {
@@ -158,7 +158,7 @@ struct Fixture {
   Fixture() {
     scene.bounds.hi = {4, 1, 1};
     scene.params.discount = kGamma;
-    scene.regions.push_back(make_region(RegionKind::Goal, {4, 0, 0}, {0.1, 0.1, 0.1}));
+    scene.regions.push_back(testing::make_region(RegionKind::Goal, {4, 0, 0}, {0.1, 0.1, 0.1}));
     model = std::make_unique<Corridor>(scene);
     pomdp::FreeSpace free;
     free.valid = [](const Eigen::Vector3d&) { return true; };

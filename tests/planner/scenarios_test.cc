@@ -6,7 +6,7 @@
 #include "planner/agent/kit.h"
 #include "planner/scenarios/scenario.h"
 #include "planner/solvers/lattice_planner.h"
-#include "pomdp_scenes.h"
+#include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::scenarios {
 namespace {

@@ -1,21 +1,61 @@
-// Scenes built in code rather than read from a world file: the pieces (a region, a box) and
-// the Light-Dark scene at the paper's values, for tests, benchmarks and users who script
-// scenes. sim::extract_scene builds the same structures from MJCF.
+// The one place tests build scenes in code (the planner's tests need no MuJoCo; the
+// simulator's tests and the benchmarks load the committed worlds): the pieces (a region, a
+// box), small versions of the scenarios with a box-obstacle FreeSpace for the POMDP and solver
+// tests, and the motion core's seeded planning problems. Scenes that stand for a committed
+// world take its task values and say which.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
+#include <vector>
 
+#include "planner/pomdp/model.h"
 #include "planner/scene.h"
 
-namespace ropras3::planner {
+namespace ropras3::planner::testing {
+
+// ---- Pieces ----------------------------------------------------------------------------------
 
 // A region named after its kind ("landmark", "danger", …); rename it when names matter.
 Region make_region(RegionKind kind, const Eigen::Vector3d& center, const Eigen::Vector3d& half,
                    RegionShape shape = RegionShape::Box);
 // An axis-aligned box obstacle.
 Box make_box(const Eigen::Vector3d& center, const Eigen::Vector3d& half);
+
+// Valid: inside the bounds and outside every box grown by margin; a step checks its two ends
+// and its midpoint (boxes in these scenes are at least a step thick).
+pomdp::FreeSpace box_free_space(const Scene& scene, double margin = 0.2);
+
+// ---- Small scenarios (POMDP and solver tests) ------------------------------------------------
+
+// 20 x 20 maze, unit steps: a wall at x = 10 for y < 14 (a gap above), landmark near the gap,
+// danger below the gap on the goal side, goal at the top right, two spawns on the left.
+Scene small_maze();
+// 12 x 12 x 4 box with two pillars, a landmark and a goal; 3-D unit moves.
+Scene small_3d();
 // Light-Dark in [0, 8]^2 (worlds/lightdark.xml's values: step 0.5, no slip, reading sigma 0.1,
 // goal +100, 60 steps, a 0.1 m robot) with one episode's light, goal and start drawn from seed.
-Scene lightdark_scene(std::uint64_t seed);
+Scene lightdark(std::uint64_t seed = 7);
+// Drone Tag arena 30 x 30 x 4, four drones, no pillars (worlds/dronetag.xml's step, noise and
+// capture reward; a 200-step horizon).
+Scene drone_arena();
 
-}  // namespace ropras3::planner
+// ---- Motion problems (motion core tests) -----------------------------------------------------
+
+struct Problem {
+  Scene scene;
+  std::vector<double> start, goal;  // configurations of the scene's planner dimension
+};
+
+// A perfect maze of 10 x 10 cells of 5 m (walls 0.4 m thick, 1 m high) over [0, 50]^2; box
+// robot of half-extents 0.25 at z = 0.5; from the cell at (2.5, 2.5) to the one at (47.5, 47.5).
+Problem maze_problem(std::uint64_t seed);
+// [0, 50]^2 x [0, 6] with `boxes` random axis-aligned boxes (half-extents 0.3 to 1.5 m);
+// a 3-D box robot of half-extents 0.25 from the centre (25, 25, 3) to a valid goal at least
+// 20 m away. Solvable in practice, but not by construction.
+Problem random3d_problem(int boxes, std::uint64_t seed);
+// [0, 30]^2 x [0, 4] with 16 full-height pillars (cylinders of radius 0.5 to 1 m); four sphere
+// drones of radius 0.2 starting around the centre, each to its own random valid goal.
+Problem drones_problem(std::uint64_t seed);
+
+}  // namespace ropras3::planner::testing

@@ -4,8 +4,9 @@
 
 #include "planner/agent/kit.h"
 #include "planner/agent/motion_adapter.h"
+#include "planner/pomdp/rules.h"
 #include "planner/solvers/lattice_planner.h"
-#include "pomdp_scenes.h"
+#include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::solvers {
 namespace {
