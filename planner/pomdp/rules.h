@@ -1,8 +1,10 @@
-// The scenarios' noise, sensing and reward rules (../shared/SCENARIOS.md) as plain functions.
+// The rules the scenarios share (../shared/SCENARIOS.md) as plain functions: regions, the
+// slip, position readings, goal/danger/horizon outcomes. Each scenario's own rules are in
+// planner/scenarios/ (lightdark_rules.h, dronetag_rules.h), under scenarios::rules.
 //
 // The planner's generative models and the MuJoCo environment both call these, so the slip
-// the environment draws, the target's flight, the readings and the rewards follow one rule.
-// Nothing here keeps state; randomness comes from the Rng passed in.
+// the environment draws, the readings and the rewards follow one rule. Nothing here keeps
+// state; randomness comes from the Rng passed in.
 #pragma once
 
 #include <Eigen/Core>
@@ -56,75 +58,5 @@ Outcome navigation_outcome(const std::vector<const Region*>& goals,
                            const std::vector<const Region*>& dangers, const Eigen::Vector3d& p,
                            bool planar, const TaskParams& params, int steps_after,
                            double horizon_reward);
-
-// ---- Light-Dark ----------------------------------------------------------------------------
-
-// One episode's layout, drawn as MAGIC's code does, in the scene's x-y bounds (a box of 8 by 8
-// in worlds/lightdark): start mean, goal and light x uniform, redrawn until the start is at
-// least min_start_goal from the goal and both x coordinates at least min_light_offset from the
-// light's.
-struct LightDarkEpisode {
-  Eigen::Vector2d start_mean = Eigen::Vector2d::Zero();
-  Eigen::Vector2d goal = Eigen::Vector2d::Zero();
-  double light_x = 0;
-};
-
-// The scenario's constants; each is read from the world file's <custom> numeric of the same
-// name when present (worlds/lightdark.xml sets all of them), else the default here (MAGIC's).
-struct LightDarkRules {
-  double light_half_width = 0.3;  // |x - x_light| <= this is lit
-  double goal_radius = 0.5;
-  double start_sigma = 1.0;  // per-axis std. dev. of the true start and the initial belief
-  double min_start_goal = 4;
-  double min_light_offset = 4;
-  double timeout_reward = -100;  // paid when max_steps ends the episode
-  // Throws std::invalid_argument naming the entry when a value is out of range.
-  static LightDarkRules from_params(const TaskParams& params);
-};
-
-LightDarkEpisode draw_lightdark_episode(const Bounds& bounds, Rng& rng,
-                                        const LightDarkRules& rules = {});
-// Replaces the scene's light and goal regions by the episode's (a box stripe `light` and a
-// sphere `goal` at the robot's height) and records the layout in params.extra as start_x,
-// start_y, goal_x, goal_y and light_x, so a model built from the scene sees the same episode.
-void apply_lightdark_episode(Scene& scene, const LightDarkEpisode& episode);
-// Reads the layout apply_lightdark_episode recorded; throws std::invalid_argument naming the
-// missing params.extra entry.
-LightDarkEpisode lightdark_episode_of(const Scene& scene);
-// A start position (true start or initial-belief particle): per axis N(mean, sigma), redrawn
-// until inside the bounds (the box is 8 wide, so this ends quickly). Returns z = robot.fixed_z.
-Eigen::Vector3d draw_lightdark_start(const Scene& scene, const Eigen::Vector2d& mean, double sigma,
-                                     Rng& rng);
-
-// ---- Multi-Drone Tag -----------------------------------------------------------------------
-
-struct DroneTagRules {
-  Bounds bounds;
-  double step = 0.5;            // drones and target
-  double flee_radius = 4.0;     // the target flees when a drone is this close
-  double sense_radius = 5.0;    // a drone reads the target's position within this
-  double capture_radius = 1.5;  // capture when a drone is this close
-  double reading_sd = 0.5;      // std. dev. of the shared target reading, per axis
-  double capture_reward = 500;
-  // From scene.bounds and params (step_size, obs_noise, goal_reward) and the extra entries
-  // flee_radius, sense_radius, capture_radius when present.
-  static DroneTagRules from_scene(const Scene& scene);
-};
-
-// Index of the drone closest to the target, and its distance.
-std::pair<int, double> closest_drone(std::span<const Eigen::Vector3d> drones,
-                                     const Eigen::Vector3d& target);
-// The target's next position. If a drone is within flee_radius it moves `step` straight
-// away from the closest one; otherwise one of the six cardinal moves at random. Leaving the
-// box in x or y teleports it to the opposite side (it wraps around); z is clamped (the floor
-// and ceiling are not "sides"). `free` (may be empty) rejects positions inside obstacles: the
-// target then stays where it was.
-Eigen::Vector3d target_step(const DroneTagRules& rules, const Eigen::Vector3d& target,
-                            std::span<const Eigen::Vector3d> drones, Rng& rng,
-                            const std::function<bool(const Eigen::Vector3d&)>& free = {});
-bool target_captured(const DroneTagRules& rules, std::span<const Eigen::Vector3d> drones,
-                     const Eigen::Vector3d& target);
-bool target_sensed(const DroneTagRules& rules, std::span<const Eigen::Vector3d> drones,
-                   const Eigen::Vector3d& target);
 
 }  // namespace ropras3::planner::pomdp::rules

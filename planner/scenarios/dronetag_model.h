@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "planner/pomdp/model.h"
-#include "planner/pomdp/rules.h"
+#include "planner/scenarios/dronetag_rules.h"
 
 namespace ropras3::planner::scenarios {
 
@@ -20,7 +20,6 @@ using pomdp::Observation;
 using pomdp::ObsKey;
 using pomdp::State;
 using pomdp::Step;
-namespace rules = pomdp::rules;
 
 class DroneTagModel final : public Model {
  public:

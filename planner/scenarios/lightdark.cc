@@ -2,8 +2,8 @@
 // a goal drawn per episode. Its leaf value is the Manhattan distance to the goal.
 #include <cmath>
 
-#include "planner/pomdp/rules.h"
 #include "planner/scenarios/lightdark_model.h"
+#include "planner/scenarios/lightdark_rules.h"
 #include "planner/scenarios/scenario.h"
 
 namespace ropras3::planner::scenarios {
@@ -14,7 +14,7 @@ heuristics::MovesToGoal lightdark_moves_to_goal(const pomdp::Model& model) {
   const auto& ld = static_cast<const scenarios::LightDarkModel&>(model);
   const Eigen::Vector2d goal = ld.episode().goal;
   const double step = model.params().step_size;
-  const double radius = pomdp::rules::LightDarkRules::from_params(model.params()).goal_radius;
+  const double radius = rules::LightDarkRules::from_params(model.params()).goal_radius;
   return [goal, step, radius](const Eigen::Vector3d& p) {
     const double manhattan = std::abs(p.x() - goal.x()) + std::abs(p.y() - goal.y());
     // Within the radius the goal is reached; the last move only has to cross its edge.

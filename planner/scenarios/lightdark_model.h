@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "planner/pomdp/model.h"
-#include "planner/pomdp/rules.h"
+#include "planner/scenarios/lightdark_rules.h"
 
 namespace ropras3::planner::scenarios {
 
@@ -19,7 +19,6 @@ using pomdp::Observation;
 using pomdp::ObsKey;
 using pomdp::State;
 using pomdp::Step;
-namespace rules = pomdp::rules;
 
 class LightDarkModel final : public Model {
  public:

@@ -5,10 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "planner/pomdp/rules.h"
+#include "planner/scenarios/rules.h"
 
 namespace ropras3::planner::scenarios {
-namespace rules = pomdp::rules;
 
 NavigationModel::NavigationModel(const Scene& scene, FreeSpace free)
     : Model(scene), free_(std::move(free)), planar_(scene.robot.dims == 2) {

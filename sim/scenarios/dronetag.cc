@@ -1,13 +1,12 @@
 // Multi-Drone Tag in MuJoCo: the target is a mocap body placed at the true start, moved by its
 // scripted rule after the drones move (the rule the model predicts with), and read back into
 // the true state. An episode ends captured or timed out; the arena is framed wide.
-#include "planner/pomdp/rules.h"
 #include "planner/scenarios/dronetag_model.h"
 #include "sim/scenarios/scenario.h"
 
 namespace ropras3::sim::scenarios {
 namespace {
-namespace rules = planner::pomdp::rules;
+namespace rules = planner::scenarios::rules;
 using planner::scenarios::DroneTagModel;
 
 const DroneTagModel& tag_model(const planner::pomdp::Model& model) {

@@ -1,12 +1,12 @@
 // Light-Dark in MuJoCo: each episode draws its light stripe, goal and start mean (SCENARIOS.md)
 // and moves the world's light and goal sites to them, so the video shows the episode the agent
 // faces. No slip, no props; framed from above; 0.1 s per plan, as the paper.
-#include "planner/pomdp/rules.h"
+#include "planner/scenarios/lightdark_rules.h"
 #include "sim/scenarios/scenario.h"
 
 namespace ropras3::sim::scenarios {
 namespace {
-namespace rules = planner::pomdp::rules;
+namespace rules = planner::scenarios::rules;
 
 class LightDark final : public Scenario {
  public:

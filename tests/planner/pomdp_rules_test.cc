@@ -4,10 +4,13 @@
 #include <cmath>
 
 #include "planner/pomdp/rules.h"
+#include "planner/scenarios/dronetag_rules.h"
+#include "planner/scenarios/lightdark_rules.h"
 #include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::pomdp {
 namespace {
+namespace rules = planner::scenarios::rules;
 
 TEST(Rules, SlipIn2DGoesOrthogonalOnly) {
   Rng rng(1);
@@ -112,6 +115,7 @@ TEST(Rules, NavigationOutcomePrefersDangerAndEndsAtTheHorizon) {
 
 namespace ropras3::planner::pomdp {
 namespace {
+namespace rules = planner::scenarios::rules;
 
 TEST(LightDarkRules, ReadTheWorldsEntriesAndRefuseBadOnesByName) {
   TaskParams p;

@@ -1,7 +1,7 @@
 #include "tests/planner/scene_builder.h"
 
-#include "planner/pomdp/rules.h"
 #include "planner/random.h"
+#include "planner/scenarios/lightdark_rules.h"
 
 namespace ropras3::planner::testing {
 
@@ -37,7 +37,8 @@ Scene lightdark(std::uint64_t seed) {
   s.params.goal_reward = 100;
   s.params.max_steps = 60;
   Rng rng(seed);
-  pomdp::rules::apply_lightdark_episode(s, pomdp::rules::draw_lightdark_episode(s.bounds, rng));
+  scenarios::rules::apply_lightdark_episode(
+      s, scenarios::rules::draw_lightdark_episode(s.bounds, rng));
   return s;
 }
 

@@ -11,6 +11,7 @@
 
 #include "planner/agent/kit.h"
 #include "planner/pomdp/rules.h"
+#include "planner/scenarios/dronetag_rules.h"
 #include "sim/experiment/episode.h"
 #include "sim/scenarios/scenario.h"
 
@@ -110,7 +111,8 @@ TEST_P(EnvironmentAgreement, MovesLandWhereTheModelSaysWithSlipOff) {
     if (model.name() == "dronetag") {
       const int tb = world.target_body();
       const Eigen::Vector3d target(d->xpos[3 * tb], d->xpos[3 * tb + 1], d->xpos[3 * tb + 2]);
-      const double radius = pomdp::rules::DroneTagRules::from_scene(scene).sense_radius;
+      const double radius =
+          planner::scenarios::rules::DroneTagRules::from_scene(scene).sense_radius;
       for (const world::RobotHandle& h : world.robots()) {
         const Eigen::Vector3d p(d->xpos[3 * h.body], d->xpos[3 * h.body + 1],
                                 d->xpos[3 * h.body + 2]);

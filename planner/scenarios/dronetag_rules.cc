@@ -1,0 +1,67 @@
+#include "planner/scenarios/dronetag_rules.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ropras3::planner::scenarios::rules {
+
+DroneTagRules DroneTagRules::from_scene(const Scene& scene) {
+  DroneTagRules r;
+  r.bounds = scene.bounds;
+  r.step = scene.params.step_size;
+  r.reading_sd = scene.params.obs_noise;
+  r.capture_reward = scene.params.goal_reward;
+  const double inf = std::numeric_limits<double>::infinity();
+  r.flee_radius = scene.params.extra_or("flee_radius", r.flee_radius, 0, inf);
+  r.sense_radius = scene.params.extra_or("sense_radius", r.sense_radius, 0, inf);
+  r.capture_radius = scene.params.extra_or("capture_radius", r.capture_radius, 0, inf);
+  return r;
+}
+
+std::pair<int, double> closest_drone(std::span<const Eigen::Vector3d> drones,
+                                     const Eigen::Vector3d& target) {
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < drones.size(); ++i) {
+    const double d = (drones[i] - target).norm();
+    if (d < best_d) {
+      best_d = d;
+      best = int(i);
+    }
+  }
+  return {best, best_d};
+}
+
+Eigen::Vector3d target_step(const DroneTagRules& rules, const Eigen::Vector3d& target,
+                            std::span<const Eigen::Vector3d> drones, Rng& rng,
+                            const std::function<bool(const Eigen::Vector3d&)>& free) {
+  Eigen::Vector3d next = target;
+  const auto [closest, dist] = closest_drone(drones, target);
+  if (closest >= 0 && dist <= rules.flee_radius && dist > 0) {
+    next += rules.step * (target - drones[closest]) / dist;
+  } else {
+    next += move_delta(Move(rng.below(kMaxMoves)), rules.step);
+  }
+  for (int a = 0; a < 2; ++a) {
+    const double lo = rules.bounds.lo[a], hi = rules.bounds.hi[a], span = hi - lo;
+    if (next[a] > hi) next[a] = lo + std::fmod(next[a] - hi, span);
+    if (next[a] < lo) next[a] = hi - std::fmod(lo - next[a], span);
+  }
+  next.z() = std::clamp(next.z(), rules.bounds.lo.z(), rules.bounds.hi.z());
+  if (free && !free(next)) return target;
+  return next;
+}
+
+bool target_captured(const DroneTagRules& rules, std::span<const Eigen::Vector3d> drones,
+                     const Eigen::Vector3d& target) {
+  return closest_drone(drones, target).second <= rules.capture_radius;
+}
+
+bool target_sensed(const DroneTagRules& rules, std::span<const Eigen::Vector3d> drones,
+                   const Eigen::Vector3d& target) {
+  return closest_drone(drones, target).second <= rules.sense_radius;
+}
+
+}  // namespace ropras3::planner::scenarios::rules

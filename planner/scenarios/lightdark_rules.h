@@ -1,0 +1,49 @@
+// Light-Dark's rules (../shared/SCENARIOS.md): one episode's layout and the start draw.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "planner/random.h"
+#include "planner/scenarios/rules.h"
+#include "planner/scene.h"
+
+namespace ropras3::planner::scenarios::rules {
+
+// One episode's layout, drawn as MAGIC's code does, in the scene's x-y bounds (a box of 8 by 8
+// in worlds/lightdark): start mean, goal and light x uniform, redrawn until the start is at
+// least min_start_goal from the goal and both x coordinates at least min_light_offset from the
+// light's.
+struct LightDarkEpisode {
+  Eigen::Vector2d start_mean = Eigen::Vector2d::Zero();
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();
+  double light_x = 0;
+};
+
+// The scenario's constants; each is read from the world file's <custom> numeric of the same
+// name when present (worlds/lightdark.xml sets all of them), else the default here (MAGIC's).
+struct LightDarkRules {
+  double light_half_width = 0.3;  // |x - x_light| <= this is lit
+  double goal_radius = 0.5;
+  double start_sigma = 1.0;  // per-axis std. dev. of the true start and the initial belief
+  double min_start_goal = 4;
+  double min_light_offset = 4;
+  double timeout_reward = -100;  // paid when max_steps ends the episode
+  // Throws std::invalid_argument naming the entry when a value is out of range.
+  static LightDarkRules from_params(const TaskParams& params);
+};
+
+LightDarkEpisode draw_lightdark_episode(const Bounds& bounds, Rng& rng,
+                                        const LightDarkRules& rules = {});
+// Replaces the scene's light and goal regions by the episode's (a box stripe `light` and a
+// sphere `goal` at the robot's height) and records the layout in params.extra as start_x,
+// start_y, goal_x, goal_y and light_x, so a model built from the scene sees the same episode.
+void apply_lightdark_episode(Scene& scene, const LightDarkEpisode& episode);
+// Reads the layout apply_lightdark_episode recorded; throws std::invalid_argument naming the
+// missing params.extra entry.
+LightDarkEpisode lightdark_episode_of(const Scene& scene);
+// A start position (true start or initial-belief particle): per axis N(mean, sigma), redrawn
+// until inside the bounds (the box is 8 wide, so this ends quickly). Returns z = robot.fixed_z.
+Eigen::Vector3d draw_lightdark_start(const Scene& scene, const Eigen::Vector2d& mean, double sigma,
+                                     Rng& rng);
+
+}  // namespace ropras3::planner::scenarios::rules
