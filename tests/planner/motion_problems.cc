@@ -1,9 +1,11 @@
-// The motion core tests' seeded problems (declared in scene_builder.h).
+// The motion core tests' seeded problems and checker scenes (declared in scene_builder.h).
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 
 #include "planner/motion/scalar_checker.h"
 #include "planner/random.h"
+#include "tests/planner/motion_test_scenes.h"
 #include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::testing {
@@ -151,6 +153,64 @@ Problem drones_problem(std::uint64_t seed) {
     if (c.valid_team(p.goal)) break;
   }
   return p;
+}
+
+Scene mixed_scene(Rng& rng, RobotShape shape, int dims, int count, int n) {
+  Scene s;
+  s.bounds = {{0, 0, 0}, {20, 20, 6}};
+  s.robot.shape = shape;
+  s.robot.half = {0.3, 0.2, 0.25};
+  s.robot.radius = 0.2;
+  s.robot.dims = dims;
+  s.robot.count = count;
+  s.robot.fixed_z = 0.5;
+  const Eigen::Vector3d lo = s.bounds.lo, hi = s.bounds.hi;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d c = motion::testing::uniform_in(rng, lo, hi);
+    switch (i % 6) {
+      case 0:
+      case 1: {
+        Box b;
+        b.center = c;
+        b.half = motion::testing::uniform_in(rng, {0.2, 0.2, 0.2}, {1.5, 1.5, 1.5});
+        if (i % 6 == 1) {
+          b.rot = Eigen::Quaterniond(
+                      Eigen::Vector4d(rng.normal(), rng.normal(), rng.normal(), rng.normal())
+                          .normalized())
+                      .toRotationMatrix();
+          b.axis_aligned = false;
+        }
+        s.boxes.push_back(b);
+        break;
+      }
+      case 2: {
+        Sphere sp;
+        sp.center = c;
+        sp.radius = rng.uniform(0.2, 1.2);
+        s.spheres.push_back(sp);
+        break;
+      }
+      case 3: {
+        Capsule cap;
+        cap.p0 = c;
+        cap.p1 = c + 2 * motion::testing::unit_vector(rng);
+        cap.radius = rng.uniform(0.1, 0.6);
+        s.capsules.push_back(cap);
+        break;
+      }
+      default: {
+        Cylinder cyl;
+        cyl.center = c;
+        // Mostly upright pillars; one in three tilted (the GJK path for box robots).
+        cyl.axis = (i % 18 == 4) ? motion::testing::unit_vector(rng)
+                                 : Eigen::Vector3d::Unit(int(rng.below(3)));
+        cyl.radius = rng.uniform(0.2, 1);
+        cyl.half_length = rng.uniform(0.3, 2);
+        s.cylinders.push_back(cyl);
+      }
+    }
+  }
+  return s;
 }
 
 }  // namespace ropras3::planner::testing

@@ -1,5 +1,5 @@
-// Synthetic scenes and state samplers shared by the motion tests: every obstacle kind, and
-// states placed exactly on obstacle surfaces, edges and corners as well as at random.
+// State samplers shared by the motion tests: states placed exactly on obstacle surfaces, edges
+// and corners as well as at random. (Their scenes come from scene_builder.h.)
 #pragma once
 
 #include <Eigen/Geometry>
@@ -16,65 +16,6 @@ inline Eigen::Vector3d uniform_in(Rng& rng, const Eigen::Vector3d& lo, const Eig
 
 inline Eigen::Vector3d unit_vector(Rng& rng) {
   return Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized();
-}
-
-// A 20 x 20 x 6 world with `n` obstacles of every kind (axis-aligned and rotated boxes,
-// spheres, capsules, aligned and tilted cylinders) for the given robot.
-inline Scene mixed_scene(Rng& rng, RobotShape shape, int dims, int count, int n = 40) {
-  Scene s;
-  s.bounds = {{0, 0, 0}, {20, 20, 6}};
-  s.robot.shape = shape;
-  s.robot.half = {0.3, 0.2, 0.25};
-  s.robot.radius = 0.2;
-  s.robot.dims = dims;
-  s.robot.count = count;
-  s.robot.fixed_z = 0.5;
-  const Eigen::Vector3d lo = s.bounds.lo, hi = s.bounds.hi;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d c = uniform_in(rng, lo, hi);
-    switch (i % 6) {
-      case 0:
-      case 1: {
-        Box b;
-        b.center = c;
-        b.half = uniform_in(rng, {0.2, 0.2, 0.2}, {1.5, 1.5, 1.5});
-        if (i % 6 == 1) {
-          b.rot = Eigen::Quaterniond(
-                      Eigen::Vector4d(rng.normal(), rng.normal(), rng.normal(), rng.normal())
-                          .normalized())
-                      .toRotationMatrix();
-          b.axis_aligned = false;
-        }
-        s.boxes.push_back(b);
-        break;
-      }
-      case 2: {
-        Sphere sp;
-        sp.center = c;
-        sp.radius = rng.uniform(0.2, 1.2);
-        s.spheres.push_back(sp);
-        break;
-      }
-      case 3: {
-        Capsule cap;
-        cap.p0 = c;
-        cap.p1 = c + 2 * unit_vector(rng);
-        cap.radius = rng.uniform(0.1, 0.6);
-        s.capsules.push_back(cap);
-        break;
-      }
-      default: {
-        Cylinder cyl;
-        cyl.center = c;
-        // Mostly upright pillars; one in three tilted (the GJK path for box robots).
-        cyl.axis = (i % 18 == 4) ? unit_vector(rng) : Eigen::Vector3d::Unit(int(rng.below(3)));
-        cyl.radius = rng.uniform(0.2, 1);
-        cyl.half_length = rng.uniform(0.3, 2);
-        s.cylinders.push_back(cyl);
-      }
-    }
-  }
-  return s;
 }
 
 // A robot centre touching an obstacle exactly (face, edge or corner for boxes), slightly

@@ -1,8 +1,8 @@
 // The one place tests build scenes in code (the planner's tests need no MuJoCo; the
 // simulator's tests and the benchmarks load the committed worlds): the pieces (a region, a
 // box), small versions of the scenarios with a box-obstacle FreeSpace for the POMDP and solver
-// tests, and the motion core's seeded planning problems. Scenes that stand for a committed
-// world take its task values and say which.
+// tests, the motion core's seeded planning problems and the checker tests' mixed scenes. Scenes
+// that stand for a committed world take its task values and say which.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "planner/pomdp/model.h"
+#include "planner/random.h"
 #include "planner/scene.h"
 
 namespace ropras3::planner::testing {
@@ -57,5 +58,11 @@ Problem random3d_problem(int boxes, std::uint64_t seed);
 // [0, 30]^2 x [0, 4] with 16 full-height pillars (cylinders of radius 0.5 to 1 m); four sphere
 // drones of radius 0.2 starting around the centre, each to its own random valid goal.
 Problem drones_problem(std::uint64_t seed);
+
+// ---- Checker scenes (collision-check tests) --------------------------------------------------
+
+// A 20 x 20 x 6 world with `n` obstacles of every kind (axis-aligned and rotated boxes,
+// spheres, capsules, aligned and tilted cylinders) for the given robot.
+Scene mixed_scene(Rng& rng, RobotShape shape, int dims, int count, int n = 40);
 
 }  // namespace ropras3::planner::testing

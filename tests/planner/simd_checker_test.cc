@@ -9,12 +9,13 @@
 
 #include "planner/motion/scalar_checker.h"
 #include "tests/planner/motion_test_scenes.h"
+#include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::motion {
 namespace {
 
 using Eigen::Vector3d;
-using testing::mixed_scene;
+using planner::testing::mixed_scene;
 using testing::tricky_centre;
 
 struct Space {
