@@ -86,14 +86,14 @@ struct Robot {
 // Task parameters from the world file's <custom><numeric/text> entries. Defaults are the
 // values of ../shared/SCENARIOS.md; each is documented in worlds/README.md.
 struct TaskParams {
-  std::string scenario = "navigation";  // lightdark | navigation | dronetag
-  double step_size = 1.0;               // length of one primitive move
-  double slip_prob = 0.2;               // probability a move goes orthogonal to the intended one
-  double obs_noise = 0.1;               // std. dev. of a position reading
-  double step_reward = -0.1;            // reward of every primitive step
-  double goal_reward = 800;             // terminal reward on reaching a goal
-  double danger_reward = -800;          // terminal reward on entering a danger zone
-  int max_steps = 800;                  // horizon in primitive steps
+  std::string scenario;         // the world's (planner/scenarios/); every world says
+  double step_size = 1.0;       // length of one primitive move
+  double slip_prob = 0.2;       // probability a move goes orthogonal to the intended one
+  double obs_noise = 0.1;       // std. dev. of a position reading
+  double step_reward = -0.1;    // reward of every primitive step
+  double goal_reward = 800;     // terminal reward on reaching a goal
+  double danger_reward = -800;  // terminal reward on entering a danger zone
+  int max_steps = 800;          // horizon in primitive steps
   double discount = 0.99;
   std::map<std::string, double> extra;  // scenario-specific entries, by name
 
