@@ -9,6 +9,9 @@ foreach(src ${bench_sources})
   target_include_directories(${name} PRIVATE ${OMPL_INCLUDE_DIRS})
   target_compile_definitions(${name} PRIVATE ROPRAS3_SOURCE_DIR="${ROPRAS3_SOURCE_DIR}")
 endforeach()
+# bench_motion's synthetic problems are the motion tests' seeded scenes: the one place scenes
+# are built in code (tests/planner/scene_builder.h) serves the benchmark too.
+target_sources(bench_motion PRIVATE ${CMAKE_SOURCE_DIR}/tests/planner/motion_problems.cc)
 # nanoflann 1.4's dynamic index trips GCC 12's -Wmaybe-uninitialized inside its own header
 # (root_bbox of a sub-index not yet built); the warning is not ours to fix.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/bench_motion_nn.cc PROPERTIES

@@ -358,16 +358,18 @@ int main(int argc, char** argv) {
   }
   if (wanted("synthetic_maze"))
     sets.push_back(synthetic_problem(
-        "synthetic_maze", [](std::uint64_t s) { return pm::maze_problem(s); }, kHard, kEasy, 20));
+        "synthetic_maze", [](std::uint64_t s) { return planner::testing::maze_problem(s); }, kHard,
+        kEasy, 20));
   for (int n : {100, 400})
     if (wanted("synthetic_random3d_" + std::to_string(n)))
       sets.push_back(synthetic_problem(
           "synthetic_random3d_" + std::to_string(n),
-          [n](std::uint64_t s) { return pm::random3d_problem(n, s); }, kHard, kEasy, 20));
+          [n](std::uint64_t s) { return planner::testing::random3d_problem(n, s); }, kHard, kEasy,
+          20));
   if (wanted("synthetic_drones12d"))
     sets.push_back(synthetic_problem(
-        "synthetic_drones12d", [](std::uint64_t s) { return pm::drones_problem(s); }, kHard, kEasy,
-        10));
+        "synthetic_drones12d", [](std::uint64_t s) { return planner::testing::drones_problem(s); },
+        kHard, kEasy, 10));
 
   std::printf(
       "\n## Problems\n\n| problem | what | dims | range | resolution | recorded | invalid start "

@@ -1,6 +1,7 @@
-// The problems of bench_motion: the committed worlds, loaded through sim::World, with the
-// queries the planner itself asks in an episode, and the synthetic scenes of
-// planner/motion/synthetic_scenes.h with random queries. Each query is classified trivial when
+// The problems of bench_motion: the committed worlds, loaded through sim::world::World, with
+// the queries the planner itself asks in an episode, and the seeded synthetic scenes of the
+// motion tests (tests/planner/scene_builder.h, the one place scenes are built in code) with
+// random queries. Each query is classified trivial when
 // the straight line start -> goal is free (our planner answers those without a search), so
 // the two kinds are reported apart.
 #pragma once
@@ -12,16 +13,16 @@
 #include <string>
 #include <vector>
 
+#include "planner/agent/keepout.h"
+#include "planner/agent/kit.h"
+#include "planner/agent/motion_adapter.h"
 #include "planner/motion/motion_planner.h"
 #include "planner/motion/rrt_settings.h"
 #include "planner/motion/scalar_checker.h"
 #include "planner/motion/simd_checker.h"
-#include "planner/motion/synthetic_scenes.h"
-#include "planner/pomdp/rules.h"
-#include "planner/solvers/keepout.h"
-#include "planner/solvers/kit.h"
-#include "planner/solvers/motion_adapter.h"
-#include "sim/world.h"
+#include "sim/scenarios/scenario.h"
+#include "sim/world/world.h"
+#include "tests/planner/scene_builder.h"
 
 namespace bench {
 
@@ -86,15 +87,15 @@ inline void classify(ProblemSet& set, std::vector<Query> all, int hard, int easy
 // The tree search simulates macro actions up to depth 8 below the root, so the starts spread
 // far from the spawns, and the targets are the sampling heuristic's.
 inline ProblemSet world_problem(const std::string& path, int hard, int easy, int sims) {
-  const sim::World world = sim::World::load(path);
-  planner::Scene scene = world.scene();
+  const sim::world::World world = sim::world::World::load(path);
+  // One episode's layout where the scenario draws one per episode (Light-Dark's light and
+  // goal); the model copy the scenario moves its sites in is not needed here.
   planner::Rng layout(11);
-  if (scene.params.scenario == "lightdark") {
-    namespace rules = planner::pomdp::rules;
-    rules::apply_lightdark_episode(
-        scene, rules::draw_lightdark_episode(scene.bounds, layout,
-                                             rules::LightDarkRules::from_params(scene.params)));
-  }
+  std::unique_ptr<mjModel, decltype(&mj_deleteModel)> copy(nullptr, mj_deleteModel);
+  planner::Scene scene = sim::scenarios::of(world).draw_scene(world, layout, [&]() -> mjModel* {
+    if (!copy) copy.reset(mj_copyModel(nullptr, world.model()));
+    return copy.get();
+  });
   // The derived settings: a world's rrt_* entries (Maze2D's, until they are dropped) are
   // ignored, so every world is planned as a new world would be.
   for (const char* entry : {"rrt_max_iterations", "rrt_range", "rrt_extend"})
@@ -102,7 +103,7 @@ inline ProblemSet world_problem(const std::string& path, int hard, int easy, int
   ProblemSet set;
   set.name = std::filesystem::path(path).stem().string();
   set.single = true;
-  const planner::Scene keepout = planner::solvers::keepout_scene(scene);
+  const planner::Scene keepout = planner::agent::keepout_scene(scene);
   set.scenes.push_back(keepout);
   std::shared_ptr<const pm::MotionPlanner> reference =
       pm::MotionPlanner::create_single(keepout, pm::reference_settings(scene));
@@ -111,7 +112,7 @@ inline ProblemSet world_problem(const std::string& path, int hard, int easy, int
   // Record every SBMP query while the planner plans as it does in an episode.
   std::vector<Query> all;
   std::map<std::vector<double>, int> seen;
-  const planner::solvers::PlanFn real = planner::solvers::rrt_plan_fn(reference);
+  const planner::solvers::PlanFn real = planner::agent::rrt_plan_fn(reference);
   planner::solvers::PlanFn recording = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                            planner::Rng& rng, int max_steps) {
     Query q{0, vec(a, dims), vec(b, dims), false};
@@ -121,8 +122,8 @@ inline ProblemSet world_problem(const std::string& path, int hard, int easy, int
     return real(a, b, rng, max_steps);
   };
   auto model_space = pm::MotionPlanner::create_single(scene, pm::reference_settings(scene));
-  const planner::solvers::PlannerKit kit(
-      scene, planner::solvers::motion_free_space(std::move(model_space)), recording);
+  const planner::agent::PlannerKit kit(
+      scene, planner::agent::motion_free_space(std::move(model_space)), recording);
   for (std::uint64_t seed : {1, 2}) {
     planner::Rng rng(seed);
     auto belief = kit.initial_belief(1000, rng);
@@ -142,10 +143,10 @@ ProblemSet synthetic_problem(const std::string& name, Make make, int hard, int e
                              double min_gap) {
   ProblemSet set;
   set.name = name;
-  set.origin = "synthetic (planner/motion/synthetic_scenes.h), random queries";
+  set.origin = "synthetic (tests/planner/scene_builder.h), random queries";
   std::vector<Query> all;
   for (int k = 0; k < 5; ++k) {
-    const pm::Problem p = make(std::uint64_t(k + 1));
+    const planner::testing::Problem p = make(std::uint64_t(k + 1));
     set.scenes.push_back(p.scene);
     auto planner = pm::MotionPlanner::create(p.scene);
     if (k == 0) set.settings = planner->settings();

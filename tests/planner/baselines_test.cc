@@ -10,11 +10,11 @@
 #include <set>
 #include <vector>
 
+#include "planner/agent/kit.h"
 #include "planner/pomdp/rules.h"
-#include "planner/solvers/kit.h"
 #include "planner/solvers/lattice_planner.h"
 #include "planner/solvers/rop.h"
-#include "pomdp_scenes.h"
+#include "tests/planner/scene_builder.h"
 #include "toy_problems.h"
 
 namespace ropras3::planner::solvers {
@@ -187,13 +187,13 @@ struct Rpomcp {
   Scene scene = testing::small_maze();
   pomdp::FreeSpace free;
   std::vector<SbmpQuery> queries;
-  std::unique_ptr<PlannerKit> kit;
+  std::unique_ptr<agent::PlannerKit> kit;
   explicit Rpomcp(const std::string& heuristic) {
     scene.params.slip_prob = 0;  // the replay below is then exact
     free = testing::box_free_space(scene);
-    KitOptions ko;
+    agent::KitOptions ko;
     ko.heuristic = heuristic;
-    kit = std::make_unique<PlannerKit>(
+    kit = std::make_unique<agent::PlannerKit>(
         scene, free, testing::recording(lattice_plan_fn(scene, free), queries), ko);
   }
   SolverOptions options() const {
@@ -277,9 +277,10 @@ TEST(Bvamp, OneSbmpPlanFromOneParticleDrawnByWeight) {
   const Scene scene = testing::small_maze();
   const pomdp::FreeSpace free = testing::box_free_space(scene);
   std::vector<SbmpQuery> queries;
-  KitOptions ko;
+  agent::KitOptions ko;
   ko.heuristic = "uniform";
-  const PlannerKit kit(scene, free, testing::recording(lattice_plan_fn(scene, free), queries), ko);
+  const agent::PlannerKit kit(scene, free,
+                              testing::recording(lattice_plan_fn(scene, free), queries), ko);
   // Nine particles at A, one at B: A is drawn nine times in ten.
   const pomdp::State a = at(5, 16), b = at(15, 4);
   std::vector<pomdp::State> ps(9, a);
@@ -316,9 +317,10 @@ TEST(Bvamp, ProposesWithTheBeliefsUncertainty) {
   const Scene scene = testing::small_maze();
   const pomdp::FreeSpace free = testing::box_free_space(scene);
   std::vector<SbmpQuery> queries;
-  KitOptions ko;
+  agent::KitOptions ko;
   ko.heuristic = "entropy";
-  const PlannerKit kit(scene, free, testing::recording(lattice_plan_fn(scene, free), queries), ko);
+  const agent::PlannerKit kit(scene, free,
+                              testing::recording(lattice_plan_fn(scene, free), queries), ko);
   Rng rng(10);
   const pomdp::ParticleBelief split = kit.initial_belief(400, rng);
   const pomdp::ParticleBelief known(std::vector<pomdp::State>(20, at(5, 16)));

@@ -17,6 +17,7 @@
 #include "planner/motion/scalar_checker.h"
 #include "planner/motion/simd_checker.h"
 #include "tests/planner/motion_test_scenes.h"
+#include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::motion {
 namespace {
@@ -293,7 +294,7 @@ TEST(CheckerBoundary, NanAndInfiniteConfigurationsAreInvalid) {
   const double inf = std::numeric_limits<double>::infinity();
   for (const RobotKind& rk : kRobots) {
     Rng rng(3);
-    const Scene s = testing::mixed_scene(rng, rk.shape, rk.dims, 1);
+    const Scene s = planner::testing::mixed_scene(rng, rk.shape, rk.dims, 1);
     const ScalarChecker scalar(s);
     const SimdChecker simd(s);
     const SimdChecker simd_all(s, false);
@@ -320,7 +321,7 @@ TEST(CheckerBoundary, NanAndInfiniteConfigurationsAreInvalid) {
   }
   // Teams: any coordinate of any robot.
   Rng rng(4);
-  const Scene s = testing::mixed_scene(rng, RobotShape::Sphere, 3, 4, 0);
+  const Scene s = planner::testing::mixed_scene(rng, RobotShape::Sphere, 3, 4, 0);
   const ScalarChecker scalar(s);
   const SimdChecker simd(s);
   const std::vector<double> ok = {2, 2, 2, 6, 6, 2, 10, 10, 2, 14, 14, 2};

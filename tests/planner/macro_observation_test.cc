@@ -5,12 +5,15 @@
 
 #include <array>
 
-#include "planner/pomdp/dronetag_model.h"
-#include "planner/pomdp/navigation_model.h"
-#include "pomdp_scenes.h"
+#include "planner/scenarios/dronetag_model.h"
+#include "planner/scenarios/navigation_model.h"
+#include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::pomdp {
 namespace {
+using scenarios::DroneTagModel;
+using scenarios::NavigationModel;
+using testing::make_region;
 
 State at(double x, double y) {
   State s;

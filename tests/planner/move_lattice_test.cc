@@ -9,11 +9,14 @@
 #include <queue>
 
 #include "planner/motion/scalar_checker.h"
-#include "planner/motion/synthetic_scenes.h"
 #include "planner/random.h"
+#include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::motion {
 namespace {
+using planner::testing::maze_problem;
+using planner::testing::Problem;
+using planner::testing::random3d_problem;
 
 using Eigen::Vector3d;
 

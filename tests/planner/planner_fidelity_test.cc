@@ -7,15 +7,16 @@
 #include <map>
 #include <vector>
 
+#include "planner/agent/kit.h"
+#include "planner/agent/motion_adapter.h"
 #include "planner/heuristics/value.h"
-#include "planner/pomdp/dronetag_model.h"
-#include "planner/pomdp/navigation_model.h"
 #include "planner/pomdp/rules.h"
-#include "planner/solvers/kit.h"
+#include "planner/scenarios/dronetag_model.h"
+#include "planner/scenarios/dronetag_values.h"
+#include "planner/scenarios/navigation_model.h"
 #include "planner/solvers/lattice_planner.h"
 #include "planner/solvers/macro_sampler.h"
-#include "planner/solvers/motion_adapter.h"
-#include "pomdp_scenes.h"
+#include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner {
 namespace {
@@ -48,7 +49,7 @@ TEST(PlannerFidelity, ReadingsOfOneLatticePointShareOneKey) {
   for (Region& r : scene.regions)
     if (r.kind == RegionKind::Spawn) r.center += Eigen::Vector3d(0.5, 0.5, 0);  // k + 0.5 lattice
   scene.params.obs_noise = 0.1;
-  const pomdp::NavigationModel m(scene, testing::box_free_space(scene));
+  const scenarios::NavigationModel m(scene, testing::box_free_space(scene));
   Rng rng(1);
   std::vector<pomdp::ObsKey> keys;
   const pomdp::State s = at(8.5, 15.5);  // a lattice point inside the landmark
@@ -65,7 +66,7 @@ TEST(PlannerFidelity, ReadingsOfOneLatticePointShareOneKey) {
 // cells (the step) only about 6 % did.
 TEST(PlannerFidelity, DroneTagReadingsOfOneTargetMostlyShareOneKey) {
   const Scene scene = testing::drone_arena();
-  const pomdp::DroneTagModel m(scene, testing::box_free_space(scene, 0.1));
+  const scenarios::DroneTagModel m(scene, testing::box_free_space(scene, 0.1));
   EXPECT_DOUBLE_EQ(m.obs_resolution(), 2.0);
   Rng rng(2);
   pomdp::State s = m.sample_initial(rng);
@@ -89,9 +90,9 @@ TEST(PlannerFidelity, DroneTagReadingsOfOneTargetMostlyShareOneKey) {
 TEST(PlannerFidelity, TwoSpawnBeliefIsUncertainAndProposesLandmarks) {
   const Scene scene = testing::small_maze();
   const pomdp::FreeSpace free = testing::box_free_space(scene);
-  solvers::KitOptions o;
+  agent::KitOptions o;
   o.heuristic = "entropy";
-  const solvers::PlannerKit kit(scene, free, solvers::lattice_plan_fn(scene, free), o);
+  const agent::PlannerKit kit(scene, free, solvers::lattice_plan_fn(scene, free), o);
   Rng rng(3);
   const pomdp::ParticleBelief belief = kit.initial_belief(1000, rng);
   const pomdp::Model& m = kit.model();
@@ -119,7 +120,7 @@ TEST(PlannerFidelity, TwoSpawnBeliefIsUncertainAndProposesLandmarks) {
 // refused it and the macro action became one random move.
 TEST(PlannerFidelity, SbmpPlansFromTheKeepOutBand) {
   const Scene scene = testing::small_maze();
-  const solvers::MotionWiring w = solvers::wire_motion(scene);
+  const agent::MotionWiring w = agent::wire_motion(scene);
   const Eigen::Vector3d band(15, 8, 0.5);  // 0.4 m east of the danger zone, not in it
   ASSERT_FALSE(pomdp::rules::in_any(scene.regions_of(RegionKind::Danger), band, true));
   ASSERT_TRUE(w.free.valid(band));
@@ -145,7 +146,7 @@ TEST(PlannerFidelity, SbmpPlansFromTheKeepOutBand) {
 TEST(PlannerFidelity, KeepOutBandCellsHaveADistanceAndAValue) {
   const Scene scene = testing::small_maze();
   const pomdp::FreeSpace free = testing::box_free_space(scene);
-  const solvers::PlannerKit kit(scene, free, solvers::lattice_plan_fn(scene, free));
+  const agent::PlannerKit kit(scene, free, solvers::lattice_plan_fn(scene, free));
   const auto* field = kit.distance_field();
   ASSERT_NE(field, nullptr);
   const double outside = field->moves_to_goal({16, 8, 0.5});
@@ -162,14 +163,14 @@ TEST(PlannerFidelity, KeepOutBandCellsHaveADistanceAndAValue) {
 // policy failure (it inflated Light-Dark's failure figure to 16 %).
 TEST(PlannerFidelity, StartAtTheTargetIsSolvedNotAFailure) {
   const Scene scene = testing::small_maze();
-  const solvers::MotionWiring w = solvers::wire_motion(scene);
+  const agent::MotionWiring w = agent::wire_motion(scene);
   Rng rng(6);
   const solvers::SbmpResult r = w.sbmp({16, 16, 0.5}, {16, 16, 0.5}, rng, 10);
   EXPECT_TRUE(r.solved);
   EXPECT_EQ(r.action.steps(), 0);
   // Through the macro sampler: a target at the particle's own cell costs no failure.
   const pomdp::FreeSpace free = testing::box_free_space(scene);
-  const solvers::PlannerKit kit(scene, free, w.sbmp);
+  const agent::PlannerKit kit(scene, free, w.sbmp);
   solvers::PlanStats stats;
   const solvers::MacroSampler sampler(
       kit.model(), *kit.context().targets,
@@ -188,9 +189,9 @@ TEST(PlannerFidelity, StartAtTheTargetIsSolvedNotAFailure) {
 TEST(PlannerFidelity, WithoutWideningEveryVisitSamplesTheReferencePolicy) {
   const Scene scene = testing::small_maze();
   const pomdp::FreeSpace free = testing::box_free_space(scene);
-  solvers::KitOptions ko;
+  agent::KitOptions ko;
   ko.heuristic = "uniform";
-  const solvers::PlannerKit kit(scene, free, solvers::lattice_plan_fn(scene, free), ko);
+  const agent::PlannerKit kit(scene, free, solvers::lattice_plan_fn(scene, free), ko);
   Rng rng(7);
   const pomdp::ParticleBelief belief = kit.initial_belief(300, rng);
   solvers::SolverOptions o = kit.default_options();
@@ -211,7 +212,7 @@ TEST(PlannerFidelity, WithoutWideningEveryVisitSamplesTheReferencePolicy) {
 // estimate it replaced cannot tell the two apart.
 TEST(PlannerFidelity, DroneTagLeafValueSeesTheTargetFleeAndTeleport) {
   const Scene scene = testing::drone_arena();
-  const pomdp::DroneTagModel m(scene, testing::box_free_space(scene, 0.1));
+  const scenarios::DroneTagModel m(scene, testing::box_free_space(scene, 0.1));
   Rng rng(9);
   pomdp::State s = m.sample_initial(rng);
   m.set_target_position(s, {28, 15, 2});
@@ -221,8 +222,8 @@ TEST(PlannerFidelity, DroneTagLeafValueSeesTheTargetFleeAndTeleport) {
   pomdp::State waiting = s, behind = s;
   m.set_robot_position(waiting, 1, {1.5, 15, 2});  // where the target comes out
   m.set_robot_position(behind, 1, {21, 15, 2});
-  const heuristics::PursuitValue pursuit(m);
-  const heuristics::CaptureValue stationary(m);
+  const scenarios::PursuitValue pursuit(m);
+  const scenarios::CaptureValue stationary(m);
   // The target is 2 m from the east edge: 5 steps of flight take it through to x = 0.5.
   EXPECT_DOUBLE_EQ(pursuit.steps_to_capture(waiting), 5);
   EXPECT_GT(pursuit.steps_to_capture(behind), 15);
@@ -232,7 +233,7 @@ TEST(PlannerFidelity, DroneTagLeafValueSeesTheTargetFleeAndTeleport) {
   EXPECT_DOUBLE_EQ(stationary.value(waiting, r1), stationary.value(behind, r2));
   // And it is the leaf value Drone Tag plans with.
   const pomdp::FreeSpace free = testing::box_free_space(scene, 0.1);
-  const solvers::PlannerKit kit(scene, free, solvers::lattice_plan_fn(scene, free));
+  const agent::PlannerKit kit(scene, free, solvers::lattice_plan_fn(scene, free));
   EXPECT_GT(kit.context().value->value(waiting, r1), kit.context().value->value(behind, r2) + 50);
 }
 
@@ -250,9 +251,9 @@ TEST(PlannerFidelity, RpomcpRootUsesTheBeliefsParticlesAndUncertainty) {
     goals.push_back(g);
     return lattice(s, g, rng, k);
   };
-  solvers::KitOptions ko;
+  agent::KitOptions ko;
   ko.heuristic = "entropy";
-  const solvers::PlannerKit kit(scene, free, recording, ko);
+  const agent::PlannerKit kit(scene, free, recording, ko);
   Rng rng(11);
   const pomdp::ParticleBelief belief = kit.initial_belief(400, rng);  // two spawns, y 3 and 12
   solvers::SolverOptions o = kit.default_options();

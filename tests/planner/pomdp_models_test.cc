@@ -3,13 +3,15 @@
 #include <array>
 #include <cmath>
 
-#include "planner/pomdp/dronetag_model.h"
-#include "planner/pomdp/lightdark_model.h"
-#include "planner/pomdp/navigation_model.h"
-#include "pomdp_scenes.h"
+#include "planner/scenarios/dronetag_model.h"
+#include "planner/scenarios/lightdark_model.h"
+#include "planner/scenarios/navigation_model.h"
+#include "planner/scenarios/scenario.h"
+#include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::pomdp {
 namespace {
+using namespace planner::scenarios;
 
 State at(double x, double y, double z = 0) {
   State s;
@@ -184,6 +186,7 @@ TEST(DroneTagModel, TargetStartsUniformAndDronesAtTheCentre) {
 
 namespace ropras3::planner::pomdp {
 namespace {
+using namespace planner::scenarios;
 
 // arrive() on a state the environment read from MuJoCo judges it like the model's own step.
 TEST(Model, ArriveJudgesAReachedStateLikeStep) {

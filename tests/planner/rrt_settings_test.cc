@@ -8,10 +8,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "planner/motion/synthetic_scenes.h"
+#include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::motion {
 namespace {
+using planner::testing::maze_problem;
 
 Scene open_box() {
   Scene s;

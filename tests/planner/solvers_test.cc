@@ -2,15 +2,17 @@
 
 #include <cmath>
 
+#include "planner/agent/kit.h"
+#include "planner/agent/motion_adapter.h"
 #include "planner/cpu_clock.h"
 #include "planner/pomdp/rules.h"
-#include "planner/solvers/kit.h"
+#include "planner/scenarios/lightdark_rules.h"
 #include "planner/solvers/lattice_planner.h"
-#include "planner/solvers/motion_adapter.h"
-#include "pomdp_scenes.h"
+#include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::solvers {
 namespace {
+using namespace planner::agent;
 
 struct Case {
   const char* name;
@@ -30,11 +32,11 @@ Scene drones() {
   return testing::drone_arena();
 }
 
-PlannerKit make_kit(const Scene& scene, const std::string& heuristic = "") {
+agent::PlannerKit make_kit(const Scene& scene, const std::string& heuristic = "") {
   const pomdp::FreeSpace free = testing::box_free_space(scene, 0.2);
-  KitOptions o;
+  agent::KitOptions o;
   o.heuristic = heuristic;
-  return PlannerKit(scene, free, lattice_plan_fn(scene, free), o);
+  return agent::PlannerKit(scene, free, lattice_plan_fn(scene, free), o);
 }
 
 class EverySolverEveryScenario : public ::testing::TestWithParam<std::tuple<Case, std::string>> {};
@@ -42,7 +44,7 @@ class EverySolverEveryScenario : public ::testing::TestWithParam<std::tuple<Case
 TEST_P(EverySolverEveryScenario, PlansAValidMacroActionDeterministically) {
   const auto& [c, name] = GetParam();
   const Scene scene = c.scene();
-  const PlannerKit kit = make_kit(scene);
+  const agent::PlannerKit kit = make_kit(scene);
   Rng rng(11);
   const pomdp::ParticleBelief belief = kit.initial_belief(200, rng);
   SolverOptions o = kit.default_options();
@@ -64,7 +66,7 @@ TEST_P(EverySolverEveryScenario, PlansAValidMacroActionDeterministically) {
     // whole horizon of step costs) and the goal reward.
     const TaskParams& p = kit.model().params();
     const double worst = -std::abs(p.danger_reward) -
-                         std::abs(pomdp::rules::LightDarkRules{}.timeout_reward) -
+                         std::abs(scenarios::rules::LightDarkRules{}.timeout_reward) -
                          std::abs(p.step_reward) / (1 - p.discount);
     EXPECT_TRUE(std::isfinite(a.stats.root_value));
     EXPECT_NE(a.stats.root_value, 0.0);
@@ -106,9 +108,9 @@ TEST(Rop, TreeDeepensAndWideningBoundsRootActions) {
     }
     return lattice(s, g, r, k);
   };
-  KitOptions ko;
+  agent::KitOptions ko;
   ko.heuristic = "uniform";
-  const PlannerKit kit(scene, free, slow, ko);
+  const agent::PlannerKit kit(scene, free, slow, ko);
   Rng rng(12);
   const pomdp::ParticleBelief belief = kit.initial_belief(300, rng);
   SolverOptions o = kit.default_options();
@@ -131,7 +133,7 @@ TEST(Rop, LeafEntropyWeightLowersTheValueOfAnUncertainBelief) {
   // The uniform heuristic ignores entropy, so with one seed both runs grow the same tree and
   // differ only in their leaf values: a spread belief is worth less once leaves pay for it.
   const Scene scene = testing::small_maze();
-  const PlannerKit kit = make_kit(scene, "uniform");
+  const agent::PlannerKit kit = make_kit(scene, "uniform");
   Rng rng(12);
   const pomdp::ParticleBelief belief = kit.initial_belief(300, rng);
   ASSERT_GT(belief.normalized_entropy(kit.model()), 0.05);
@@ -150,7 +152,7 @@ TEST(Rop, HeadsForTheGoalWhenItsPositionIsKnown) {
   // the robot closer (after north, south or west three moves remain), and the chosen macro
   // action starts with it, with or without widening.
   const Scene scene = testing::small_maze();
-  const PlannerKit kit = make_kit(scene, "distance");
+  const agent::PlannerKit kit = make_kit(scene, "distance");
   const auto& field = *kit.distance_field();
   const Eigen::Vector3d here(14, 18, 0.5);
   ASSERT_EQ(field.moves_to_goal(here), 3);
@@ -173,7 +175,7 @@ TEST(Rop, HeadsForTheGoalWhenItsPositionIsKnown) {
 
 TEST(Registry, UnknownNamesListTheValidOnes) {
   const Scene scene = testing::small_maze();
-  const PlannerKit kit = make_kit(scene);
+  const agent::PlannerKit kit = make_kit(scene);
   try {
     kit.make_solver("despot");
     FAIL() << "expected an exception";
@@ -207,7 +209,7 @@ namespace {
 
 TEST(MotionWiring, RrtConnectMacroActionsAreValidAndRopPlansWithThem) {
   const Scene scene = testing::small_maze();
-  const MotionWiring w = wire_motion(scene);
+  const agent::MotionWiring w = agent::wire_motion(scene);
   Rng rng(21);
   const SbmpResult r = w.sbmp({3, 3, 0.5}, {18, 18, 0.5}, rng, 200);
   ASSERT_TRUE(r.solved);
@@ -222,7 +224,7 @@ TEST(MotionWiring, RrtConnectMacroActionsAreValidAndRopPlansWithThem) {
     p = q;
   }
   EXPECT_LT((p - Eigen::Vector3d(18, 18, 0.5)).cwiseAbs().maxCoeff(), 1.0);
-  const PlannerKit kit(scene, w.free, w.sbmp);
+  const agent::PlannerKit kit(scene, w.free, w.sbmp);
   const pomdp::ParticleBelief belief = kit.initial_belief(100, rng);
   const Plan plan = kit.make_solver("rop")->plan(belief, Budget::sims(40), 3);
   EXPECT_GT(plan.action.steps(), 0);

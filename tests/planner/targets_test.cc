@@ -10,16 +10,18 @@
 #include <cmath>
 #include <vector>
 
+#include "planner/agent/kit.h"
 #include "planner/pomdp/belief.h"
-#include "planner/pomdp/dronetag_model.h"
-#include "planner/pomdp/navigation_model.h"
 #include "planner/pomdp/rules.h"
-#include "planner/solvers/kit.h"
+#include "planner/scenarios/dronetag_model.h"
+#include "planner/scenarios/navigation_model.h"
 #include "planner/solvers/lattice_planner.h"
-#include "pomdp_scenes.h"
+#include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::heuristics {
 namespace {
+using testing::make_box;
+using testing::make_region;
 
 pomdp::State at(double x, double y) {
   pomdp::State s;
@@ -33,7 +35,7 @@ pomdp::State at(double x, double y) {
 struct Field {
   Scene scene;
   pomdp::FreeSpace free;
-  std::unique_ptr<pomdp::NavigationModel> model;
+  std::unique_ptr<scenarios::NavigationModel> model;
   Field() {
     scene.bounds.lo = {0, 0, 0};
     scene.bounds.hi = {40, 20, 1};
@@ -47,7 +49,7 @@ struct Field {
     scene.regions.push_back(make_region(RegionKind::Landmark, {30, 4, 0.5}, {1, 1, 0.5}));
     scene.regions.push_back(make_region(RegionKind::Spawn, {2, 2, 0.5}, {0.5, 0.5, 0.5}));
     free = testing::box_free_space(scene, 0.2);
-    model = std::make_unique<pomdp::NavigationModel>(scene, free);
+    model = std::make_unique<scenarios::NavigationModel>(scene, free);
   }
   TargetSampler sampler(const std::string& kind, TargetOptions o = {}) const {
     return TargetSampler(*model, free, kind, o);
@@ -167,7 +169,7 @@ TEST(Targets, EpsilonMixesInUniformFreeConfigurations) {
 struct Arena {
   Scene scene = testing::drone_arena();
   pomdp::FreeSpace free = testing::box_free_space(scene, 0.1);
-  pomdp::DroneTagModel model{scene, free};
+  scenarios::DroneTagModel model{scene, free};
   pomdp::State state(const Eigen::Vector3d& target,
                      const std::array<Eigen::Vector3d, 4>& drones) const {
     Rng rng(0);
@@ -245,11 +247,11 @@ TEST(Targets, EntropyHeuristicsHIsTheSpreadOverTheLocalisationRadius) {
   Scene scene = testing::small_maze();
   auto kit_for = [](const Scene& s) {
     const pomdp::FreeSpace free = testing::box_free_space(s);
-    solvers::KitOptions o;
+    agent::KitOptions o;
     o.heuristic = "entropy";
-    return solvers::PlannerKit(s, free, solvers::lattice_plan_fn(s, free), o);
+    return agent::PlannerKit(s, free, solvers::lattice_plan_fn(s, free), o);
   };
-  const solvers::PlannerKit kit = kit_for(scene);
+  const agent::PlannerKit kit = kit_for(scene);
   const pomdp::Uncertainty& u = kit.context().uncertainty;
   const pomdp::Model& m = kit.model();
   EXPECT_EQ(u.measure, pomdp::Uncertainty::Measure::Spread);
@@ -265,11 +267,11 @@ TEST(Targets, EntropyHeuristicsHIsTheSpreadOverTheLocalisationRadius) {
   EXPECT_DOUBLE_EQ(u(m, std::vector<pomdp::State>{at(3, 3), at(3, 12)}), 1.0);
   // The world's localisation_radius sets the radius.
   scene.params.extra["localisation_radius"] = 6;
-  const solvers::PlannerKit wide = kit_for(scene);
+  const agent::PlannerKit wide = kit_for(scene);
   EXPECT_NEAR(wide.context().uncertainty(wide.model(), ps), 1.0 / 6, 1e-12);
   // uncertainty_measure 1 restores the normalised histogram entropy.
   scene.params.extra["uncertainty_measure"] = 1;
-  const solvers::PlannerKit old = kit_for(scene);
+  const agent::PlannerKit old = kit_for(scene);
   EXPECT_DOUBLE_EQ(old.context().uncertainty(old.model(), ps),
                    pomdp::normalized_entropy(old.model(), ps, {}, 0));
 }

@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/batch.h"
+#include "sim/experiment/batch.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::experiment {
 namespace {
 
 struct Gate {
@@ -83,4 +83,4 @@ TEST(ClosedLoop, Maze2dCorridorsRopRas3) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::experiment

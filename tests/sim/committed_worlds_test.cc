@@ -8,13 +8,14 @@
 
 #include "planner/heuristics/distance_field.h"
 #include "planner/motion/scalar_checker.h"
-#include "planner/pomdp/lightdark_model.h"
-#include "planner/pomdp/rules.h"
-#include "sim/environment.h"
-#include "sim/world.h"
+#include "planner/scenarios/lightdark_model.h"
+#include "planner/scenarios/lightdark_rules.h"
+#include "sim/physics/environment.h"
+#include "sim/scenarios/scenario.h"
+#include "sim/world/world.h"
 #include "world_test_util.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::world {
 namespace {
 
 using planner::RegionKind;
@@ -143,17 +144,17 @@ TEST(FigureMaze, HasNoPlannerTuning) {
 // stopped (the bounds lie 8 m beyond it), so the box's edge cannot stand in for the light.
 TEST(LightDarkWorld, EpisodesAreDrawnInTheBoxAndMovesLeaveIt) {
   const World w = World::load(testing::world_path("lightdark"));
-  Environment env(w);
+  physics::Environment env(w, sim::scenarios::of(w));
   planner::Rng rng(4);
   for (int k = 0; k < 20; ++k) {
     const planner::Scene scene = env.draw_scene(rng);
-    const auto e = planner::pomdp::rules::lightdark_episode_of(scene);
+    const auto e = planner::scenarios::rules::lightdark_episode_of(scene);
     for (double v : {e.start_mean.x(), e.start_mean.y(), e.goal.x(), e.goal.y(), e.light_x}) {
       EXPECT_GE(v, 0);
       EXPECT_LE(v, 8);
     }
   }
-  const planner::pomdp::LightDarkModel model(env.scene());
+  const planner::scenarios::LightDarkModel model(env.scene());
   planner::pomdp::State s;
   s.x[0] = 0.2;
   s.x[1] = 4;
@@ -183,9 +184,9 @@ TEST(Random3dWorlds, GoalIsReachableAndFarFromTheCentreSpawn) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::world
 
-namespace ropras3::sim {
+namespace ropras3::sim::world {
 namespace {
 
 TEST(WorldHandles, DroneTeamAndTargetIds) {
@@ -221,4 +222,4 @@ TEST(WorldHandles, RegionSitesFollowSceneOrder) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::world

@@ -1,17 +1,17 @@
 // Episodes run end to end against MuJoCo at a small fixed simulation budget; the same seed
 // gives the same trajectory; an interrupted batch resumes without duplicates.
-#include "sim/episode.h"
+#include "sim/experiment/episode.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <set>
 
-#include "sim/batch.h"
-#include "sim/results.h"
+#include "sim/experiment/batch.h"
+#include "sim/experiment/results.h"
 #include "world_test_util.h"
 
-namespace ropras3::sim {
+namespace ropras3::sim::experiment {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -39,9 +39,9 @@ json strip_timing(json traj) {
 }
 
 TEST(Episode, LightDarkRunsToTheEndAndIsDeterministic) {
-  const World world = World::load(world_path("lightdark"));
+  const world::World world = world::World::load(world_path("lightdark"));
   const WorldPlanning planning(world);
-  const json a = run_episode(world, planning, small(50), 1234);
+  const json a = to_json(run_episode(world, planning, small(50), 1234));
   ASSERT_GT(a["steps"].get<int>(), 0);
   EXPECT_NE(a["outcome"], "unfinished");
   EXPECT_EQ(a["trajectory"].size(), a["steps"].get<std::size_t>());
@@ -54,25 +54,25 @@ TEST(Episode, LightDarkRunsToTheEndAndIsDeterministic) {
   for (const auto& s : a["trajectory"]) total += s["reward"].get<double>();
   EXPECT_NEAR(total, a["total_reward"].get<double>(), 1e-9);
 
-  const json b = run_episode(world, planning, small(50), 1234);
+  const json b = to_json(run_episode(world, planning, small(50), 1234));
   EXPECT_EQ(strip_timing(a["trajectory"]), strip_timing(b["trajectory"]));
-  const json c = run_episode(world, planning, small(50), 99);
+  const json c = to_json(run_episode(world, planning, small(50), 99));
   EXPECT_NE(strip_timing(a["trajectory"]), strip_timing(c["trajectory"]));
 }
 
 TEST(Episode, Maze2dClosesTheLoop) {
-  const World world = World::load(world_path("maze2d"));
+  const world::World world = world::World::load(world_path("maze2d"));
   const WorldPlanning planning(world);
   EpisodeSettings s = small(20);
   s.max_steps = 60;  // enough to plan, act, sense and replan many times, in seconds
-  const json a = run_episode(world, planning, s, 7);
+  const json a = to_json(run_episode(world, planning, s, 7));
   EXPECT_GT(a["plans"].get<int>(), 1);
   EXPECT_GT(a["sbmp_calls"].get<long>(), 0);
   // The robot really moved in MuJoCo.
   const auto& start = a["start"]["robots"][0];
   const auto& end = a["trajectory"].back()["true"]["robots"][0];
   EXPECT_NE(start, end);
-  const json b = run_episode(world, planning, s, 7);
+  const json b = to_json(run_episode(world, planning, s, 7));
   EXPECT_EQ(strip_timing(a["trajectory"]), strip_timing(b["trajectory"]));
 }
 
@@ -103,19 +103,19 @@ MacroRuns macro_runs(const json& rec) {
 // even when the drones sense the target midway (every step then brings a reading). With the
 // rule forced on, the same episode replans at the first reading.
 TEST(Episode, DroneTagExecutesWholeMacroActionsDespiteReadings) {
-  const World world = World::load(world_path("dronetag"));
+  const world::World world = world::World::load(world_path("dronetag"));
   const WorldPlanning planning(world);
   EpisodeSettings s = small(30);
   s.max_plans = 12;
   const std::uint64_t seed = 7437057917263961963ULL;  // senses the target at plan 2, captures at 5
-  const json a = run_episode(world, planning, s, seed);
+  const json a = to_json(run_episode(world, planning, s, seed));
   EXPECT_FALSE(a["replan_on_reading"].get<bool>());
   const MacroRuns ra = macro_runs(a);
   ASSERT_TRUE(ra.reading_mid_macro) << "the seed should sense the target within a macro action";
   for (std::size_t i = 0; i + 1 < ra.planned.size(); ++i)
     EXPECT_EQ(ra.executed[i], ra.planned[i]) << "plan " << i;
   s.replan_on_reading = 1;
-  const json b = run_episode(world, planning, s, seed);
+  const json b = to_json(run_episode(world, planning, s, seed));
   EXPECT_TRUE(b["replan_on_reading"].get<bool>());
   const MacroRuns rb = macro_runs(b);
   bool cut = false;
@@ -162,21 +162,21 @@ TEST(Batch, InterruptedRunResumesWithoutDuplicates) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::experiment
 
-namespace ropras3::sim {
+namespace ropras3::sim::experiment {
 namespace {
 using nlohmann::json;
 
 TEST(WorldPlanning, ReadsTheReferencePlannerSettingsFromTheWorld) {
-  const World maze = World::load(testing::world_path("maze2d_corridors"));
+  const world::World maze = world::World::load(testing::world_path("maze2d_corridors"));
   const WorldPlanning planning(maze);
   const auto& s = planning.motion().settings();
   EXPECT_EQ(s.max_iterations, 30000);
   EXPECT_DOUBLE_EQ(s.range, 4.0);
   EXPECT_TRUE(s.extend_to_collision);
   EXPECT_LE(s.max_seconds, 0) << "no clock cap: the same seed plans the same";
-  const World plain = World::load(testing::world_path("random3d_1"));
+  const world::World plain = world::World::load(testing::world_path("random3d_1"));
   const WorldPlanning plain_planning(plain);
   EXPECT_EQ(plain_planning.motion().settings().max_iterations, 4000);
 }
@@ -184,7 +184,7 @@ TEST(WorldPlanning, ReadsTheReferencePlannerSettingsFromTheWorld) {
 TEST(WorldPlanning, RefusesABadIterationCapByName) {
   const std::string path = testing::write_temp_world(
       testing::mini_world("", R"(<numeric name="rrt_max_iterations" data="0"/>)"));
-  const World w = World::load(path);
+  const world::World w = world::World::load(path);
   try {
     WorldPlanning p(w);
     FAIL() << "rrt_max_iterations = 0 was accepted";
@@ -195,12 +195,12 @@ TEST(WorldPlanning, RefusesABadIterationCapByName) {
 }
 
 TEST(Episode, DroneTagEndsAfterTheWorldsPlanningCalls) {
-  const World world = World::load(testing::world_path("dronetag"));
+  const world::World world = world::World::load(testing::world_path("dronetag"));
   const WorldPlanning planning(world);
   EpisodeSettings s;
   s.budget = planner::solvers::Budget::sims(4);
   s.particles = 100;
-  const json a = run_episode(world, planning, s, 3);
+  const json a = to_json(run_episode(world, planning, s, 3));
   EXPECT_EQ(a["max_plans"].get<int>(), 40) << "worlds/dronetag.xml: max_plans";
   EXPECT_LE(a["plans"].get<int>(), 40);
   if (a["outcome"] != "captured") {
@@ -208,19 +208,19 @@ TEST(Episode, DroneTagEndsAfterTheWorldsPlanningCalls) {
   }
   EXPECT_GT(a["steps"].get<int>(), 40) << "macro actions of several steps per planning call";
   s.max_plans = 3;  // an explicit cap wins over the world's
-  EXPECT_LE(run_episode(world, planning, s, 3)["plans"].get<int>(), 3);
+  EXPECT_LE(run_episode(world, planning, s, 3).plans, 3);
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::experiment
 
-namespace ropras3::sim {
+namespace ropras3::sim::experiment {
 namespace {
 
 TEST(WorldPlanning, ABadWorldEntryNamesTheFileWhenAnEpisodeStarts) {
   const std::string path = testing::write_temp_world(
       testing::mini_world("", R"(<numeric name="max_plans" data="2.5"/>)"));
-  const World w = World::load(path);
+  const world::World w = world::World::load(path);
   const WorldPlanning planning(w);
   EpisodeSettings s;
   s.budget = planner::solvers::Budget::sims(2);
@@ -236,4 +236,4 @@ TEST(WorldPlanning, ABadWorldEntryNamesTheFileWhenAnEpisodeStarts) {
 }
 
 }  // namespace
-}  // namespace ropras3::sim
+}  // namespace ropras3::sim::experiment

@@ -1,0 +1,81 @@
+#include "planner/agent/kit.h"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "planner/agent/keepout.h"
+#include "planner/scenarios/scenario.h"
+
+namespace ropras3::planner::agent {
+
+PlannerKit::PlannerKit(const Scene& scene, pomdp::FreeSpace free, solvers::PlanFn sbmp,
+                       KitOptions options)
+    : scenario_(&scenarios::find(scene.params.scenario)) {
+  model_ = scenario_->make_model(scene, free);
+  const pomdp::Model& m = *model_;
+  std::string kind = options.heuristic;
+  if (kind.empty()) kind = scenario_->default_heuristic();
+  context_.model = model_.get();
+  context_.sbmp = std::move(sbmp);
+  context_.uncertainty = pomdp::Uncertainty::for_params(m.params());
+  context_.uncertainty.measure = options.uncertainty;
+  // The world (or run --set) may choose the measure: 0 spread, 1 the normalised entropy.
+  if (const auto it = m.params().extra.find("uncertainty_measure"); it != m.params().extra.end())
+    context_.uncertainty.measure = m.params().extra_or("uncertainty_measure", 0, 0, 1, true) != 0
+                                       ? pomdp::Uncertainty::Measure::Entropy
+                                       : pomdp::Uncertainty::Measure::Spread;
+  scenarios::LeafSpaces spaces;
+  spaces.reference = options.keepout_danger ? keepout_free_space(m.scene(), free) : free;
+  context_.targets =
+      std::make_shared<heuristics::TargetSampler>(m, spaces.reference, kind, options.targets);
+  // The keep-out band: the cells beside a danger zone, outside it (distance_field.h fills them
+  // in through this space). (`keepout_band` 0: band cells stay unreachable, the old
+  // behaviour, for ablations.)
+  if (scenario_->leaf_reads_band() && options.keepout_danger &&
+      m.params().extra_or("keepout_band", 1, 0, 1, true))
+    spaces.band = keepout_free_space(m.scene(), free, 0.0);
+
+  scenarios::LeafValue leaf = scenario_->leaf_value(m, spaces);
+  field_ = std::move(leaf.field);
+  if (leaf.value) {
+    context_.value = std::move(leaf.value);
+  } else {
+    auto distance =
+        std::make_shared<heuristics::GoalDistanceValue>(m, leaf.moves, leaf.horizon_reward);
+    // The world (or run --set) may ask for the rollout: leaf_rollout_steps > 0.
+    const int rollout_steps = int(m.params().extra_or(
+        "leaf_rollout_steps", options.rollout ? options.rollout_steps : 0, 0, 100000, true));
+    if (rollout_steps > 0)
+      context_.value =
+          std::make_shared<heuristics::RolloutValue>(m, leaf.moves, distance, rollout_steps);
+    else
+      context_.value = distance;
+  }
+}
+
+solvers::SolverOptions PlannerKit::default_options() const {
+  solvers::SolverOptions o = scenario_->default_options();
+  // World-file overrides (<custom> numerics), so a scenario is tuned without recompiling.
+  const TaskParams& p = model_->scene().params;
+  o.depth = int(p.extra_or("tree_depth", o.depth, 1, 1000, true));
+  o.max_macro_steps = int(p.extra_or("max_macro_steps", o.max_macro_steps, 1, 10000, true));
+  o.leaf_entropy_weight = p.extra_or("leaf_entropy_weight", o.leaf_entropy_weight, 0, 1);
+  o.widening = p.extra_or("progressive_widening", o.widening ? 1 : 0, 0, 1, true) != 0;
+  return o;
+}
+
+std::unique_ptr<solvers::Solver> PlannerKit::make_solver(const std::string& name) const {
+  return make_solver(name, default_options());
+}
+
+std::unique_ptr<solvers::Solver> PlannerKit::make_solver(const std::string& name,
+                                                         const solvers::SolverOptions& o) const {
+  return solvers::make_solver(name, context_, o);
+}
+
+pomdp::ParticleBelief PlannerKit::initial_belief(std::size_t particles, Rng& rng) const {
+  return pomdp::ParticleBelief::initial(*model_, particles, rng);
+}
+
+}  // namespace ropras3::planner::agent

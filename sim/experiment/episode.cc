@@ -1,0 +1,154 @@
+#include "sim/experiment/episode.h"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "planner/agent/kit.h"
+#include "planner/pomdp/belief.h"
+#include "sim/scenarios/scenario.h"
+
+namespace ropras3::sim::experiment {
+namespace pomdp = planner::pomdp;
+namespace solvers = planner::solvers;
+namespace agent = planner::agent;
+
+std::uint64_t episode_seed(std::uint64_t seed, int k) {
+  planner::Rng mix(seed * 0x9e3779b97f4a7c15ULL + std::uint64_t(k) + 1);
+  return mix();
+}
+
+namespace {
+
+// The true state as positions: robots, then the target (Drone Tag).
+Positions true_positions(const pomdp::Model& model, const pomdp::State& s) {
+  Positions out;
+  out.dims = model.robot_dims();
+  for (int r = 0; r < model.robots(); ++r) out.robots.push_back(model.robot_position(s, r));
+  if (model.tracks_target()) out.target = model.uncertain_position(s);
+  return out;
+}
+
+BeliefRecord belief_record(const pomdp::Model& model, const pomdp::ParticleBelief& b, int keep,
+                           planner::Rng& rng) {
+  const pomdp::BeliefSummary sum = b.summary(model);
+  BeliefRecord out;
+  out.mean = sum.mean;
+  out.spread = sum.spread;
+  out.entropy = sum.entropy;
+  out.ess = sum.ess;
+  out.of_target = model.tracks_target();
+  // An even sample of particles drawn by weight (what the video shows as the belief).
+  for (int i = 0; i < keep && b.size() > 0; ++i)
+    out.particles.push_back(model.uncertain_position(b.sample(rng)));
+  return out;
+}
+
+}  // namespace
+
+static EpisodeRecord episode_body(const world::World& world, const WorldPlanning& planning,
+                                  const EpisodeSettings& settings, std::uint64_t seed,
+                                  const EpisodeHooks& hooks) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  // Independent streams: the world's randomness (layout, start, slips, readings), the
+  // agent's (belief updates, recording) and the planner's seeds never share draws, so
+  // changing the planner does not change the world an episode faces.
+  planner::Rng root(seed);
+  planner::Rng world_rng = root.split(), agent_rng = root.split(), plan_seeds = root.split();
+
+  const scenarios::Scenario& scenario = scenarios::of(world);
+  physics::Environment env(world, scenario, settings.settle);
+  const planner::Scene scene = env.draw_scene(world_rng);
+  agent::KitOptions kit_options;
+  kit_options.heuristic = settings.heuristic;
+  kit_options.targets.epsilon = settings.epsilon;
+  const agent::PlannerKit kit(scene, planning.free(), planning.sbmp(), kit_options);
+  const pomdp::Model& model = kit.model();
+  auto solver = kit.make_solver(settings.planner);
+
+  env.reset(model, world_rng);
+  if (hooks.on_start) hooks.on_start(env.model(), env.data(), scene);
+  pomdp::ParticleBelief belief = kit.initial_belief(settings.particles, agent_rng);
+
+  EpisodeRecord record;
+  record.episode_seed = seed;
+  record.scenario = scene.params.scenario;
+  record.heuristic_used = kit.heuristic();
+  record.layout = scenario.layout(scene);
+  record.start = true_positions(model, env.state());
+
+  const double gamma = model.discount();
+  double discount = 1;
+  bool terminal = false;
+  double last_reward = 0;
+  const int n = model.robots();
+  record.max_steps = settings.max_steps > 0 ? std::min(settings.max_steps, scene.params.max_steps)
+                                            : scene.params.max_steps;
+  record.max_plans = settings.max_plans >= 0
+                         ? settings.max_plans
+                         : int(scene.params.extra_or("max_plans", 0, 0, 1e9, true));
+  record.replan_on_reading = settings.replan_on_reading >= 0
+                                 ? settings.replan_on_reading != 0
+                                 : scene.params.extra_or("replan_on_reading", 1, 0, 1, true) != 0;
+
+  while (!terminal && record.steps < record.max_steps) {
+    if (record.max_plans > 0 && record.plans >= record.max_plans) break;
+    const solvers::Plan plan = solver->plan(belief, settings.budget, plan_seeds());
+    ++record.plans;
+    record.sbmp_calls += plan.stats.sbmp_calls;
+    record.sbmp_failures += plan.stats.sbmp_failures;
+    record.plan_seconds += plan.stats.total_seconds;
+    if (plan.action.steps() == 0)
+      throw std::logic_error(solver->name() + " returned an empty macro action");
+    for (int k = 0; k < plan.action.steps() && !terminal && record.steps < record.max_steps; ++k) {
+      const std::span<const planner::Move> joint(&plan.action.moves[std::size_t(k) * n],
+                                                 std::size_t(n));
+      StepRecord step;
+      step.t = record.steps;
+      if (k == 0) step.plan = PlanRecord{plan.action, plan.stats};
+      step.action.assign(joint.begin(), joint.end());
+      step.belief = belief_record(model, belief, settings.recorded_particles, agent_rng);
+      physics::SubstepCallback substep;
+      if (hooks.on_substep)
+        substep = [&](const mjData& d) {
+          hooks.on_substep(env.model(), const_cast<mjData*>(&d), step);
+        };
+      const physics::TrueStep truth = env.step(joint, world_rng, substep);
+      belief.update(model, joint, truth.obs, agent_rng);
+
+      record.total_reward += truth.reward;
+      record.discounted_reward += discount * truth.reward;
+      discount *= gamma;
+      last_reward = truth.reward;
+      terminal = truth.terminal;
+      ++record.steps;
+
+      step.actual = truth.actual;
+      step.blocked = truth.blocked;
+      step.truth = true_positions(model, truth.state);
+      step.reward = truth.reward;
+      step.sim_time = env.data()->time;
+      step.obs = truth.obs;
+      if (hooks.on_step) hooks.on_step(env.model(), const_cast<mjData*>(env.data()), step);
+      record.trajectory.push_back(std::move(step));
+      if (record.replan_on_reading && truth.obs.reading) break;
+    }
+  }
+  const scenarios::Outcome outcome = terminal ? scenario.outcome(model, env.state(), last_reward)
+                                              : scenarios::Outcome{"unfinished", false};
+  if (hooks.on_end) hooks.on_end(env.model(), env.physics().mutable_data(), outcome.name);
+  record.outcome = outcome.name;
+  record.success = outcome.success;
+  record.sim_seconds = env.data()->time;
+  record.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return record;
+}
+
+EpisodeRecord run_episode(const world::World& world, const WorldPlanning& planning,
+                          const EpisodeSettings& settings, std::uint64_t seed,
+                          const EpisodeHooks& hooks) {
+  return world::naming_file(world,
+                            [&] { return episode_body(world, planning, settings, seed, hooks); });
+}
+
+}  // namespace ropras3::sim::experiment
