@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 #include "planner/pomdp/dronetag_model.h"
@@ -36,9 +37,39 @@ TargetSampler::TargetSampler(const pomdp::Model& model, pomdp::FreeSpace free, s
   if (goals_.empty() && kind_ != "drone")
     throw std::invalid_argument("sampling heuristic: the scene has no goal region");
   if (!free_.valid) throw std::invalid_argument("sampling heuristic: FreeSpace needs valid");
+  // One free point per region, found once (a fixed probe stream, so every solver agrees): the
+  // fallback when a draw finds none. An informative region without any free point (a landmark
+  // buried in an obstacle, or inside the danger keep-out) is dropped: aiming at its centre made
+  // every query to it an invalid-goal failure of the reference policy.
+  auto probe = [&](const Region& r, std::uint64_t i) -> std::optional<Eigen::Vector3d> {
+    Rng rng(0x7a26e7 + i);
+    for (int attempt = 0; attempt < 512; ++attempt) {
+      const Eigen::Vector3d p = draw_in(r, rng);
+      if (free_.valid(p)) return p;
+    }
+    return std::nullopt;
+  };
+  std::uint64_t i = 0;
+  for (const Region* g : goals_) {
+    const auto p = probe(*g, i++);
+    anchors_[g] = p ? *p : centre_of(*g);
+  }
+  std::vector<const Region*> kept;
+  for (const Region* r : informative_)
+    if (const auto p = probe(*r, i++)) {
+      anchors_[r] = *p;
+      kept.push_back(r);
+    }
+  informative_ = std::move(kept);
 }
 
-Eigen::Vector3d TargetSampler::point_in(const Region& r, Rng& rng) const {
+Eigen::Vector3d TargetSampler::centre_of(const Region& r) const {
+  Eigen::Vector3d c = r.center;
+  if (planar_) c.z() = model_.scene().robot.fixed_z;
+  return c;
+}
+
+Eigen::Vector3d TargetSampler::draw_in(const Region& r, Rng& rng) const {
   const Bounds& b = model_.scene().bounds;
   auto draw = [&] {
     Eigen::Vector3d local = Eigen::Vector3d::Zero();
@@ -67,13 +98,16 @@ Eigen::Vector3d TargetSampler::point_in(const Region& r, Rng& rng) const {
     if (planar_) p.z() = model_.scene().robot.fixed_z;
     return p;
   };
+  return draw();
+}
+
+Eigen::Vector3d TargetSampler::point_in(const Region& r, Rng& rng) const {
   for (int attempt = 0; attempt < 32; ++attempt) {
-    const Eigen::Vector3d p = draw();
+    const Eigen::Vector3d p = draw_in(r, rng);
     if (free_.valid(p)) return p;
   }
-  Eigen::Vector3d c = r.center;
-  if (planar_) c.z() = model_.scene().robot.fixed_z;
-  return c;
+  const auto it = anchors_.find(&r);
+  return it != anchors_.end() ? it->second : centre_of(r);
 }
 
 Eigen::Vector3d TargetSampler::free_point(Rng& rng) const {

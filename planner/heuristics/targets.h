@@ -4,19 +4,22 @@
 //  uniform  - a goal with probability goal_prob, else an informative region chosen uniformly;
 //  distance - a goal with probability goal_prob, else an informative region with probability
 //             inversely proportional to its distance from the robot (1 / (d + step));
-//  entropy  - a goal with probability 1 - H (H: the node's normalised belief entropy), else an
+//  entropy  - a goal with probability 1 - H (H: the node's uncertainty, pomdp::Uncertainty), else
+//  an
 //             informative region as `distance` does;
 //  drone    - Drone Tag: the drone nearest the particle's target heads for it, the others
 //             for uniformly sampled free positions.
 // Any of them with epsilon > 0: with probability epsilon every target is a uniformly sampled
 // free configuration instead (the paper's epsilon-exploration ablation).
 // Goal and informative targets are uniform points of the region that are free (rejection;
-// the region's centre when none is found). Informative regions are landmarks and lights.
+// a free point of the region found at construction when no draw is). Informative regions are
+// the landmarks and lights that have a free point at all.
 #pragma once
 
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "planner/pomdp/model.h"
@@ -51,6 +54,8 @@ class TargetSampler {
 
  private:
   const Region& informative_by_distance(const Eigen::Vector3d& p, Rng& rng) const;
+  Eigen::Vector3d draw_in(const Region& r, Rng& rng) const;  // uniform in r, free or not
+  Eigen::Vector3d centre_of(const Region& r) const;
   Eigen::Vector3d goal_or_informative(const Eigen::Vector3d& p, double goal_prob, bool by_dist,
                                       Rng& rng) const;
   const pomdp::Model& model_;
@@ -59,6 +64,7 @@ class TargetSampler {
   TargetOptions options_;
   bool planar_;
   std::vector<const Region*> goals_, informative_;
+  std::unordered_map<const Region*, Eigen::Vector3d> anchors_;
 };
 
 }  // namespace ropras3::planner::heuristics

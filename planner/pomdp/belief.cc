@@ -168,10 +168,10 @@ double Uncertainty::operator()(const Model& model, std::span<const State> partic
   return radius > 0 ? std::min(1.0, mean_distance / radius) : (mean_distance > 0 ? 1.0 : 0.0);
 }
 
-Uncertainty Uncertainty::for_params(const TaskParams& params) {
+Uncertainty Uncertainty::for_model(const Model& model) {
   Uncertainty u;
-  u.radius = params.extra_or("localisation_radius", 2 * params.step_size, 1e-9,
-                             std::numeric_limits<double>::infinity());
+  u.radius = model.params().extra_or("localisation_radius", model.default_localisation_radius(),
+                                     1e-9, std::numeric_limits<double>::infinity());
   return u;
 }
 
@@ -190,7 +190,7 @@ BeliefSummary ParticleBelief::summary(const Model& model) const {
   }
   s.spread = (m2 - s.mean.cwiseProduct(s.mean)).cwiseMax(0.0).cwiseSqrt();
   s.entropy = normalized_entropy(model);
-  s.uncertainty = Uncertainty::for_params(model.params())(model, particles_, weights_);
+  s.uncertainty = Uncertainty::for_model(model)(model, particles_, weights_);
   s.ess = effective_sample_size();
   return s;
 }

@@ -102,9 +102,9 @@ struct Uncertainty {
   double radius = 2.0;  // Spread: the distance counted as fully unsure (default: 2 steps)
   double operator()(const Model& model, std::span<const State> particles,
                     std::span<const double> weights = {}) const;
-  // The default for a scene: Spread with radius = the world's `localisation_radius`
-  // (params.extra), else twice the step size.
-  static Uncertainty for_params(const TaskParams& params);
+  // The default for a model: Spread with radius = the world's `localisation_radius`
+  // (params.extra), else the model's default_localisation_radius().
+  static Uncertainty for_model(const Model& model);
 };
 
 }  // namespace ropras3::planner::pomdp

@@ -55,6 +55,9 @@ class Model {
   Model& operator=(const Model&) = delete;
 
   virtual std::string name() const = 0;
+  // The belief spread counted as fully unsure by pomdp::Uncertainty when the world states no
+  // `localisation_radius` (see belief.h). Two steps unless a scenario needs another scale.
+  virtual double default_localisation_radius() const { return 2 * params().step_size; }
   int robots() const { return scene_.robot.count; }
   int robot_dims() const { return scene_.robot.dims; }
   int moves_per_robot() const { return 2 * robot_dims(); }

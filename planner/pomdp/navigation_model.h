@@ -16,6 +16,11 @@ class NavigationModel final : public Model {
   NavigationModel(const Scene& scene, FreeSpace free);
 
   std::string name() const override { return "navigation"; }
+  // Ten steps: a robot that slips for a hundred moves drifts several steps even between
+  // readings, so with two steps every belief that has left a landmark reads as fully unsure and
+  // the entropy heuristic sends nearly every proposal back to a landmark; the goal was seldom
+  // planned for (planner/README.md, "How unsure is the belief", gives the measurements).
+  double default_localisation_radius() const override { return 10 * params().step_size; }
   int state_dims() const override { return robot_dims(); }
   Eigen::Vector3d robot_position(const State& s, int r) const override;
   void set_robot_position(State& s, int, const Eigen::Vector3d& p) const override {

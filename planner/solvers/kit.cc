@@ -16,7 +16,7 @@ PlannerKit::PlannerKit(const Scene& scene, pomdp::FreeSpace free, PlanFn sbmp, K
   if (kind.empty()) kind = m.name() == "dronetag" ? "drone" : "entropy";
   context_.model = model_.get();
   context_.sbmp = std::move(sbmp);
-  context_.uncertainty = pomdp::Uncertainty::for_params(m.params());
+  context_.uncertainty = pomdp::Uncertainty::for_model(m);
   context_.uncertainty.measure = options.uncertainty;
   // The world (or run --set) may choose the measure: 0 spread, 1 the normalised entropy.
   if (const auto it = m.params().extra.find("uncertainty_measure"); it != m.params().extra.end())

@@ -45,6 +45,8 @@ inline Scene small_maze() {
   s.params.scenario = "navigation";
   s.params.step_size = 1.0;
   s.params.max_steps = 200;
+  // A fifth of a real maze's size, so a fifth of navigation's default radius (ten steps).
+  s.params.extra["localisation_radius"] = 2;
   s.boxes.push_back(make_box({10, 6.5, 0.5}, {0.5, 7, 0.5}));
   s.regions.push_back(make_region(RegionKind::Landmark, {8, 15, 0.5}, {1.6, 1.6, 0.5}));
   s.regions.push_back(make_region(RegionKind::Danger, {13, 8, 0.5}, {1.6, 2.6, 0.5}));

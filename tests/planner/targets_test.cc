@@ -240,7 +240,8 @@ TEST(Targets, EpsilonGivesTheWholeTeamFreeConfigurations) {
 // ---- The entropy heuristic's H --------------------------------------------------------------
 
 // H is the spread measure: the weighted mean distance of the particles from their weighted
-// coordinate-wise median, over the localisation radius (default two steps), capped at 1.
+// coordinate-wise median, over the localisation radius (the small maze states two steps), capped
+// at 1.
 TEST(Targets, EntropyHeuristicsHIsTheSpreadOverTheLocalisationRadius) {
   Scene scene = testing::small_maze();
   auto kit_for = [](const Scene& s) {
@@ -272,6 +273,52 @@ TEST(Targets, EntropyHeuristicsHIsTheSpreadOverTheLocalisationRadius) {
   const solvers::PlannerKit old = kit_for(scene);
   EXPECT_DOUBLE_EQ(old.context().uncertainty(old.model(), ps),
                    pomdp::normalized_entropy(old.model(), ps, {}, 0));
+}
+
+// A landmark with no free point (here buried in the wall block) is never proposed: aiming at
+// its centre made every reference query to it an invalid-goal failure. The others keep their
+// documented equal shares.
+TEST(Targets, ALandmarkWithNoFreePointIsNeverProposed) {
+  Field f;
+  f.scene.regions.push_back(make_region(RegionKind::Landmark, {20, 4, 0.5}, {1, 1, 0.5}));
+  f.free = testing::box_free_space(f.scene, 0.2);
+  f.model = std::make_unique<pomdp::NavigationModel>(f.scene, f.free);
+  ASSERT_FALSE(f.free.valid({20, 4, 0.5}));
+  constexpr int kN = 20000;
+  const TargetSampler t = f.sampler("uniform", {0.25, 0});
+  Rng rng(3);
+  std::vector<Eigen::Vector3d> out;
+  std::array<double, 5> s{};
+  for (int i = 0; i < kN; ++i) {
+    t.sample(at(kRobot.x(), kRobot.y()), 0.0, rng, out);
+    ASSERT_TRUE(f.free.valid(out[0])) << out[0].transpose();
+    s[f.region_of(out[0])] += 1.0 / kN;
+  }
+  EXPECT_NEAR(s[0], 0.25, 0.015);
+  for (int i = 1; i <= 3; ++i) EXPECT_NEAR(s[i], 0.25, 0.015) << "landmark " << i;
+  EXPECT_EQ(s[4], 0);  // nothing in the buried landmark (region_of counts it as none)
+}
+
+// Without a world entry the radius is the model's own: ten steps for navigation (long slipping
+// paths), two for Light-Dark and Drone Tag. On a real maze's two spawns 24 m apart the belief
+// is fully unsure at the default.
+TEST(Targets, TheDefaultLocalisationRadiusIsTheScenarios) {
+  Scene maze = testing::small_maze();
+  maze.params.extra.erase("localisation_radius");
+  maze.params.step_size = 0.5;
+  const pomdp::FreeSpace free = testing::box_free_space(maze);
+  const auto nav = pomdp::make_model(maze, free);
+  EXPECT_DOUBLE_EQ(pomdp::Uncertainty::for_model(*nav).radius, 5.0);
+  std::vector<pomdp::State> split;
+  for (int i = 0; i < 50; ++i) split.push_back(at(3, 1 + 0.01 * i));
+  for (int i = 0; i < 50; ++i) split.push_back(at(3, 25 + 0.01 * i));
+  maze.params.step_size = 1;
+  const auto nav1 = pomdp::make_model(maze, free);
+  EXPECT_DOUBLE_EQ(pomdp::Uncertainty::for_model(*nav1)(*nav1, split), 1.0);
+  Scene ld = testing::lightdark();
+  ld.params.extra.erase("localisation_radius");
+  const auto light = pomdp::make_model(ld, testing::box_free_space(ld));
+  EXPECT_DOUBLE_EQ(pomdp::Uncertainty::for_model(*light).radius, 2 * ld.params.step_size);
 }
 
 }  // namespace

@@ -67,8 +67,12 @@ void run_gate(const Gate& g) {
 // (bounds 8 m beyond the draw box, draw_xlo .. draw_yhi) and the same command gives 25/30 (83 %),
 // mean total reward 63.54, 31 steps: one episode enters the light, the others search for the
 // goal by its feedback, and the five failures are timeouts whose start lay 1.8-3.2 from its mean.
+// Re-measured 2026-12-17 with the planner-fidelity fixes of issue 12 (the spread as the
+// belief's uncertainty, observation keys on the lattice, the keep-out band escape, the new
+// motion core): 29/30 (97 %), mean total reward 89.89, 34 steps; 27 of the 30 episodes enter
+// the light and get a reading before heading for the goal, the one failure is a timeout.
 TEST(ClosedLoop, LightDarkRopRas3) {
-  run_gate({"lightdark", 30, 200, 500, 2026, 25, 63.5 - 0.05});
+  run_gate({"lightdark", 30, 200, 500, 2026, 29, 89.89 - 0.05});
 }
 
 // Measured 2026-12-16 on the 2-core AMD EPYC dev machine, on the corridor maze (then
