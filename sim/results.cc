@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "sim/stats.h"
+
 namespace ropras3::sim {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -135,6 +137,7 @@ struct Row {
   int n = 0, successes = 0;
   double reward_sum = 0, reward_sq = 0, steps_sum = 0, plans_sum = 0;
   long sbmp_calls = 0, sbmp_failures = 0;
+  double simulations = 0, plans_with_stats = 0;  // over the trajectories' plan records
 };
 
 std::string budget_text(const json& b) {
@@ -169,16 +172,24 @@ std::string format_report(const std::vector<json>& records, ReportFormat format)
     row.plans_sum += r.value("plans", 0);
     row.sbmp_calls += r.value("sbmp_calls", 0L);
     row.sbmp_failures += r.value("sbmp_failures", 0L);
+    // Simulations per plan, so a row planned at a time budget can be re-run at a fixed --sims.
+    if (const auto t = r.find("trajectory"); t != r.end() && t->is_array())
+      for (const json& step : *t)
+        if (const auto plan = step.find("plan");
+            plan != step.end() && plan->is_object() && plan->contains("simulations")) {
+          row.simulations += plan->value("simulations", 0.0);
+          row.plans_with_stats += 1;
+        }
   }
   std::ostringstream out;
   const bool md = format == ReportFormat::Markdown;
   if (md) {
-    out << "| world | planner | heuristic | budget | runs | # episodes | success % | E[total "
-           "reward] (std err) | steps | ref. policy fail % |\n";
-    out << "|---|---|---|---|---:|---:|---:|---:|---:|---:|\n";
+    out << "| world | planner | heuristic | budget | sims/plan | runs | # episodes | success % "
+           "[95 % CI] | E[total reward] (std err) | steps | ref. policy fail % |\n";
+    out << "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
   } else {
-    out << "world,planner,heuristic,budget,runs,episodes,success_pct,mean_reward,reward_stderr,"
-           "steps,ref_fail_pct\n";
+    out << "world,planner,heuristic,budget,sims_per_plan,runs,episodes,success_pct,success_lo_pct,"
+           "success_hi_pct,mean_reward,reward_stderr,steps,ref_fail_pct\n";
   }
   for (const auto& [key, r] : rows) {
     const double n = r.n;
@@ -187,15 +198,20 @@ std::string format_report(const std::vector<json>& records, ReportFormat format)
     const double se = std::sqrt(var / n);
     const double fail =
         r.sbmp_calls > 0 ? 100.0 * double(r.sbmp_failures) / double(r.sbmp_calls) : 0.0;
+    const Interval ci = wilson_interval(r.successes, r.n);
+    const double sims = r.plans_with_stats > 0 ? r.simulations / r.plans_with_stats : 0.0;
     if (md) {
       out << fmt::format(
-          "| {} | {} | {} | {} | {} | {:.0f} | {:.0f} | {:.1f} ({:.1f}) | {:.0f} | {:.1f} |\n",
-          r.world, r.planner, r.heuristic, r.budget, r.n, r.plans_sum / n, 100.0 * r.successes / n,
-          mean, se, r.steps_sum / n, fail);
+          "| {} | {} | {} | {} | {:.0f} | {} | {:.0f} | {:.0f} [{:.0f}, {:.0f}] | {:.1f} ({:.1f}) "
+          "| "
+          "{:.0f} | {:.1f} |\n",
+          r.world, r.planner, r.heuristic, r.budget, sims, r.n, r.plans_sum / n,
+          100.0 * r.successes / n, 100 * ci.lo, 100 * ci.hi, mean, se, r.steps_sum / n, fail);
     } else {
-      out << fmt::format("{},{},{},{},{},{:.2f},{:.2f},{:.3f},{:.3f},{:.2f},{:.2f}\n", r.world,
-                         r.planner, r.heuristic, r.budget, r.n, r.plans_sum / n,
-                         100.0 * r.successes / n, mean, se, r.steps_sum / n, fail);
+      out << fmt::format(
+          "{},{},{},{},{:.1f},{},{:.2f},{:.2f},{:.2f},{:.2f},{:.3f},{:.3f},{:.2f},{:.2f}\n",
+          r.world, r.planner, r.heuristic, r.budget, sims, r.n, r.plans_sum / n,
+          100.0 * r.successes / n, 100 * ci.lo, 100 * ci.hi, mean, se, r.steps_sum / n, fail);
     }
   }
   return out.str();
