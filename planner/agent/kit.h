@@ -4,7 +4,7 @@
 // threads share one kit and each makes its own solver from it.
 //
 //   // the motion core's checks, and RRT-Connect on keepout_scene(scene) as the SBMP
-//   agent::MotionWiring w = agent::wire_motion(scene, motion::reference_rrt_settings(scene));
+//   agent::MotionWiring w = agent::wire_motion(scene, motion::reference_settings(scene));
 //   agent::PlannerKit kit(scene, w.free, w.sbmp, {.heuristic = "entropy"});
 //   auto solver = kit.make_solver("rop");             // one per thread
 //   auto belief = kit.initial_belief(1000, rng);

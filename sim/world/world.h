@@ -1,4 +1,4 @@
-// sim::World: one MJCF world file, loaded, checked against the world-file contract
+// sim::world::World: one MJCF world file, loaded, checked against the world-file contract
 // (../shared/DESIGN.md) and described for both sides of the testbed.
 //
 // The environment steps `model()` (shared, never modified) and drives the robots through the

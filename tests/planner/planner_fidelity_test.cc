@@ -1,5 +1,5 @@
 // The planner-fidelity fixes (issue #12), one test per defect: each fails on the code before
-// its fix and passes after it. The scenes are the small hand-made ones of pomdp_scenes.h.
+// its fix and passes after it. The scenes are the small hand-made ones of scene_builder.h.
 #include <gtest/gtest.h>
 
 #include <algorithm>
