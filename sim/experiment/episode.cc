@@ -90,9 +90,13 @@ static EpisodeRecord episode_body(const world::World& world, const WorldPlanning
                                  ? settings.replan_on_reading != 0
                                  : scene.params.extra_or("replan_on_reading", 1, 0, 1, true) != 0;
 
+  const solvers::Budget budget = settings.budget.seconds > 0 || settings.budget.simulations > 0
+                                     ? settings.budget
+                                     : solvers::Budget::time(scenarios::plan_seconds(world));
+
   while (!terminal && record.steps < record.max_steps) {
     if (record.max_plans > 0 && record.plans >= record.max_plans) break;
-    const solvers::Plan plan = solver->plan(belief, settings.budget, plan_seeds());
+    const solvers::Plan plan = solver->plan(belief, budget, plan_seeds());
     ++record.plans;
     record.sbmp_calls += plan.stats.sbmp_calls;
     record.sbmp_failures += plan.stats.sbmp_failures;

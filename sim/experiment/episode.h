@@ -32,7 +32,9 @@ struct EpisodeSettings {
   std::string planner = "rop";
   std::string heuristic;  // empty: the scenario's default
   double epsilon = 0;     // epsilon-exploration of the sampling heuristic
-  planner::solvers::Budget budget = planner::solvers::Budget::time(1.0);
+  // Per planning call. Unset (neither seconds nor simulations): the world's planning time,
+  // its <custom> plan_seconds, else its scenario's (Light-Dark 0.1 s, others 1 s).
+  planner::solvers::Budget budget;
   std::size_t particles = 1000;
   int recorded_particles = 32;  // particles kept per step in the record (for rendering)
   int max_plans = -1;  // > 0: stop after this many planning calls; 0: never; < 0: the world's

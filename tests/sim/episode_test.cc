@@ -123,6 +123,19 @@ TEST(Episode, DroneTagExecutesWholeMacroActionsDespiteReadings) {
   EXPECT_TRUE(cut) << "replanning on readings cuts a macro action short";
 }
 
+// With no budget given, a batch plans for its world's time: Light-Dark's 0.1 s (the paper's),
+// 1 s elsewhere; a budget given is kept.
+TEST(Batch, AnUnsetBudgetIsTheWorldsPlanningTime) {
+  BatchSettings s;
+  s.world = world_path("lightdark");
+  EXPECT_DOUBLE_EQ(Batch(s).settings().episode.budget.seconds, 0.1);
+  s.world = world_path("maze2d");
+  EXPECT_DOUBLE_EQ(Batch(s).settings().episode.budget.seconds, 1.0);
+  s.episode.budget = planner::solvers::Budget::sims(7);
+  EXPECT_EQ(Batch(s).settings().episode.budget.simulations, 7);
+  EXPECT_EQ(Batch(s).settings().episode.budget.seconds, 0);
+}
+
 TEST(Batch, InterruptedRunResumesWithoutDuplicates) {
   const fs::path out =
       fs::temp_directory_path() / ("ropras3_batch_" + std::to_string(::getpid()) + ".jsonl");
