@@ -11,7 +11,11 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 jobs=$(nproc 2>/dev/null || echo 2)
 
 bash "$here/tools/setup.sh" --werror
-ctest --test-dir "$here/build" -j "$jobs" --output-on-failure --timeout 900
+ctest --test-dir "$here/build" -j "$jobs" --output-on-failure --timeout 900 -LE regression
+# The gates one at a time: each runs its episodes on two threads itself, and two gates side by
+# side on two cores would double each one's wall time (the corridor maze's 20 episodes take
+# about 9 minutes alone).
+ctest --test-dir "$here/build" -j 1 --output-on-failure --timeout 2400 -L regression
 
 bash "$here/tools/setup.sh" --werror --sanitize
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:halt_on_error=1"

@@ -80,10 +80,46 @@ TEST(ClosedLoop, LightDarkRopRas3) {
 // --layout corridors`), with moves stepping from the robot's setpoint:
 //   ropras3 run --world maze2d_corridors --sims 200 --episodes 10 --seed 2026   (1000 particles)
 //   -> 7/10 successes (70 %), mean total reward 289.7, 303 steps (paper, 1 s per plan: 100 %,
-//   761). The three failures end in a danger zone. The episodes took 362 s in all; the gate
-//   took 228 s and 282 s in two fresh-machine ctest runs beside the other tests.
+//   761). The three failures end in a danger zone.
+// Doubled 2026-12-17 (issue 12): ten episodes cannot tell a change from noise (the fixed
+// planner's first ten gave 7/10 again with 286.8, its next ten 8/10), so the gate runs 20
+// episodes, and its thresholds are the planner *before* the fixes on those 20 (the same
+// command with --episodes 20, at commit 62fc8e7): 15/20 (75 %), mean total reward 362.46, 375
+// steps; all five failures in a danger zone. The fixed planner: 15/20, 368.44, 316 steps (its
+// five failures also in danger zones). An episode took about 130 s of wall time on the loaded
+// machine (four jobs on two cores), about 55 s on a quiet one.
 TEST(ClosedLoop, Maze2dCorridorsRopRas3) {
-  run_gate({"maze2d_corridors", 10, 200, 1000, 2026, 7, 289.7 - 0.05});
+  run_gate({"maze2d_corridors", 20, 200, 1000, 2026, 15, 362.46 - 0.05});
+}
+
+// Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded), on the Figure 1(b) maze
+// (worlds/maze2d.xml, no planner entries) with the fixes of issue 12:
+//   ropras3 run --world maze2d --sims 200 --episodes 10 --seed 2026   (1000 particles)
+//   -> 6/10 successes (60 %), mean total reward 270.7, 493 steps: 5 of 6 from the northern
+//   spawn, 1 of 4 from the southern; failures two danger zones, two timeouts (before the fixes,
+//   the same command: 5/10, 261.5, 585 steps, four timeouts; paper, 1 s per plan: 100 %).
+TEST(ClosedLoop, Maze2dFigure1bRopRas3) {
+  run_gate({"maze2d", 10, 200, 1000, 2026, 6, 270.7 - 0.05});
+}
+
+// Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded), with the planner-fidelity
+// fixes of issue 12 (the localisation radius ten steps, navigation's default):
+//   ropras3 run --world random3d_1 --sims 100 --episodes 20 --seed 1   (1000 particles)
+//   -> 16/20 successes (80 %), mean total reward 519.3, 407 steps (before the fixes, the same
+//   command: 7/20, -150.2; paper, 1 s per plan: 50 % entropy, 60 % uniform). The four failures:
+//   two danger zones, two timeouts. The 20 episodes took 52 s of wall time on one core.
+TEST(ClosedLoop, Random3d1RopRas3) {
+  run_gate({"random3d_1", 20, 100, 1000, 1, 16, 519.3 - 0.05});
+}
+
+// Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded): Drone Tag replans when a
+// macro action ends and values leaves by the pursuit estimate (issue 12, defect 6):
+//   ropras3 run --world dronetag --sims 1000 --episodes 20 --seed 1   (1000 particles)
+//   -> 14/20 captures (70 %), mean total reward 338.6, 114 steps, 23 plans (before the fixes,
+//   the same command: 10/20, 239.0, 36 plans; paper, 1 s per plan: 89 %, 423). The six
+//   failures run out of the 40 planning calls. The 20 episodes took 55 s on one core.
+TEST(ClosedLoop, DroneTagRopRas3) {
+  run_gate({"dronetag", 20, 1000, 1000, 1, 14, 338.6 - 0.05});
 }
 
 }  // namespace
