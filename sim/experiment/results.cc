@@ -37,7 +37,21 @@ std::string describe_mismatch(const json& have, const json& want) {
 
 }  // namespace
 
+namespace {
+// Results files are regular files: a device (/dev/zero, /dev/full) or a FIFO would be read or
+// written without end.
+void require_regular(const std::string& path, const char* what) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!ec && fs::exists(st) && !fs::is_regular_file(st))
+    throw std::runtime_error(
+        fmt::format("{} '{}' is not a regular file (a device, FIFO or folder); {}", what, path,
+                    "name a results file (JSON lines)"));
+}
+}  // namespace
+
 std::vector<json> read_results(const std::string& path) {
+  require_regular(path, "results file");
   std::ifstream in(path);
   if (!in)
     throw std::runtime_error(
@@ -64,8 +78,11 @@ ResultsFile::ResultsFile(std::string path, json identity)
   const fs::path p(path_);
   std::error_code ec;
   if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
+  require_regular(path_, "--out");
   if (fs::exists(p)) {
-    // Keep every complete line; drop a partial last line left by a killed run.
+    // Keep every complete line; drop a partial last line left by a killed run — but only
+    // once every complete line is a record of this run and the partial line starts like one,
+    // so a file that is not ours is never cut.
     std::string text;
     {
       std::ifstream in(path_, std::ios::binary);
@@ -75,7 +92,6 @@ ResultsFile::ResultsFile(std::string path, json identity)
     }
     const std::size_t last_newline = text.rfind('\n');
     const std::size_t complete = last_newline == std::string::npos ? 0 : last_newline + 1;
-    if (complete < text.size()) fs::resize_file(p, complete);
     std::istringstream lines(text.substr(0, complete));
     std::string line;
     int n = 0;
@@ -95,6 +111,15 @@ ResultsFile::ResultsFile(std::string path, json identity)
             "{} holds a different run ({}); use another --out to keep both", path_, why));
       done_.insert(rec.at("episode").get<int>());
       existing_.push_back(std::move(rec));
+    }
+    if (complete < text.size()) {
+      const std::size_t start = text.find_first_not_of(" \t", complete);
+      if (start != std::string::npos && text[start] != '{')
+        throw std::runtime_error(
+            fmt::format("{}:{}: not a JSON record (an unfinished line that is not one either); "
+                        "use another --out",
+                        path_, n + 1));
+      fs::resize_file(p, complete);
     }
   }
   // Probe writability now, before any episode runs.

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 namespace ropras3::sim::experiment {
 namespace {
@@ -60,6 +62,41 @@ TEST(ResultsFile, RefusesADifferentRun) {
     EXPECT_NE(std::string(e.what()).find("--out"), std::string::npos) << e.what();
   }
   EXPECT_EQ(read_results(p.string()).size(), 1u) << "existing results stay intact";
+}
+
+std::string contents(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// A file that is not a results file, given as --out, is refused and left as it was: it used to
+// be cut to its last newline before its first line was checked ("a\nb" became "a\n"; a
+// one-line note without a newline was erased and the run went on).
+TEST(ResultsFile, AFileThatIsNotOursIsRefusedUntouched) {
+  for (const std::string& text : {std::string("a\nb"), std::string("my notes"),
+                                  std::string(R"({"episode": 0, "planner": "rop"})") + "\nnotes"}) {
+    SCOPED_TRACE(text);
+    const fs::path p = temp_file("notes.txt");
+    { std::ofstream(p, std::ios::binary) << text; }
+    EXPECT_THROW(ResultsFile(p.string(), identity()), std::runtime_error);
+    EXPECT_EQ(contents(p), text);
+  }
+}
+
+// Devices and FIFOs are never read or written as results: /dev/zero has no end and no newline,
+// /dev/full takes nothing.
+TEST(ResultsFile, DevicesAreRefusedByName) {
+  for (const char* dev : {"/dev/zero", "/dev/full", "/dev/null"}) {
+    SCOPED_TRACE(dev);
+    try {
+      ResultsFile f(dev, identity());
+      FAIL() << "expected a refusal";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(dev), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(read_results(dev), std::runtime_error);
+  }
 }
 
 TEST(ResultsFile, UnwritablePathIsAClearError) {

@@ -3,6 +3,9 @@
 // with ROP-RaS3.
 #include <fmt/format.h>
 
+#include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -56,7 +59,11 @@ int run(RunArgs a) {
   if (a.sims < 0) throw std::invalid_argument("--sims must be > 0");
   if (a.episodes <= 0) throw std::invalid_argument("--episodes must be > 0");
   if (a.particles == 0) throw std::invalid_argument("--particles must be > 0");
-  if (a.epsilon < 0 || a.epsilon > 1) throw std::invalid_argument("--epsilon must be in [0, 1]");
+  // Written so that NaN fails too (every comparison with NaN is false).
+  if (!(a.epsilon >= 0 && a.epsilon <= 1))
+    throw std::invalid_argument("--epsilon must be in [0, 1]");
+  if (a.budget != 0 && !(std::isfinite(a.budget) && a.budget > 0))
+    throw std::invalid_argument("--budget must be a finite number of seconds > 0");
 
   sim::experiment::BatchSettings s;
   s.world = sim::world::resolve_world_file(a.world);
@@ -141,8 +148,19 @@ void add_run(CLI::App& app) {
   cmd->add_option("--episodes", a->episodes, "number of episodes")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  // CLI11 would wrap "-1" and saturate 2^64 into 2^64 - 1: parse the whole text exactly.
+  const CLI::Validator whole_u64(
+      [](std::string& text) -> std::string {
+        std::uint64_t v = 0;
+        const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (r.ec != std::errc() || r.ptr != text.data() + text.size())
+          return "must be a whole number from 0 to 18446744073709551615, not '" + text + "'";
+        return {};
+      },
+      "UINT64");
   cmd->add_option("--seed", a->seed, "base seed; episode k uses a seed derived from it")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole_u64);
   cmd->add_option("--jobs", a->jobs, "episodes in parallel (default: all cores)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", a->out,
@@ -152,7 +170,8 @@ void add_run(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--max-plans", a->max_plans,
                   "stop an episode after this many planning calls (0: no cap; default: the world's "
-                  "max_plans, 40 in Drone Tag, else none)");
+                  "max_plans, 40 in Drone Tag, else none)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--set", a->set,
                   "NAME=VALUE: set an optional <custom> entry of the world for this run (planner "
                   "and scenario knobs, worlds/README.md), as if the file had it; repeatable. "
