@@ -15,7 +15,6 @@
 //   build/bin/bench_motion --worlds DIR          # the worlds of another folder
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
-#include <time.h>
 
 #include <algorithm>
 #include <cmath>
@@ -29,6 +28,7 @@
 
 #include "bench/bench_motion_ompl.h"
 #include "bench/bench_motion_problems.h"
+#include "planner/cpu_clock.h"
 #include "planner/motion/scalar_checker.h"
 
 namespace bench {
@@ -42,10 +42,9 @@ constexpr int kSims = 150;       // simulations of the recording plans
 constexpr int kMacroSteps = 10;  // the POMDP's macro-action length
 constexpr int kChecks = 4000;    // states and motions per checker measurement
 
+// The planning thread's CPU clock, the one the planner's budgets use.
 double cpu_now() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+  return ropras3::planner::thread_cpu_seconds();
 }
 
 std::string loadavg() {

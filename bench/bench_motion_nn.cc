@@ -11,7 +11,6 @@
 // (bench_motion_kd_forest.h), nanoflann 1.4's dynamic k-d index (Debian's libnanoflann-dev;
 // the same logarithmic design, double keys) and a plain double brute-force scan.
 #include <benchmark/benchmark.h>
-#include <time.h>
 
 #include <cmath>
 #include <limits>
@@ -21,6 +20,7 @@
 #include <vector>
 
 #include "bench/bench_motion_kd_forest.h"
+#include "planner/cpu_clock.h"
 #include "planner/motion/nearest.h"
 #include "planner/random.h"
 
@@ -30,10 +30,9 @@ using ropras3::planner::Rng;
 using ropras3::planner::motion::KdTree;
 using ropras3::planner::motion::NearestNeighbors;
 
+// The planning thread's CPU clock, the one the planner's budgets use.
 double cpu_now() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+  return ropras3::planner::thread_cpu_seconds();
 }
 
 // The points of a tree grown outwards in a box of side 50, and random queries over the box.

@@ -94,10 +94,8 @@ bool MoveLattice::cell_of(const Eigen::Vector3d& p, std::array<int, 3>& base) co
   return true;
 }
 
-int MoveLattice::corner_component(const Eigen::Vector3d& p) const {
-  std::array<int, 3> base;
-  if (!usable() || !cell_of(p, base)) return -1;
-  int comp = -1;
+int MoveLattice::corners_in_grid(const std::array<int, 3>& base, std::array<int, 8>& out) const {
+  int found = 0;
   for (int corner = 0; corner < (1 << dims_); ++corner) {
     std::array<int, 3> c = base;
     bool inside = true;
@@ -105,8 +103,19 @@ int MoveLattice::corner_component(const Eigen::Vector3d& p) const {
       c[a] += corner >> a & 1;
       inside = inside && c[a] >= 0 && c[a] < n_[a];
     }
-    if (!inside) continue;
-    const int k = comp_[std::size_t(index(c))];
+    if (inside) out[std::size_t(found++)] = index(c);
+  }
+  return found;
+}
+
+int MoveLattice::corner_component(const Eigen::Vector3d& p) const {
+  std::array<int, 3> base;
+  if (!usable() || !cell_of(p, base)) return -1;
+  std::array<int, 8> corners;
+  const int n = corners_in_grid(base, corners);
+  int comp = -1;
+  for (int i = 0; i < n; ++i) {
+    const int k = comp_[std::size_t(corners[std::size_t(i)])];
     if (k < 0) continue;
     if (comp >= 0 && k != comp) return -1;
     comp = k;
@@ -117,16 +126,11 @@ int MoveLattice::corner_component(const Eigen::Vector3d& p) const {
 int MoveLattice::attach(const Eigen::Vector3d& p, std::array<int, 8>& out) const {
   std::array<int, 3> base;
   if (!usable() || !cell_of(p, base)) return 0;
+  std::array<int, 8> corners;
+  const int n = corners_in_grid(base, corners);
   int found = 0;
-  for (int corner = 0; corner < (1 << dims_); ++corner) {
-    std::array<int, 3> c = base;
-    bool inside = true;
-    for (int a = 0; a < dims_; ++a) {
-      c[a] += corner >> a & 1;
-      inside = inside && c[a] >= 0 && c[a] < n_[a];
-    }
-    if (!inside) continue;
-    const int v = index(c);
+  for (int i = 0; i < n; ++i) {
+    const int v = corners[std::size_t(i)];
     if (comp_[std::size_t(v)] < 0) continue;
     // A corner p already sits on needs no motion (and duplicates are skipped).
     if (std::find(out.begin(), out.begin() + found, v) != out.begin() + found) continue;

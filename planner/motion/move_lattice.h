@@ -58,6 +58,8 @@ class MoveLattice {
   int index(const std::array<int, 3>& i) const { return (i[2] * n_[1] + i[1]) * n_[0] + i[0]; }
   std::array<int, 3> coords(int node) const;
   bool cell_of(const Eigen::Vector3d& p, std::array<int, 3>& base) const;
+  // The indices of the cell corners of `base` that lie in the grid (at most 2^dims).
+  int corners_in_grid(const std::array<int, 3>& base, std::array<int, 8>& out) const;
 
   const SimdChecker* checker_ = nullptr;
   double resolution_ = 0;

@@ -1,10 +1,10 @@
 #include "planner/motion/rrt_connect.h"
 
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+
+#include "planner/cpu_clock.h"
 
 namespace ropras3::planner::motion {
 
@@ -29,11 +29,7 @@ const char* to_string(PlanStatus s) {
 }
 
 double now_seconds(PhaseClock clock) {
-  if (clock == PhaseClock::ThreadCpu) {
-    timespec t;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-  }
+  if (clock == PhaseClock::ThreadCpu) return thread_cpu_seconds();  // the budgets' clock
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 

@@ -24,12 +24,7 @@ using testing::Bandit;
 using testing::BanditLeaf;
 using testing::SbmpQuery;
 
-pomdp::State at(double x, double y) {
-  pomdp::State s;
-  s.x[0] = x;
-  s.x[1] = y;
-  return s;
-}
+using testing::at;
 
 bool in_kind(const Scene& scene, RegionKind kind, const Eigen::Vector3d& p) {
   return pomdp::rules::in_any(scene.regions_of(kind), p, true);

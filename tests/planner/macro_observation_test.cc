@@ -15,12 +15,7 @@ using scenarios::DroneTagModel;
 using scenarios::NavigationModel;
 using testing::make_region;
 
-State at(double x, double y) {
-  State s;
-  s.x[0] = x;
-  s.x[1] = y;
-  return s;
-}
+using testing::at;
 
 MacroAction repeat(Move m, int n) {
   return {1, std::vector<Move>(std::size_t(n), m)};

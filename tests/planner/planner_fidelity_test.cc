@@ -21,13 +21,7 @@
 namespace ropras3::planner {
 namespace {
 
-pomdp::State at(double x, double y, double z = 0) {
-  pomdp::State s;
-  s.x[0] = x;
-  s.x[1] = y;
-  s.x[2] = z;
-  return s;
-}
+using testing::at;
 
 bool rules_in_goal(const Scene& scene, const Eigen::Vector3d& p) {
   return pomdp::rules::in_any(scene.regions_of(RegionKind::Goal), p, true);

@@ -12,12 +12,7 @@ namespace ropras3::planner::pomdp {
 namespace {
 using namespace planner::scenarios;
 
-State at(double x, double y) {
-  State s;
-  s.x[0] = x;
-  s.x[1] = y;
-  return s;
-}
+using testing::at;
 
 // A discretised Light-Dark: the prior is a distribution over a grid of cells around the
 // light's edge; after one east move and a reading, the particle posterior must match the

@@ -13,13 +13,7 @@ namespace ropras3::planner::pomdp {
 namespace {
 using namespace planner::scenarios;
 
-State at(double x, double y, double z = 0) {
-  State s;
-  s.x[0] = x;
-  s.x[1] = y;
-  s.x[2] = z;
-  return s;
-}
+using testing::at;
 
 TEST(NavigationModel, MoveIntoWallStaysInPlace) {
   Scene scene = testing::small_maze();

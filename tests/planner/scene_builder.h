@@ -15,6 +15,16 @@
 
 namespace ropras3::planner::testing {
 
+// A state whose first position is (x, y, z) and everything else default: the tests' one way to
+// write a particle or a true state by hand.
+inline pomdp::State at(double x, double y, double z = 0) {
+  pomdp::State s;
+  s.x[0] = x;
+  s.x[1] = y;
+  s.x[2] = z;
+  return s;
+}
+
 // ---- Pieces ----------------------------------------------------------------------------------
 
 // A region named after its kind ("landmark", "danger", …); rename it when names matter.

@@ -24,12 +24,7 @@ namespace {
 using testing::make_box;
 using testing::make_region;
 
-pomdp::State at(double x, double y) {
-  pomdp::State s;
-  s.x[0] = x;
-  s.x[1] = y;
-  return s;
-}
+using testing::at;
 
 // 40 x 20, unit steps, a wall block at x 18..22, y 0..8; a goal and three landmarks, 2 x 2
 // each, at distances 3, sqrt(34) and sqrt(386) from the robot at (10, 10).

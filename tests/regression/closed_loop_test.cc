@@ -86,8 +86,8 @@ TEST(ClosedLoop, LightDarkRopRas3) {
 // episodes, and its thresholds are the planner *before* the fixes on those 20 (the same
 // command with --episodes 20, at commit 62fc8e7): 15/20 (75 %), mean total reward 362.46, 375
 // steps; all five failures in a danger zone. The fixed planner: 15/20, 368.44, 316 steps (its
-// five failures also in danger zones). An episode took about 130 s of wall time on the loaded
-// machine (four jobs on two cores), about 55 s on a quiet one.
+// five failures also in danger zones). The gate took 386 s in a fresh-machine run of
+// tools/test.sh and 934 s beside other work at load 5-8.
 TEST(ClosedLoop, Maze2dCorridorsRopRas3) {
   run_gate({"maze2d_corridors", 20, 200, 1000, 2026, 15, 362.46 - 0.05});
 }
