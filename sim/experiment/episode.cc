@@ -50,10 +50,12 @@ static EpisodeRecord episode_body(const world::World& world, const WorldPlanning
                                   const EpisodeHooks& hooks) {
   const auto wall_start = std::chrono::steady_clock::now();
   // Independent streams: the world's randomness (layout, start, slips, readings), the
-  // agent's (belief updates, recording) and the planner's seeds never share draws, so
-  // changing the planner does not change the world an episode faces.
+  // agent's (belief updates), the planner's seeds and the record's sample of particles never
+  // share draws, so changing the planner does not change the world an episode faces, and
+  // recording more or fewer particles changes nothing else.
   planner::Rng root(seed);
   planner::Rng world_rng = root.split(), agent_rng = root.split(), plan_seeds = root.split();
+  planner::Rng record_rng = root.split();
 
   const scenarios::Scenario& scenario = scenarios::of(world);
   physics::Environment env(world, scenario, settings.settle);
@@ -110,7 +112,7 @@ static EpisodeRecord episode_body(const world::World& world, const WorldPlanning
       step.t = record.steps;
       if (k == 0) step.plan = PlanRecord{plan.action, plan.stats};
       step.action.assign(joint.begin(), joint.end());
-      step.belief = belief_record(model, belief, settings.recorded_particles, agent_rng);
+      step.belief = belief_record(model, belief, settings.recorded_particles, record_rng);
       physics::SubstepCallback substep;
       if (hooks.on_substep)
         substep = [&](const mjData& d) {

@@ -60,6 +60,28 @@ TEST(Episode, LightDarkRunsToTheEndAndIsDeterministic) {
   EXPECT_NE(strip_timing(a["trajectory"]), strip_timing(c["trajectory"]));
 }
 
+// The record's particle sample has its own random stream: how many particles are recorded
+// changes nothing about the episode itself.
+TEST(Episode, RecordingFewerParticlesChangesNothingElse) {
+  const world::World world = world::World::load(world_path("maze2d"));
+  const WorldPlanning planning(world);
+  EpisodeSettings s = small(10);
+  s.max_steps = 15;  // the belief's particles slip: every update draws from the agent's stream
+  const EpisodeRecord a = run_episode(world, planning, s, 5);
+  s.recorded_particles = 0;
+  const EpisodeRecord b = run_episode(world, planning, s, 5);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (std::size_t k = 0; k < a.trajectory.size(); ++k) {
+    const StepRecord &x = a.trajectory[k], &y = b.trajectory[k];
+    EXPECT_EQ(x.belief.particles.size(), 32u);
+    EXPECT_TRUE(y.belief.particles.empty());
+    EXPECT_EQ(x.belief.mean, y.belief.mean) << "step " << k;
+    EXPECT_EQ(x.actual, y.actual) << "step " << k;
+    EXPECT_EQ(x.truth.robots, y.truth.robots) << "step " << k;
+  }
+  EXPECT_EQ(a.total_reward, b.total_reward);
+}
+
 TEST(Episode, Maze2dClosesTheLoop) {
   const world::World world = world::World::load(world_path("maze2d"));
   const WorldPlanning planning(world);
