@@ -46,7 +46,13 @@ PlannerKit::PlannerKit(const Scene& scene, pomdp::FreeSpace free, solvers::PlanF
     // The world (or run --set) may ask for the rollout: leaf_rollout_steps > 0.
     const int rollout_steps = int(m.params().extra_or(
         "leaf_rollout_steps", options.rollout ? options.rollout_steps : 0, 0, 100000, true));
-    if (rollout_steps > 0)
+    // leaf_rollout_anchor 1: the rollout is steered by another particle of the leaf's history
+    // (heuristics::BeliefRolloutValue) instead of by the state itself.
+    const bool anchored = m.params().extra_or("leaf_rollout_anchor", 0, 0, 1, true) != 0;
+    if (rollout_steps > 0 && anchored)
+      context_.value =
+          std::make_shared<heuristics::BeliefRolloutValue>(m, leaf.moves, distance, rollout_steps);
+    else if (rollout_steps > 0)
       context_.value =
           std::make_shared<heuristics::RolloutValue>(m, leaf.moves, distance, rollout_steps);
     else

@@ -64,4 +64,55 @@ double RolloutValue::value(const pomdp::State& s0, Rng& rng) const {
   return total;
 }
 
+BeliefRolloutValue::BeliefRolloutValue(const pomdp::Model& model, MovesToGoal moves,
+                                       std::shared_ptr<const ValueHeuristic> tail, int steps)
+    : model_(model), moves_(std::move(moves)), tail_(std::move(tail)), steps_(steps) {}
+
+bool BeliefRolloutValue::inside(const Eigen::Vector3d& p) const {
+  const auto& b = model_.scene().bounds;
+  for (int a = 0; a < model_.robot_dims(); ++a)
+    if (!(p[a] >= b.lo[a] && p[a] <= b.hi[a])) return false;
+  return true;
+}
+
+double BeliefRolloutValue::value(const pomdp::State& s, Rng& rng) const {
+  return value(s, std::span<const pomdp::State>(&s, 1), rng);
+}
+
+double BeliefRolloutValue::value(const pomdp::State& s0, std::span<const pomdp::State> history,
+                                 Rng& rng) const {
+  pomdp::State s = s0;
+  Eigen::Vector3d anchor = model_.robot_position(
+      history.empty() ? s0 : history[std::size_t(rng.below(history.size()))], 0);
+  double total = 0, gk = 1;
+  const double step = model_.params().step_size;
+  const int nm = model_.moves_per_robot();
+  for (int k = 0; k < steps_ && !s.terminal; ++k) {
+    double best = std::numeric_limits<double>::infinity();
+    std::array<Move, kMaxMoves> ties{};
+    int nties = 0;
+    for (int m = 0; m < nm; ++m) {
+      const double d = moves_(anchor + move_delta(Move(m), step));
+      if (d < best) {
+        best = d;
+        nties = 0;
+      }
+      if (d == best) ties[nties++] = Move(m);
+    }
+    const Move mv = nties > 0 ? ties[rng.below(std::uint64_t(nties))] : Move(rng.below(nm));
+    // The anchor takes the move when it leads to a cell the field reaches (a wall or a danger
+    // zone does not) inside the bounds (the field clamps points outside to its edge), else
+    // stays, as a blocked robot does.
+    const Eigen::Vector3d to = anchor + move_delta(mv, step);
+    if (std::isfinite(moves_(to)) && inside(to)) anchor = to;
+    const pomdp::Step st = model_.step(s, std::span<const Move>(&mv, 1), rng);
+    total += gk * st.reward;
+    gk *= model_.discount();
+    s = st.next;
+    if (st.obs.reading) anchor = model_.robot_position(s, 0);
+  }
+  if (!s.terminal) total += gk * tail_->value(s, rng);
+  return total;
+}
+
 }  // namespace ropras3::planner::heuristics

@@ -13,6 +13,7 @@
 
 #include <functional>
 #include <memory>
+#include <span>
 
 #include "planner/pomdp/model.h"
 #include "planner/random.h"
@@ -23,6 +24,12 @@ class ValueHeuristic {
  public:
   virtual ~ValueHeuristic() = default;
   virtual double value(const pomdp::State& s, Rng& rng) const = 0;
+  // ValueHeuristic(h, s) of Algorithm 2: the value of s at the leaf history h, whose particles
+  // are `history` (s among them). State-only heuristics ignore h.
+  virtual double value(const pomdp::State& s, std::span<const pomdp::State> /*history*/,
+                       Rng& rng) const {
+    return value(s, rng);
+  }
 };
 
 // Moves from a position to the goal (+infinity when unreachable).
@@ -51,6 +58,31 @@ class RolloutValue final : public ValueHeuristic {
   double value(const pomdp::State& s, Rng& rng) const override;
 
  private:
+  const pomdp::Model& model_;
+  MovesToGoal moves_;
+  std::shared_ptr<const ValueHeuristic> tail_;
+  int steps_;
+};
+
+// The rollout above, but steered by what the agent believes rather than by where s is: the
+// moves go down the distance field from an anchor, another particle of the leaf's history (the
+// agent acts on its belief, not on the state it cannot see), and the anchor follows them without
+// slips (the belief's likeliest outcome); s moves through the model with slips, blocking and
+// danger zones. A reading at s (a landmark) moves the anchor onto s: the agent has localised.
+// Where the history is sure (all its particles at s) this is the plain rollout less the
+// divergence that unobserved slips bring; where it is unsure, s pays for the moves meant for
+// another state: a lane beside a danger zone walked while lost, a wall walked into, time
+// spent. The state-only values cannot see either, and so value localising at nothing.
+class BeliefRolloutValue final : public ValueHeuristic {
+ public:
+  BeliefRolloutValue(const pomdp::Model& model, MovesToGoal moves,
+                     std::shared_ptr<const ValueHeuristic> tail, int steps);
+  double value(const pomdp::State& s, Rng& rng) const override;
+  double value(const pomdp::State& s, std::span<const pomdp::State> history,
+               Rng& rng) const override;
+
+ private:
+  bool inside(const Eigen::Vector3d& p) const;
   const pomdp::Model& model_;
   MovesToGoal moves_;
   std::shared_ptr<const ValueHeuristic> tail_;

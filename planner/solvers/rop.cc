@@ -101,7 +101,7 @@ double RefSolver::simulate(int h) {
   stats_.depth_reached = std::max(stats_.depth_reached, depth);
   if (s.terminal) return tree_.record_leaf(h, 0.0);
   if (depth > depth_) {
-    double v = context_.value->value(s, rng_);
+    double v = context_.value->value(s, tree_.history(h).particles, rng_);
     if (options_.leaf_entropy_weight > 0)
       v -= options_.leaf_entropy_weight * node_entropy(h) * std::abs(v);
     return tree_.record_leaf(h, v);
