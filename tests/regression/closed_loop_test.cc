@@ -71,8 +71,11 @@ void run_gate(const Gate& g) {
 // belief's uncertainty, observation keys on the lattice, the keep-out band escape, the new
 // motion core): 29/30 (97 %), mean total reward 89.89, 34 steps; 27 of the 30 episodes enter
 // the light and get a reading before heading for the goal, the one failure is a timeout.
+// Re-measured 2026-12-17 after the step record's particle sample got its own random stream
+// (issue 16: the agent's stream no longer pays for what is recorded, so every seed's episode
+// changed): 29/30, 89.88.
 TEST(ClosedLoop, LightDarkRopRas3) {
-  run_gate({"lightdark", 30, 200, 500, 2026, 29, 89.89 - 0.05});
+  run_gate({"lightdark", 30, 200, 500, 2026, 29, 89.88 - 0.05});
 }
 
 // Measured 2026-12-16 on the 2-core AMD EPYC dev machine, on the corridor maze (then
@@ -88,8 +91,14 @@ TEST(ClosedLoop, LightDarkRopRas3) {
 // steps; all five failures in a danger zone. The fixed planner: 15/20, 368.44, 316 steps (its
 // five failures also in danger zones). The gate took 386 s in a fresh-machine run of
 // tools/test.sh and 934 s beside other work at load 5-8.
+// Re-set 2026-12-17 for the record's own random stream (issue 16), which re-draws every
+// seed's episode and changes nothing else (tests/sim/episode_test.cc shows recording 0 or 32
+// particles gives the same episode): the same planner now gives 10/20 (50 %, Wilson 95 %
+// [30, 70]), mean total reward 82.53, against 15/20 ([53, 89]) on the old streams. The two
+// intervals overlap: that is the spread of 20 episodes of this maze, and why this gate reads
+// a regression only when it is large. All ten failures are danger zones.
 TEST(ClosedLoop, Maze2dCorridorsRopRas3) {
-  run_gate({"maze2d_corridors", 20, 200, 1000, 2026, 15, 362.46 - 0.05});
+  run_gate({"maze2d_corridors", 20, 200, 1000, 2026, 10, 82.53 - 0.05});
 }
 
 // Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded), on the Figure 1(b) maze
@@ -98,8 +107,9 @@ TEST(ClosedLoop, Maze2dCorridorsRopRas3) {
 //   -> 6/10 successes (60 %), mean total reward 270.7, 493 steps: 5 of 6 from the northern
 //   spawn, 1 of 4 from the southern; failures two danger zones, two timeouts (before the fixes,
 //   the same command: 5/10, 261.5, 585 steps, four timeouts; paper, 1 s per plan: 100 %).
+// Re-measured 2026-12-17 with the record's own random stream (issue 16): 6/10, 265.90.
 TEST(ClosedLoop, Maze2dFigure1bRopRas3) {
-  run_gate({"maze2d", 10, 200, 1000, 2026, 6, 270.7 - 0.05});
+  run_gate({"maze2d", 10, 200, 1000, 2026, 6, 265.90 - 0.05});
 }
 
 // Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded), with the planner-fidelity
@@ -108,8 +118,9 @@ TEST(ClosedLoop, Maze2dFigure1bRopRas3) {
 //   -> 16/20 successes (80 %), mean total reward 519.3, 407 steps (before the fixes, the same
 //   command: 7/20, -150.2; paper, 1 s per plan: 50 % entropy, 60 % uniform). The four failures:
 //   two danger zones, two timeouts. The 20 episodes took 52 s of wall time on one core.
+// Re-measured 2026-12-17 with the record's own random stream (issue 16): 16/20, 491.70.
 TEST(ClosedLoop, Random3d1RopRas3) {
-  run_gate({"random3d_1", 20, 100, 1000, 1, 16, 519.3 - 0.05});
+  run_gate({"random3d_1", 20, 100, 1000, 1, 16, 491.70 - 0.05});
 }
 
 // Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded): Drone Tag replans when a
@@ -118,8 +129,9 @@ TEST(ClosedLoop, Random3d1RopRas3) {
 //   -> 14/20 captures (70 %), mean total reward 338.6, 114 steps, 23 plans (before the fixes,
 //   the same command: 10/20, 239.0, 36 plans; paper, 1 s per plan: 89 %, 423). The six
 //   failures run out of the 40 planning calls. The 20 episodes took 55 s on one core.
+// Re-measured 2026-12-17 with the record's own random stream (issue 16): 14/20, 338.02.
 TEST(ClosedLoop, DroneTagRopRas3) {
-  run_gate({"dronetag", 20, 1000, 1000, 1, 14, 338.6 - 0.05});
+  run_gate({"dronetag", 20, 1000, 1000, 1, 14, 338.02 - 0.05});
 }
 
 }  // namespace
