@@ -8,6 +8,7 @@
 
 #include "sim/experiment/progress.h"
 #include "sim/experiment/results.h"
+#include "sim/experiment/run_identity.h"
 #include "sim/scenarios/scenario.h"
 #include "sim/world/world.h"
 
@@ -22,16 +23,28 @@ json batch_identity(const BatchSettings& s) {
       {"planner", s.episode.planner},
       {"heuristic", s.episode.heuristic.empty() ? std::string("default") : s.episode.heuristic},
       {"budget", budget},
-      {"seed", s.seed}};
+      {"seed", s.seed},
+      {"particles", s.episode.particles},
+      {"epsilon", s.episode.epsilon},
+      {"max_plans", s.episode.max_plans}};
+  if (!s.world_hash.empty()) id["world_hash"] = s.world_hash;
   if (!s.overrides.empty()) id["set"] = s.overrides;
   return id;
 }
 
 namespace {
 
+// Every default named, so that the run's identity says what was run: the episode resolves
+// each the same way (episode.cc), so naming them changes no episode.
 BatchSettings resolved(BatchSettings s, const world::World& world) {
   if (s.episode.budget.seconds <= 0 && s.episode.budget.simulations <= 0)
     s.episode.budget = planner::solvers::Budget::time(scenarios::plan_seconds(world));
+  if (s.episode.heuristic.empty())
+    s.episode.heuristic = scenarios::of(world).planning().default_heuristic();
+  if (s.episode.max_plans < 0)
+    s.episode.max_plans = world::naming_file(
+        world, [&] { return int(world.params().extra_or("max_plans", 0, 0, 1e9, true)); });
+  s.world_hash = model_hash(world.model());
   return s;
 }
 

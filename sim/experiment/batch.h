@@ -23,6 +23,8 @@ struct BatchSettings {
   int jobs = 1;
   std::string out;  // results file (JSON lines)
   bool progress = true;
+  // The compiled world's fingerprint (run_identity.h: model_hash), filled in by Batch.
+  std::string world_hash;
 };
 
 // The identity every record of the batch carries (see ResultsFile).

@@ -14,28 +14,12 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "sim/experiment/run_identity.h"
 #include "sim/experiment/stats.h"
 
 namespace ropras3::sim::experiment {
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-namespace {
-
-// The fields that make two records part of the same run.
-constexpr const char* kIdentityFields[] = {"world",  "planner", "heuristic",
-                                           "budget", "seed",    "set"};
-
-std::string describe_mismatch(const json& have, const json& want) {
-  for (const char* f : kIdentityFields) {
-    if (have.value(f, json()) != want.value(f, json()))
-      return fmt::format("{} is {} there but {} now", f, have.value(f, json()).dump(),
-                         want.value(f, json()).dump());
-  }
-  return "";
-}
-
-}  // namespace
 
 namespace {
 // Results files are regular files: a device (/dev/zero, /dev/full) or a FIFO would be read or
@@ -105,11 +89,15 @@ ResultsFile::ResultsFile(std::string path, json identity)
         throw std::runtime_error(
             fmt::format("{}:{}: not a JSON record ({}); use another --out", path_, n, e.what()));
       }
-      const std::string why = describe_mismatch(rec, identity_);
+      if (!rec.is_object() || !rec.contains("episode") || !rec["episode"].is_number_integer())
+        throw std::runtime_error(fmt::format(
+            "{}:{}: not a `ropras3 run` record (no whole-number \"episode\"); use another --out",
+            path_, n));
+      const std::string why = identity_mismatch(rec, identity_);
       if (!why.empty())
         throw std::runtime_error(fmt::format(
-            "{} holds a different run ({}); use another --out to keep both", path_, why));
-      done_.insert(rec.at("episode").get<int>());
+            "{}:{} holds a different run: {}; use another --out to keep both", path_, n, why));
+      done_.insert(rec["episode"].get<int>());
       existing_.push_back(std::move(rec));
     }
     if (complete < text.size()) {
@@ -131,8 +119,7 @@ ResultsFile::ResultsFile(std::string path, json identity)
 }
 
 void ResultsFile::append(json record) {
-  for (const char* f : kIdentityFields)
-    if (identity_.contains(f)) record[f] = identity_[f];
+  for (const auto& [field, value] : identity_.items()) record[field] = value;
   const std::string line = record.dump() + "\n";
   std::lock_guard lock(mutex_);
   const int fd = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0644);

@@ -1,8 +1,9 @@
 // Results files: JSON lines, one record per finished episode, appended as each episode ends,
 // so an interrupted run loses only the episodes in flight and a re-run resumes.
 //
-// Every record carries its run's identity (world, planner, heuristic, budget, base seed): a
-// results file holds one run, and resuming with other settings is refused rather than mixed.
+// Every record carries its run's identity (run_identity.h: world and its hash, planner,
+// heuristic, budget, seed, particles, epsilon, max_plans, overrides): a results file holds one
+// run, and resuming with other settings is refused, naming the setting, rather than mixed.
 #pragma once
 
 #include <mutex>
