@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -57,12 +58,37 @@ std::vector<json> read_results(const std::string& path) {
   return out;
 }
 
+namespace {
+// An advisory lock (flock) on the results file for as long as a run writes it: a second run on
+// the same --out is refused at once instead of running the same episodes again beside it.
+// Opening read-only (creating the file if it is new) changes nothing in a file not ours.
+int lock_or_refuse(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw std::runtime_error(
+        fmt::format("cannot open results file '{}': {}", path, std::strerror(errno)));
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    ::close(fd);
+    if (err == EWOULDBLOCK)
+      throw std::runtime_error(fmt::format(
+          "--out '{}' is being written by another ropras3 run (it holds the file's lock); wait "
+          "for that run to end, or use another --out",
+          path));
+    throw std::runtime_error(
+        fmt::format("cannot lock results file '{}': {}", path, std::strerror(err)));
+  }
+  return fd;
+}
+}  // namespace
+
 ResultsFile::ResultsFile(std::string path, json identity)
     : path_(std::move(path)), identity_(std::move(identity)) {
   const fs::path p(path_);
   std::error_code ec;
   if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
   require_regular(path_, "--out");
+  lock_.fd = lock_or_refuse(path_);
   if (fs::exists(p)) {
     // Keep every complete line; drop a partial last line left by a killed run — but only
     // once every complete line is a record of this run and the partial line starts like one,
@@ -116,6 +142,10 @@ ResultsFile::ResultsFile(std::string path, json identity)
     throw std::runtime_error(
         fmt::format("cannot write results file '{}': {}", path_, std::strerror(errno)));
   ::close(fd);
+}
+
+ResultsFile::LockFd::~LockFd() {
+  if (fd >= 0) ::close(fd);
 }
 
 void ResultsFile::append(json record) {

@@ -20,7 +20,11 @@ class ResultsFile {
   // Opens `path` (creating its folder and the file). Reads the complete records already there;
   // a truncated last line (a run killed mid-write) is cut off. Throws std::runtime_error when
   // the file cannot be written, is not JSON lines, or holds a different run than `identity`.
+  // The file is locked (flock) until the writer is destroyed: a second writer on the same file,
+  // in this process or another, is refused with a message saying so.
   ResultsFile(std::string path, nlohmann::json identity);
+  ResultsFile(const ResultsFile&) = delete;
+  ResultsFile& operator=(const ResultsFile&) = delete;
 
   const std::string& path() const { return path_; }
   // Indices of the episodes already recorded.
@@ -37,6 +41,12 @@ class ResultsFile {
   std::set<int> done_;
   std::vector<nlohmann::json> existing_;
   std::mutex mutex_;
+  // The descriptor holding the lock; closed (so unlocked) however the writer ends, a refusal
+  // in the constructor included.
+  struct LockFd {
+    int fd = -1;
+    ~LockFd();
+  } lock_;
 };
 
 // Read every record of a results file; errors name the file and line.

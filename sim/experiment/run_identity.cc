@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <cstdint>
+#include <map>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace ropras3::sim::experiment {
@@ -69,3 +72,37 @@ std::string identity_text(const json& record) {
 
 }  // namespace ropras3::sim::experiment
 
+namespace ropras3::sim::experiment {
+
+std::vector<json> unique_episodes(const std::vector<ResultsOf>& files,
+                                  std::vector<std::string>& dropped) {
+  std::vector<json> out;
+  std::map<std::pair<std::string, long long>, std::string> first;  // (run, episode) -> file
+  // (file, run, first file) -> episodes dropped, in the order met
+  std::map<std::tuple<std::string, std::string, std::string>, std::vector<long long>> drops;
+  std::vector<std::tuple<std::string, std::string, std::string>> order;
+  for (const ResultsOf& f : files)
+    for (const json& r : f.records) {
+      const std::string run = identity_text(r);
+      const json e = r.value("episode", json());
+      const long long episode = e.is_number_integer() ? e.get<long long>() : -1;
+      const auto [it, fresh] = first.try_emplace({run, episode}, f.file);
+      if (fresh) {
+        out.push_back(r);
+        continue;
+      }
+      const auto key = std::make_tuple(f.file, run, it->second);
+      auto& list = drops[key];
+      if (list.empty()) order.push_back(key);
+      list.push_back(episode);
+    }
+  for (const auto& key : order) {
+    const auto& [file, run, kept] = key;
+    const auto& eps = drops[key];
+    dropped.push_back(fmt::format("{}: episode{} {} of run ({}) already in {}; dropped", file,
+                                  eps.size() > 1 ? "s" : "", fmt::join(eps, ", "), run, kept));
+  }
+  return out;
+}
+
+}  // namespace ropras3::sim::experiment

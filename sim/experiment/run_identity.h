@@ -33,3 +33,19 @@ std::string identity_text(const nlohmann::json& record);
 
 }  // namespace ropras3::sim::experiment
 
+namespace ropras3::sim::experiment {
+
+// The records of one results file, for merging several into one report.
+struct ResultsOf {
+  std::string file;
+  std::vector<nlohmann::json> records;
+};
+
+// Every record of `files` with each episode of each run once: a repeat (two runs that shared
+// an --out before it was locked, or one file named twice) is dropped, the first kept. Each
+// drop is said in `dropped`, one line per (file, run, file holding the first): "FILE: episodes
+// 0, 1 of run (…) already in FIRST; dropped".
+std::vector<nlohmann::json> unique_episodes(const std::vector<ResultsOf>& files,
+                                            std::vector<std::string>& dropped);
+
+}  // namespace ropras3::sim::experiment

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "sim/experiment/results.h"
+#include "sim/experiment/run_identity.h"
 #include "tools/cli/commands.h"
 
 namespace ropras3::cli {
@@ -22,11 +23,12 @@ void add_report(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_flag("--csv", args->csv, "CSV instead of a Markdown table");
   cmd->callback([args] {
-    std::vector<nlohmann::json> all;
-    for (const auto& f : args->files) {
-      auto recs = sim::experiment::read_results(f);
-      all.insert(all.end(), recs.begin(), recs.end());
-    }
+    std::vector<sim::experiment::ResultsOf> files;
+    for (const auto& f : args->files) files.push_back({f, sim::experiment::read_results(f)});
+    // An episode of a run counts once, however many files repeat it (run_identity.h).
+    std::vector<std::string> dropped;
+    const std::vector<nlohmann::json> all = sim::experiment::unique_episodes(files, dropped);
+    for (const std::string& d : dropped) std::fprintf(stderr, "ropras3 report: %s\n", d.c_str());
     const std::string table =
         sim::experiment::format_report(all, args->csv ? sim::experiment::ReportFormat::Csv
                                                       : sim::experiment::ReportFormat::Markdown);
