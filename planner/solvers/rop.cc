@@ -140,7 +140,12 @@ Plan RefSolver::plan(const pomdp::ParticleBelief& belief, const Budget& budget,
   tree_.add_history(0, root_entropy_);
   while (true) {
     if (budget.simulations > 0 && stats_.simulations >= budget.simulations) break;
-    if (budget.seconds > 0 && clock.cpu() >= budget.seconds) break;
+    const double cpu = clock.cpu();
+    if (budget.seconds > 0 && cpu >= budget.seconds) break;
+    if (budget.capped(cpu)) {
+      stats_.capped = true;
+      break;
+    }
     simulate(0);
     ++stats_.simulations;
   }

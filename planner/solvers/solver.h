@@ -24,11 +24,21 @@ namespace ropras3::planner::solvers {
 // Stop after `seconds` of the planning thread's CPU time (planner/cpu_clock.h) or after
 // `simulations` simulations, whichever is set (if both are, the first reached). Only a
 // simulation budget is reproducible; a time budget is what the paper compares planners by.
+//
+// A simulation budget also stops after cap_seconds of CPU time (checked between simulations,
+// as `seconds` is): a simulation budget in a world where simulations are slow
+// (a large rrt_max_iterations, a hopeless goal) ends in a minute instead of running on for
+// hours. No committed world comes near it; a call it stops says so (PlanStats::capped).
+inline constexpr double kPlanCapSeconds = 60;
 struct Budget {
   double seconds = 0;
   std::int64_t simulations = 0;
+  double cap_seconds = kPlanCapSeconds;
   static Budget time(double s) { return {s, 0}; }
   static Budget sims(std::int64_t n) { return {0, n}; }
+  // Whether a call that has run `cpu` seconds is stopped by the cap (a time budget is its
+  // own bound: the cap stops simulation budgets only).
+  bool capped(double cpu) const { return seconds <= 0 && cap_seconds > 0 && cpu >= cap_seconds; }
 };
 
 struct PlanStats {
@@ -42,6 +52,7 @@ struct PlanStats {
   double total_seconds = 0;  // CPU seconds of the planning call (what the budget limits)
   double wall_seconds = 0;   // wall time of the planning call
   double root_value = 0;     // the solver's value estimate of the belief
+  bool capped = false;       // stopped by Budget::cap_seconds before its budget was spent
 };
 
 struct Plan {

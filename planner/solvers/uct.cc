@@ -136,7 +136,12 @@ Plan UctSolver::plan(const pomdp::ParticleBelief& belief, const Budget& budget,
         context_.uncertainty(*context_.model, belief.particles(), belief.weights());
   while (true) {
     if (budget.simulations > 0 && stats_.simulations >= budget.simulations) break;
-    if (budget.seconds > 0 && clock.cpu() >= budget.seconds) break;
+    const double cpu = clock.cpu();
+    if (budget.seconds > 0 && cpu >= budget.seconds) break;
+    if (budget.capped(cpu)) {
+      stats_.capped = true;
+      break;
+    }
     simulate(0, belief.sample(rng_));
     ++stats_.simulations;
   }

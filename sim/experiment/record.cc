@@ -43,7 +43,7 @@ json belief(const BeliefRecord& b) {
 
 json plan(const PlanRecord& plan) {
   const planner::solvers::PlanStats& s = plan.stats;
-  return {{"macro", moves_text(plan.action.moves)},
+  json out = {{"macro", moves_text(plan.action.moves)},
           {"robots", plan.action.robots},
           {"simulations", s.simulations},
           {"tree_nodes", s.tree_nodes},
@@ -55,6 +55,8 @@ json plan(const PlanRecord& plan) {
           {"seconds", s.total_seconds},
           {"wall_seconds", s.wall_seconds},
           {"value", s.root_value}};
+  if (s.capped) out["capped"] = true;  // only then: records of uncapped calls are unchanged
+  return out;
 }
 
 }  // namespace

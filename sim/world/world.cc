@@ -9,6 +9,7 @@
 #include "planner/scenarios/scenario.h"
 #include "sim/world/extract_scene.h"
 #include "sim/world/mujoco_errors.h"
+#include "sim/world/reachability.h"
 
 namespace ropras3::sim::world {
 namespace {
@@ -161,6 +162,8 @@ World World::load(const std::string& path, const std::map<std::string, double>& 
     if (w.scene_.regions_of(kind).empty())
       refuse(path, fmt::format("site '{}*'", planner::to_string(kind)),
              fmt::format("missing (a {} world needs at least one)", scenario));
+
+  check_goals_reachable(path, w.scene_);
 
   w.home_key_ = mj_name2id(m, mjOBJ_KEY, "home");
 

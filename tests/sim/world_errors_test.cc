@@ -154,5 +154,40 @@ TEST(WorldErrors, DronetagNeedsDrones) {
               HasSubstr("dronetag needs drones"));
 }
 
+// A goal the robot cannot reach is refused at load, naming the site (issue 18: a walled-in
+// goal was accepted and one Maze2D episode then planned in vain for over 400 s).
+struct UnreachableCase {
+  const char* name;
+  const char* body;
+  const char* site;
+  const char* problem;
+};
+class WorldUnreachable : public ::testing::TestWithParam<UnreachableCase> {};
+TEST_P(WorldUnreachable, IsRefusedByName) {
+  const UnreachableCase& c = GetParam();
+  const std::string path = write_temp_world(mini_world(c.body), c.name);
+  EXPECT_THAT(refusal(path), AllOf(HasSubstr(path), HasSubstr(c.site), HasSubstr(c.problem)));
+}
+INSTANTIATE_TEST_SUITE_P(
+    Goals, WorldUnreachable,
+    ::testing::Values(
+        // The goal's corner (x, y > 6.5) closed off by two walls and the bounds.
+        UnreachableCase{"walled_in_goal",
+                        R"(<geom type="box" pos="8.25 6.5 0.5" size="1.75 0.2 0.5"/>
+                           <geom type="box" pos="6.5 8.25 0.5" size="0.2 1.75 0.5"/>)",
+                        "site 'spawn0'", "no goal is reachable"},
+        UnreachableCase{"spawn_in_wall", R"(<geom type="box" pos="1 1 0.5" size="0.6 0.6 0.5"/>)",
+                        "site 'spawn0'", "inside an obstacle"},
+        UnreachableCase{"goal_in_block", R"(<geom type="box" pos="8 8 0.5" size="0.9 0.9 0.5"/>)",
+                        "site 'goal0'", "inside an obstacle"}),
+    [](const ::testing::TestParamInfo<UnreachableCase>& p) { return std::string(p.param.name); });
+
+// A goal behind a wall the robot can go around loads (and committed_worlds_test loads every
+// committed world through the same check).
+TEST(WorldErrors, AReachableGoalBehindAWallLoads) {
+  EXPECT_NO_THROW(World::load(
+      write_temp_world(mini_world(R"(<geom type="box" pos="4 5 0.5" size="0.2 3 0.5"/>)"))));
+}
+
 }  // namespace
 }  // namespace ropras3::sim::world
