@@ -70,11 +70,25 @@ HooksFor recording_hooks(const render::RecordOptions& base, const std::string& v
         fail(e);
       }
     };
-    h.on_substep = [live](const mjModel* m, mjData* d, const StepRecord& step) {
-      if (live->recorder) live->recorder->on_substep(m, d, live->overlay->during(step));
+    // A recording that fails mid-episode (ffmpeg gone, a full disk) is caught here as at the
+    // start and the end: the episode goes on unrecorded and its record is written.
+    h.on_substep = [live, fail](const mjModel* m, mjData* d, const StepRecord& step) {
+      if (!live->recorder) return;
+      try {
+        live->recorder->on_substep(m, d, live->overlay->during(step));
+      } catch (const std::exception& e) {
+        live->recorder.reset();
+        fail(e);
+      }
     };
-    h.on_step = [live](const mjModel*, mjData*, const StepRecord& step) {
-      if (live->recorder) live->overlay->after(step);
+    h.on_step = [live, fail](const mjModel*, mjData*, const StepRecord& step) {
+      if (!live->recorder) return;
+      try {
+        live->overlay->after(step);
+      } catch (const std::exception& e) {
+        live->recorder.reset();
+        fail(e);
+      }
     };
     h.on_end = [live, fail](const mjModel* m, mjData* d, const std::string& outcome) {
       if (!live->recorder) return;
