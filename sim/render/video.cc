@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <poll.h>
 #include <spawn.h>
 #include <sys/mman.h>
 #include <sys/socket.h>
@@ -9,9 +10,12 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 extern char** environ;
@@ -30,12 +34,15 @@ void make_parent_dirs(const std::string& path) {
 }  // namespace
 
 VideoWriter::VideoWriter(std::string path, int width, int height, VideoOptions o)
-    : path_(std::move(path)), width_(width), height_(height) {
+    : path_(std::move(path)), width_(width), height_(height), stall_seconds_(o.stall_seconds) {
   if (width <= 0 || height <= 0)
     throw std::invalid_argument(
         fmt::format("video '{}': bad frame size {}x{}", path_, width, height));
   if (!(o.fps > 0 && o.fps <= 1000))
     throw std::invalid_argument(fmt::format("video '{}': bad frame rate {}", path_, o.fps));
+  if (!(o.stall_seconds > 0 && o.stall_seconds <= 86400))
+    throw std::invalid_argument(
+        fmt::format("video '{}': bad stall timeout {} s", path_, o.stall_seconds));
   make_parent_dirs(path_);
 
   // A socket rather than a pipe for ffmpeg's stdin: send(MSG_NOSIGNAL) turns a dead encoder
@@ -88,7 +95,7 @@ VideoWriter::VideoWriter(std::string path, int width, int height, VideoOptions o
 
 VideoWriter::~VideoWriter() {
   if (fd_ >= 0) close(fd_);
-  if (pid_ > 0) wait_child();
+  if (pid_ > 0) wait_child(stall_seconds_);
   if (err_fd_ >= 0) close(err_fd_);
 }
 
@@ -100,10 +107,23 @@ void VideoWriter::write(const Image& frame) {
                                             frame.width, frame.height, width_, height_));
   const std::uint8_t* p = frame.rgb.data();
   std::size_t left = frame.rgb.size();
+  // Non-blocking sends, each wait for room bounded: an ffmpeg alive but no longer reading
+  // would otherwise block the episode forever.
+  const int stall_ms = int(stall_seconds_ * 1000);
   while (left > 0) {
-    const ssize_t n = send(fd_, p, left, MSG_NOSIGNAL);
+    const ssize_t n = send(fd_, p, left, MSG_NOSIGNAL | MSG_DONTWAIT);
     if (n < 0) {
       if (errno == EINTR) continue;
+      if (errno == EAGAIN || errno == EWOULDBLOCK) {
+        pollfd room{fd_, POLLOUT, 0};
+        const int ready = poll(&room, 1, stall_ms);
+        if (ready == 0)
+          fail(fmt::format("ffmpeg stopped reading after {} frames (no input taken for {:g} s)",
+                           frames_, stall_seconds_));
+        if (ready < 0 && errno != EINTR)
+          fail(fmt::format("waiting for ffmpeg failed: {}", std::strerror(errno)));
+        continue;
+      }
       fail(fmt::format("ffmpeg stopped reading after {} frames ({})", frames_,
                        std::strerror(errno)));
     }
@@ -117,7 +137,7 @@ void VideoWriter::finish() {
   if (pid_ <= 0) return;
   close(fd_);
   fd_ = -1;
-  const int status = wait_child();
+  const int status = wait_child(stall_seconds_);
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
   const std::string how = WIFEXITED(status)
                               ? fmt::format("ffmpeg exited with status {}", WEXITSTATUS(status))
@@ -129,14 +149,24 @@ void VideoWriter::finish() {
 void VideoWriter::fail(const std::string& what) {
   if (fd_ >= 0) close(fd_);
   fd_ = -1;
-  if (pid_ > 0) wait_child();
+  if (pid_ > 0) wait_child(stall_seconds_);
   throw std::runtime_error(
       fmt::format("cannot write video '{}': {}: {}", path_, what, child_stderr()));
 }
 
-int VideoWriter::wait_child() {
+int VideoWriter::wait_child(double seconds) {
   int status = 0;
-  while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  for (;;) {
+    const pid_t r = waitpid(pid_, &status, WNOHANG);
+    if (r == pid_ || (r < 0 && errno != EINTR)) break;
+    if (std::chrono::steady_clock::now() >= deadline) {
+      kill(pid_, SIGKILL);  // stuck: its input is closed and it has had its time
+      while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+      }
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   pid_ = -1;
   return status;

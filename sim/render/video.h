@@ -27,6 +27,10 @@ struct VideoOptions {
   int crf = 23;  // x264 quality: lower is better and bigger
   std::string preset = "veryfast";
   std::string ffmpeg = "ffmpeg";  // program name or path, looked up on PATH
+  // An ffmpeg that takes no bytes of a frame for this long (or, once its input is closed,
+  // does not exit within it) has stopped: it is killed and the video fails with a message,
+  // instead of the run hanging.
+  double stall_seconds = 30;
 };
 
 // Streams frames to ffmpeg. The process is started without a shell (posix_spawnp), its stderr
@@ -48,7 +52,8 @@ class VideoWriter final : public FrameSink {
 
  private:
   [[noreturn]] void fail(const std::string& what);
-  int wait_child();
+  // Waits for ffmpeg to exit, killing it when it has not after `seconds`; its wait status.
+  int wait_child(double seconds);
   std::string child_stderr() const;
 
   std::string path_;
@@ -57,6 +62,7 @@ class VideoWriter final : public FrameSink {
   int err_fd_ = -1;  // ffmpeg's stderr (an unlinked temporary file)
   pid_t pid_ = -1;
   int frames_ = 0;
+  double stall_seconds_ = 30;
 };
 
 // Writes DIR/frame_000000.png, frame_000001.png, … (DIR is created).
