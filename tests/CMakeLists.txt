@@ -17,4 +17,7 @@ endfunction()
 
 ropras3_test_program(planner_tests planner "ropras3_planner;GTest::gtest_main" unit 1)
 ropras3_test_program(sim_tests sim "ropras3_sim;GTest::gtest_main" unit 1)
+# The hostile-input table (tests/sim/hostile_inputs_test.cc) runs the real command.
+target_compile_definitions(sim_tests PRIVATE ROPRAS3_CLI="$<TARGET_FILE:ropras3>")
+add_dependencies(sim_tests ropras3)
 ropras3_test_program(regression_tests regression "ropras3_sim;GTest::gtest_main" regression 1000)

@@ -62,6 +62,7 @@ BatchSummary Batch::run(const HooksFor& hooks_for) const {
   const BatchSettings& s = settings_;
   const world::World& world = world_;
   const WorldPlanning planning(world);
+  check_planning_entries(world, planning);  // before the results file is touched
   ResultsFile results(s.out, batch_identity(s));
 
   std::vector<int> pending;

@@ -35,6 +35,35 @@ void require_regular(const std::string& path, const char* what) {
 }
 }  // namespace
 
+namespace {
+// The summary fields the report reads, with the JSON type each must have: a record edited by
+// hand or by another tool is refused naming the field, not by the JSON library's type error.
+std::string wrong_summary_type(const json& r) {
+  static const std::pair<const char*, json::value_t> kNumbers[] = {
+      {"episode", json::value_t::number_integer},
+      {"total_reward", json::value_t::number_float},
+      {"steps", json::value_t::number_integer},
+      {"plans", json::value_t::number_integer},
+      {"sbmp_calls", json::value_t::number_integer},
+      {"sbmp_failures", json::value_t::number_integer}};
+  for (const auto& [field, type] : kNumbers) {
+    const auto it = r.find(field);
+    if (it == r.end()) continue;
+    const bool ok = type == json::value_t::number_float ? it->is_number() : it->is_number_integer();
+    if (!ok)
+      return fmt::format("field \"{}\" must be {}, not {}", field,
+                         type == json::value_t::number_float ? "a number" : "a whole number",
+                         it->dump());
+  }
+  for (const char* field : {"world", "planner", "heuristic"})
+    if (const auto it = r.find(field); it != r.end() && !it->is_string())
+      return fmt::format("field \"{}\" must be a string, not {}", field, it->dump());
+  if (const auto it = r.find("success"); it != r.end() && !it->is_boolean())
+    return fmt::format("field \"success\" must be true or false, not {}", it->dump());
+  return "";
+}
+}  // namespace
+
 std::vector<json> read_results(const std::string& path) {
   require_regular(path, "results file");
   std::ifstream in(path);
@@ -49,11 +78,13 @@ std::vector<json> read_results(const std::string& path) {
     if (line.empty()) continue;
     try {
       out.push_back(json::parse(line));
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse errors, and numbers out of range (1e400)
       throw std::runtime_error(fmt::format("{}:{}: not a JSON record ({})", path, n, e.what()));
     }
     if (!out.back().is_object() || !out.back().contains("episode"))
       throw std::runtime_error(fmt::format("{}:{}: a record needs an \"episode\" field", path, n));
+    const std::string bad = wrong_summary_type(out.back());
+    if (!bad.empty()) throw std::runtime_error(fmt::format("{}:{}: {}", path, n, bad));
   }
   return out;
 }
@@ -111,7 +142,7 @@ ResultsFile::ResultsFile(std::string path, json identity)
       json rec;
       try {
         rec = json::parse(line);
-      } catch (const json::parse_error& e) {
+      } catch (const json::exception& e) {
         throw std::runtime_error(
             fmt::format("{}:{}: not a JSON record ({}); use another --out", path_, n, e.what()));
       }

@@ -28,4 +28,10 @@ class WorldPlanning {
   planner::agent::MotionWiring wiring_;
 };
 
+// Reads every optional planner and scenario entry of the world (and its --set overrides) as
+// an episode would, so that one out of range (tree_depth 0, capture_radius -1, …) is refused
+// before any episode runs, naming the file and the entry; `ropras3 world inspect` and `run`
+// share it. Throws std::invalid_argument.
+void check_planning_entries(const world::World& world, const WorldPlanning& planning);
+
 }  // namespace ropras3::sim::experiment

@@ -165,7 +165,20 @@ void add_run(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", a->out,
                   "results file, JSON lines (default results/WORLD-PLANNER-HEURISTIC.jsonl)");
-  cmd->add_option("--particles", a->particles, "belief particles")->capture_default_str();
+  // A size_t option would wrap "-1" and take 2^32 + 1 (then fail in the allocator): parse whole
+  // numbers in a range a run can hold.
+  const CLI::Validator particle_count(
+      [](std::string& text) -> std::string {
+        long long v = 0;
+        const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (r.ec != std::errc() || r.ptr != text.data() + text.size() || v < 1 || v > 10000000)
+          return "must be a whole number from 1 to 10000000, not '" + text + "'";
+        return {};
+      },
+      "1..10000000");
+  cmd->add_option("--particles", a->particles, "belief particles")
+      ->capture_default_str()
+      ->check(particle_count);
   cmd->add_option("--epsilon", a->epsilon, "epsilon-exploration of the sampling heuristic")
       ->capture_default_str();
   cmd->add_option("--max-plans", a->max_plans,

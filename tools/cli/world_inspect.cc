@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "sim/experiment/world_planning.h"
 #include "sim/world/world.h"
 #include "tools/cli/commands.h"
 
@@ -15,6 +16,8 @@ std::string vec(const Eigen::Vector3d& v) {
 
 void run_inspect(const std::string& file) {
   const sim::world::World world = sim::world::World::load(file);
+  // The checks `run` makes before its first episode, so a world inspect passes, run accepts.
+  sim::experiment::check_planning_entries(world, sim::experiment::WorldPlanning(world));
   const planner::Scene& s = world.scene();
   const planner::TaskParams& p = s.params;
   fmt::print("world     {}\n", file);
