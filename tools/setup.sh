@@ -44,6 +44,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libfmt-dev libtbb-dev
   libpng-dev                                # PNG frames
   ffmpeg                                    # video encoding (child process)
+  clang libclang-rt-14-dev                  # libFuzzer targets under fuzz/ (tools/test.sh runs them)
 )
 
 missing=()

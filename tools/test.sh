@@ -4,7 +4,8 @@
 #      (unit, integration and the closed-loop `regression` label);
 #   2. build again with AddressSanitizer + UndefinedBehaviorSanitizer and run the unit and
 #      integration tests under them (the regression gates are skipped there: they measure
-#      success rates, not memory errors, and would take too long instrumented).
+#      success rates, not memory errors, and would take too long instrumented);
+#   3. build the libFuzzer targets with clang and run each for 20 s.
 # Any sanitizer report aborts the test that caused it, which fails the run.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -23,4 +24,17 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 # Mesa's and MuJoCo's own allocations outlive our objects by design; suppress only those.
 export LSAN_OPTIONS="suppressions=$here/tools/lsan.supp:print_suppressions=0"
 ctest --test-dir "$here/build-asan" -j "$jobs" --output-on-failure --timeout 900 -LE regression
-echo "test.sh: all tests passed (Release and ASan/UBSan)"
+
+# 3. libFuzzer targets (fuzz/, built with clang), 20 s each under ASan/UBSan, from a copy of the
+#    committed seed corpus (fuzz/corpus/NAME), so what a run finds never lands in the repository;
+#    a crash leaves its input in build-fuzz/ (commit it to the corpus as a regression case).
+cmake -S "$here/fuzz" -B "$here/build-fuzz" -G Ninja -DCMAKE_CXX_COMPILER=clang++ >/dev/null
+cmake --build "$here/build-fuzz" -j "$jobs"
+for target in results_reader; do
+  work=$(mktemp -d)
+  cp -r "$here/fuzz/corpus/$target/." "$work/"
+  "$here/build-fuzz/${target}_fuzz" -max_total_time=20 -timeout=10 -rss_limit_mb=2048 \
+    -artifact_prefix="$here/build-fuzz/${target}-" "$work"
+  rm -rf "$work"
+done
+echo "test.sh: all tests passed (Release, ASan/UBSan and the fuzz targets)"
