@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -14,28 +15,12 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "sim/experiment/run_identity.h"
 #include "sim/experiment/stats.h"
 
 namespace ropras3::sim::experiment {
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-namespace {
-
-// The fields that make two records part of the same run.
-constexpr const char* kIdentityFields[] = {"world",  "planner", "heuristic",
-                                           "budget", "seed",    "set"};
-
-std::string describe_mismatch(const json& have, const json& want) {
-  for (const char* f : kIdentityFields) {
-    if (have.value(f, json()) != want.value(f, json()))
-      return fmt::format("{} is {} there but {} now", f, have.value(f, json()).dump(),
-                         want.value(f, json()).dump());
-  }
-  return "";
-}
-
-}  // namespace
 
 namespace {
 // Results files are regular files: a device (/dev/zero, /dev/full) or a FIFO would be read or
@@ -47,6 +32,35 @@ void require_regular(const std::string& path, const char* what) {
     throw std::runtime_error(
         fmt::format("{} '{}' is not a regular file (a device, FIFO or folder); {}", what, path,
                     "name a results file (JSON lines)"));
+}
+}  // namespace
+
+namespace {
+// The summary fields the report reads, with the JSON type each must have: a record edited by
+// hand or by another tool is refused naming the field, not by the JSON library's type error.
+std::string wrong_summary_type(const json& r) {
+  static const std::pair<const char*, json::value_t> kNumbers[] = {
+      {"episode", json::value_t::number_integer},
+      {"total_reward", json::value_t::number_float},
+      {"steps", json::value_t::number_integer},
+      {"plans", json::value_t::number_integer},
+      {"sbmp_calls", json::value_t::number_integer},
+      {"sbmp_failures", json::value_t::number_integer}};
+  for (const auto& [field, type] : kNumbers) {
+    const auto it = r.find(field);
+    if (it == r.end()) continue;
+    const bool ok = type == json::value_t::number_float ? it->is_number() : it->is_number_integer();
+    if (!ok)
+      return fmt::format("field \"{}\" must be {}, not {}", field,
+                         type == json::value_t::number_float ? "a number" : "a whole number",
+                         it->dump());
+  }
+  for (const char* field : {"world", "planner", "heuristic"})
+    if (const auto it = r.find(field); it != r.end() && !it->is_string())
+      return fmt::format("field \"{}\" must be a string, not {}", field, it->dump());
+  if (const auto it = r.find("success"); it != r.end() && !it->is_boolean())
+    return fmt::format("field \"success\" must be true or false, not {}", it->dump());
+  return "";
 }
 }  // namespace
 
@@ -64,14 +78,40 @@ std::vector<json> read_results(const std::string& path) {
     if (line.empty()) continue;
     try {
       out.push_back(json::parse(line));
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse errors, and numbers out of range (1e400)
       throw std::runtime_error(fmt::format("{}:{}: not a JSON record ({})", path, n, e.what()));
     }
     if (!out.back().is_object() || !out.back().contains("episode"))
       throw std::runtime_error(fmt::format("{}:{}: a record needs an \"episode\" field", path, n));
+    const std::string bad = wrong_summary_type(out.back());
+    if (!bad.empty()) throw std::runtime_error(fmt::format("{}:{}: {}", path, n, bad));
   }
   return out;
 }
+
+namespace {
+// An advisory lock (flock) on the results file for as long as a run writes it: a second run on
+// the same --out is refused at once instead of running the same episodes again beside it.
+// Opening read-only (creating the file if it is new) changes nothing in a file not ours.
+int lock_or_refuse(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw std::runtime_error(
+        fmt::format("cannot open results file '{}': {}", path, std::strerror(errno)));
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    ::close(fd);
+    if (err == EWOULDBLOCK)
+      throw std::runtime_error(fmt::format(
+          "--out '{}' is being written by another ropras3 run (it holds the file's lock); wait "
+          "for that run to end, or use another --out",
+          path));
+    throw std::runtime_error(
+        fmt::format("cannot lock results file '{}': {}", path, std::strerror(err)));
+  }
+  return fd;
+}
+}  // namespace
 
 ResultsFile::ResultsFile(std::string path, json identity)
     : path_(std::move(path)), identity_(std::move(identity)) {
@@ -79,6 +119,7 @@ ResultsFile::ResultsFile(std::string path, json identity)
   std::error_code ec;
   if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
   require_regular(path_, "--out");
+  lock_.fd = lock_or_refuse(path_);
   if (fs::exists(p)) {
     // Keep every complete line; drop a partial last line left by a killed run — but only
     // once every complete line is a record of this run and the partial line starts like one,
@@ -101,15 +142,19 @@ ResultsFile::ResultsFile(std::string path, json identity)
       json rec;
       try {
         rec = json::parse(line);
-      } catch (const json::parse_error& e) {
+      } catch (const json::exception& e) {
         throw std::runtime_error(
             fmt::format("{}:{}: not a JSON record ({}); use another --out", path_, n, e.what()));
       }
-      const std::string why = describe_mismatch(rec, identity_);
+      if (!rec.is_object() || !rec.contains("episode") || !rec["episode"].is_number_integer())
+        throw std::runtime_error(fmt::format(
+            "{}:{}: not a `ropras3 run` record (no whole-number \"episode\"); use another --out",
+            path_, n));
+      const std::string why = identity_mismatch(rec, identity_);
       if (!why.empty())
         throw std::runtime_error(fmt::format(
-            "{} holds a different run ({}); use another --out to keep both", path_, why));
-      done_.insert(rec.at("episode").get<int>());
+            "{}:{} holds a different run: {}; use another --out to keep both", path_, n, why));
+      done_.insert(rec["episode"].get<int>());
       existing_.push_back(std::move(rec));
     }
     if (complete < text.size()) {
@@ -130,9 +175,12 @@ ResultsFile::ResultsFile(std::string path, json identity)
   ::close(fd);
 }
 
+ResultsFile::LockFd::~LockFd() {
+  if (fd >= 0) ::close(fd);
+}
+
 void ResultsFile::append(json record) {
-  for (const char* f : kIdentityFields)
-    if (identity_.contains(f)) record[f] = identity_[f];
+  for (const auto& [field, value] : identity_.items()) record[field] = value;
   const std::string line = record.dump() + "\n";
   std::lock_guard lock(mutex_);
   const int fd = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0644);
