@@ -41,6 +41,7 @@ packages=(
   libfcl-dev                                # benchmark peer: FCL 0.7 as OMPL's checker (bench_motion)
   libnanoflann-dev                          # benchmark peer: nanoflann's k-d trees (bench_motion_nn)
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev  # OMPL's link libraries
+  libboost-dev                              # Boost.Math: binomial and Student t distributions (report statistics)
   libcli11-dev nlohmann-json3-dev libfmt-dev libtbb-dev
   libpng-dev                                # PNG frames
   ffmpeg                                    # video encoding (child process)
