@@ -18,3 +18,11 @@ endfunction()
 ropras3_test_program(planner_tests planner "ropras3_planner;GTest::gtest_main" unit 1)
 ropras3_test_program(sim_tests sim "ropras3_sim;GTest::gtest_main" unit 1)
 ropras3_test_program(regression_tests regression "ropras3_sim;GTest::gtest_main" regression 1000)
+
+# The CLI end to end (shell scripts under tests/cli/, each given the ropras3 binary).
+file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.sh)
+foreach(script ${cli_tests})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:ropras3>)
+  set_tests_properties(cli.${name} PROPERTIES LABELS unit COST 50 TIMEOUT 600)
+endforeach()

@@ -24,6 +24,7 @@ json batch_identity(const BatchSettings& s) {
       {"budget", budget},
       {"seed", s.seed}};
   if (!s.overrides.empty()) id["set"] = s.overrides;
+  if (s.episode.epsilon != 0) id["epsilon"] = s.episode.epsilon;
   return id;
 }
 
@@ -51,13 +52,16 @@ BatchSummary Batch::run(const HooksFor& hooks_for) const {
   const WorldPlanning planning(world);
   ResultsFile results(s.out, batch_identity(s));
 
+  std::vector<int> chosen = s.only_episodes;
+  if (chosen.empty())
+    for (int k = 0; k < s.episodes; ++k) chosen.push_back(k);
   std::vector<int> pending;
-  for (int k = 0; k < s.episodes; ++k)
+  for (int k : chosen)
     if (!results.done().count(k)) pending.push_back(k);
   BatchSummary summary;
-  summary.skipped = s.episodes - int(pending.size());
+  summary.skipped = int(chosen.size() - pending.size());
 
-  Progress progress(s.episodes, summary.skipped, stderr);
+  Progress progress(int(chosen.size()), summary.skipped, stderr);
   std::atomic<std::size_t> next{0};
   std::mutex mutex;
   std::exception_ptr failure;

@@ -7,6 +7,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "sim/experiment/episode.h"
 #include "sim/world/world.h"
@@ -19,13 +20,17 @@ struct BatchSettings {
   std::map<std::string, double> overrides;
   EpisodeSettings episode;
   int episodes = 1;
+  // Non-empty: run only these of the episodes 0 … episodes-1 (one shard of a suite, whose other
+  // episodes run elsewhere under the same identity); empty: all of them.
+  std::vector<int> only_episodes;
   std::uint64_t seed = 1;
   int jobs = 1;
   std::string out;  // results file (JSON lines)
   bool progress = true;
 };
 
-// The identity every record of the batch carries (see ResultsFile).
+// The identity every record of the batch carries (see ResultsFile). A non-zero epsilon is part
+// of it (the ε ablation's rows differ only there); zero leaves it out, as before ε was recorded.
 nlohmann::json batch_identity(const BatchSettings& settings);
 
 struct BatchSummary {

@@ -23,8 +23,8 @@ using nlohmann::json;
 namespace {
 
 // The fields that make two records part of the same run.
-constexpr const char* kIdentityFields[] = {"world",  "planner", "heuristic",
-                                           "budget", "seed",    "set"};
+constexpr const char* kIdentityFields[] = {"world", "planner", "heuristic", "budget",
+                                           "seed",  "set",     "epsilon"};
 
 std::string describe_mismatch(const json& have, const json& want) {
   for (const char* f : kIdentityFields) {
@@ -183,10 +183,13 @@ std::string format_report(const std::vector<json>& records, ReportFormat format)
     if (r.contains("set") && r["set"].is_object())
       for (const auto& [k, v] : r["set"].items()) world += fmt::format(" {}={}", k, v.dump());
     const std::string budget = budget_text(r.value("budget", json()));
-    Row& row = rows[{world, r.value("planner", "?"), r.value("heuristic", "-"), budget}];
+    // The ε ablation: epsilon-exploration is a variant of the heuristic.
+    std::string heuristic = r.value("heuristic", "-");
+    if (r.contains("epsilon")) heuristic += fmt::format(" ε={:g}", r.value("epsilon", 0.0));
+    Row& row = rows[{world, r.value("planner", "?"), heuristic, budget}];
     row.world = world;
     row.planner = r.value("planner", "?");
-    row.heuristic = r.value("heuristic", "-");
+    row.heuristic = heuristic;
     row.budget = budget;
     ++row.n;
     row.successes += r.value("success", false) ? 1 : 0;

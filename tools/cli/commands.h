@@ -14,7 +14,8 @@ void add_world_reference(CLI::App& world);  // world_reference.cc
 
 // Top-level verbs.
 void add_report(CLI::App& app);
-void add_run(CLI::App& app);  // run.cc
+void add_bench(CLI::App& app);  // bench.cc: suites
+void add_run(CLI::App& app);    // run.cc
 
 // `ropras3 render RESULTS --episode K -o FILE`: replay a recorded episode (tools/cli/render.cc).
 void add_render(CLI::App& app);

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   ropras3::cli::add_world_gen(*world);
   ropras3::cli::add_world_reference(*world);
   ropras3::cli::add_run(app);
+  ropras3::cli::add_bench(app);
   ropras3::cli::add_report(app);
   ropras3::cli::add_render(app);
 
