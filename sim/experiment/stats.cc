@@ -77,7 +77,8 @@ MeanDifference paired_t_interval(const std::vector<double>& differences, double 
   const boost::math::students_t_distribution<double> t(r.n - 1);
   const double q = boost::math::quantile(t, 0.5 + level / 2);
   r.ci = {r.mean - q * r.std_err, r.mean + q * r.std_err};
-  r.p = std::min(1.0, 2 * boost::math::cdf(boost::math::complement(t, std::abs(r.mean) / r.std_err)));
+  r.p =
+      std::min(1.0, 2 * boost::math::cdf(boost::math::complement(t, std::abs(r.mean) / r.std_err)));
   return r;
 }
 

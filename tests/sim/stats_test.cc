@@ -75,11 +75,11 @@ TEST(Stats, PairedIntervalMatchesFagerlandsCavoExample) {
 }
 
 TEST(Stats, PairedIntervalIsAntisymmetricAndBounded) {
-  for (const PairedOutcomes& t : {PairedOutcomes{1, 1, 7, 12}, PairedOutcomes{30, 0, 0, 0},
-                                  PairedOutcomes{0, 30, 0, 0}, PairedOutcomes{10, 5, 5, 10},
-                                  PairedOutcomes{0, 0, 0, 0}}) {
-    SCOPED_TRACE(::testing::Message() << t.both << "," << t.first_only << "," << t.second_only
-                                      << "," << t.neither);
+  for (const PairedOutcomes& t :
+       {PairedOutcomes{1, 1, 7, 12}, PairedOutcomes{30, 0, 0, 0}, PairedOutcomes{0, 30, 0, 0},
+        PairedOutcomes{10, 5, 5, 10}, PairedOutcomes{0, 0, 0, 0}}) {
+    SCOPED_TRACE(::testing::Message()
+                 << t.both << "," << t.first_only << "," << t.second_only << "," << t.neither);
     const Interval a = paired_difference_interval(t);
     const Interval b =
         paired_difference_interval(PairedOutcomes{t.both, t.second_only, t.first_only, t.neither});
