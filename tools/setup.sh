@@ -7,6 +7,7 @@
 #   tools/setup.sh --sanitize      # install + ASan/UBSan build in build-asan/
 #   tools/setup.sh --no-build      # install only
 #   tools/setup.sh --werror        # treat compiler warnings as errors (CI does)
+#   tools/setup.sh --cluster       # also Slurm and munge (tools/cluster/local_slurm_test.sh)
 #
 # Nothing is downloaded at build time: every dependency comes from Debian's archive.
 set -euo pipefail
@@ -17,12 +18,14 @@ build_dir="$here/build"
 sanitize=OFF
 werror=OFF
 do_build=1
+cluster=0
 for arg in "$@"; do
   case "$arg" in
     --sanitize) sanitize=ON; build_type=RelWithDebInfo; build_dir="$here/build-asan" ;;
     --werror) werror=ON ;;
     --no-build) do_build=0 ;;
-    -h|--help) sed -n '2,12p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    --cluster) cluster=1 ;;
+    -h|--help) sed -n '2,13p' "${BASH_SOURCE[0]}"; exit 0 ;;
     *) echo "setup.sh: unknown option '$arg' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -45,7 +48,11 @@ packages=(
   libcli11-dev nlohmann-json3-dev libfmt-dev libtbb-dev
   libpng-dev                                # PNG frames
   ffmpeg                                    # video encoding (child process)
+  python3-matplotlib                        # `ropras3 report --plot` (tools/plot/report_plots.py)
 )
+# Only for testing the Slurm scripts on this machine (a single-node cluster): the job array and
+# merge step of tools/cluster/ need sbatch, slurmctld, slurmd and munged.
+if ((cluster)); then packages+=(slurm-wlm munge); fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -2,7 +2,8 @@
 # `ropras3 bench` end to end on a tiny suite (Light-Dark, two planners, 3 episodes of at most 3
 # plans at 10 simulations): a 2-shard run merged by `ropras3 report` gives byte for byte the
 # report of the unsharded run (table and paired comparison); a suite with an episode removed
-# resumes and runs only that one; a bad suite file is refused naming the file and field.
+# resumes and runs only that one; a bad suite file is refused naming the file and field;
+# `report --plot` writes PNG and SVG.
 #   suite_shards_test.sh ROPRAS3_BINARY
 set -euo pipefail
 bin=${1:?usage: suite_shards_test.sh ROPRAS3_BINARY}
@@ -44,4 +45,9 @@ grep -q "$tmp/bad.json: groups\[0\].planners\[1\]: unknown planner 'pomdp'" "$tm
   fail "bad suite message: $(cat "$tmp/bad.log")"
 [ ! -e "$tmp/bad" ] || fail "a refused suite wrote results"
 
+# Figures (matplotlib).
+"$bin" report "$tmp"/full/*.jsonl --plot "$tmp/plots" > /dev/null
+for f in success.png success.svg reward.png reward.svg; do
+  [ -s "$tmp/plots/$f" ] || fail "no $f from --plot"
+done
 echo "suite_shards_test: ok"
