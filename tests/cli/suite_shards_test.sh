@@ -47,7 +47,7 @@ grep -q "$tmp/bad.json: groups\[0\].planners\[1\]: unknown planner 'pomdp'" "$tm
 
 # Figures (matplotlib).
 "$bin" report "$tmp"/full/*.jsonl --plot "$tmp/plots" > /dev/null
-for f in success.png success.svg reward.png reward.svg; do
+for f in success.png success.svg reward.png reward.svg entropy.png entropy.svg; do
   [ -s "$tmp/plots/$f" ] || fail "no $f from --plot"
 done
 echo "suite_shards_test: ok"

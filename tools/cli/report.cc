@@ -27,7 +27,8 @@ namespace {
 
 // Writes the report's CSV into `dir` and runs the matplotlib script on it (python3 from
 // Debian's python3-matplotlib; tools/setup.sh installs it).
-void plot(const std::vector<nlohmann::json>& records, const std::string& dir) {
+void plot(const std::vector<nlohmann::json>& records, const std::vector<std::string>& files,
+          const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec)
@@ -45,6 +46,7 @@ void plot(const std::vector<nlohmann::json>& records, const std::string& dir) {
   const std::string python =
       fs::exists("/usr/bin/python3", exists_ec) ? "/usr/bin/python3" : "python3";
   std::vector<std::string> args = {python, script, csv, dir};
+  args.insert(args.end(), files.begin(), files.end());  // for the belief-entropy figure
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -81,7 +83,8 @@ void add_report(CLI::App& app) {
                   "difference (exact McNemar p, Newcombe 95 % CI), total-reward difference (t CI)");
   cmd->add_option("--plot", args->plot,
                   "DIR: also write success and mean reward against planning time per step, one "
-                  "panel per world (PNG and SVG, matplotlib)");
+                  "panel per world, and one episode's belief entropy per step (PNG and SVG, "
+                  "matplotlib)");
   cmd->callback([args] {
     std::vector<nlohmann::json> all;
     for (const auto& f : args->files) {
@@ -96,7 +99,7 @@ void add_report(CLI::App& app) {
     if (!args->against.empty())
       text += "\n" + sim::experiment::format_paired_report(all, args->against, format);
     std::fputs(text.c_str(), stdout);
-    if (!args->plot.empty()) plot(all, args->plot);
+    if (!args->plot.empty()) plot(all, args->files, args->plot);
   });
 }
 

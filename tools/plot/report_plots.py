@@ -1,16 +1,19 @@
 #!/usr/bin/env python3
 """Figures of a results report: success rate and mean total reward against planning time per
 step (log axis), one panel per world, one line per planner (and heuristic) with its interval
-bars (Wilson 95 % for success, ±1.96 standard errors for reward). PNG and SVG.
+bars (Wilson 95 % for success, ±1.96 standard errors for reward); and, given the results files,
+the belief entropy against step of one episode (the lowest-numbered; the same episode seed for
+every planner of a suite), one panel per world. PNG and SVG.
 
-Called by `ropras3 report FILES --plot DIR` with the report's CSV (DIR/report.csv); runnable by
-hand on such a CSV:  python3 tools/plot/report_plots.py DIR/report.csv DIR
+Called by `ropras3 report FILES --plot DIR` with the report's CSV (DIR/report.csv) and FILES;
+runnable by hand:  python3 tools/plot/report_plots.py DIR/report.csv DIR [RESULTS.jsonl ...]
 
 matplotlib (Debian's python3-matplotlib) rather than gnuplot: error bars, shared-axis panel
 grids, log axes and SVG+PNG from one figure are each one call, and the script reads the CSV
 with the standard library, so the figure code stays short enough to review.
 """
 import csv
+import json
 import math
 import sys
 from collections import defaultdict
@@ -83,7 +86,57 @@ def main(csv_path, out_dir):
         plt.close(fig)
 
 
+def entropy_plot(results_files, out_dir):
+    """Belief entropy per step of each run's lowest-numbered episode, one panel per world."""
+    import os
+
+    # world -> line label -> (episode, [entropy per step])
+    panels = defaultdict(dict)
+    for path in results_files:
+        best = None
+        with open(path) as f:
+            for line in f:
+                if not line.strip():
+                    continue
+                r = json.loads(line)
+                if best is None or r["episode"] < best["episode"]:
+                    best = r
+        if best is None or not best.get("trajectory"):
+            continue
+        world = os.path.splitext(os.path.basename(best.get("world", "?")))[0]
+        h = best.get("heuristic", "default")
+        b = best.get("budget", {})
+        budget = f'{b["sims"]} sims' if "sims" in b else f'{b.get("seconds", 0):g} s'
+        label = best.get("planner", "?") + ("" if h == "default" else f" ({h})") + f", {budget}"
+        ys = [step["belief"]["entropy"] for step in best["trajectory"] if "belief" in step]
+        panels[world][label] = (best["episode"], ys)
+    if not panels:
+        return
+    worlds = sorted(panels)
+    cols = min(3, len(worlds))
+    nrows = math.ceil(len(worlds) / cols)
+    fig, axes = plt.subplots(nrows, cols, figsize=(4.2 * cols, 3.4 * nrows), squeeze=False)
+    for ax in axes.flat[len(worlds):]:
+        ax.set_visible(False)
+    for ax, world in zip(axes.flat, worlds):
+        episodes = sorted({e for e, _ in panels[world].values()})
+        for label, (_, ys) in sorted(panels[world].items()):
+            ax.plot(range(len(ys)), ys, label=label)
+        ax.set_title(f"{world}, episode {', '.join(map(str, episodes))}")
+        ax.set_xlabel("step")
+        ax.set_ylabel("belief entropy (normalised, 0-1)")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize="x-small")
+    fig.tight_layout()
+    for ext in ("png", "svg"):
+        path = Path(out_dir) / f"entropy.{ext}"
+        fig.savefig(path, dpi=120)
+        print(f"report_plots.py: wrote {path}")
+    plt.close(fig)
+
+
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit("usage: report_plots.py REPORT.csv OUT_DIR")
+    if len(sys.argv) < 3:
+        sys.exit("usage: report_plots.py REPORT.csv OUT_DIR [RESULTS.jsonl ...]")
     main(sys.argv[1], sys.argv[2])
+    entropy_plot(sys.argv[3:], sys.argv[2])
