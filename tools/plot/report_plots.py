@@ -71,6 +71,13 @@ def main(csv_path, out_dir):
                 ax.errorbar(xs, ys, yerr=[lo, hi], marker="o", capsize=3, label=label,
                             color=colour[label])
             ax.set_xscale("log")
+            # At least a decade shown, so one budget (the dodged points around it) gets a
+            # readable axis rather than a zoom into a few per cent of it.
+            budgets = [p[0] for pts in panels[world][unit].values() for p in pts]
+            lo_x, hi_x = min(budgets), max(budgets)
+            if hi_x / lo_x < 10:
+                centre = math.sqrt(lo_x * hi_x)
+                ax.set_xlim(centre / 4, centre * 4)
             ax.set_title(world)
             ax.set_xlabel("planning time per step (CPU s)" if unit == "s" else "simulations per plan")
             ax.set_ylabel("success % (Wilson 95 % CI)" if metric == "success" else "mean total reward (±1.96 s.e.)")
