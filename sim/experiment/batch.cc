@@ -65,13 +65,16 @@ BatchSummary Batch::run(const HooksFor& hooks_for) const {
   check_planning_entries(world, planning);  // before the results file is touched
   ResultsFile results(s.out, batch_identity(s));
 
+  std::vector<int> chosen = s.only_episodes;
+  if (chosen.empty())
+    for (int k = 0; k < s.episodes; ++k) chosen.push_back(k);
   std::vector<int> pending;
-  for (int k = 0; k < s.episodes; ++k)
+  for (int k : chosen)
     if (!results.done().count(k)) pending.push_back(k);
   BatchSummary summary;
-  summary.skipped = s.episodes - int(pending.size());
+  summary.skipped = int(chosen.size() - pending.size());
 
-  Progress progress(s.episodes, summary.skipped, stderr);
+  Progress progress(int(chosen.size()), summary.skipped, stderr);
   std::atomic<std::size_t> next{0};
   std::mutex mutex;
   std::exception_ptr failure;
