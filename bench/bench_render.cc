@@ -52,7 +52,9 @@ OverlayData overlay_near_robot(const mjModel* m, const mjData* d) {
     o.particles.push_back(at + Eigen::Vector3d(1.5 * rng.normal(), 1.5 * rng.normal(), 0));
     o.weights.push_back(1.0 - rng.uniform());
   }
-  for (int k = 0; k <= 10; ++k) o.plan.push_back(at + Eigen::Vector3d(0.5 * k, 0.25 * (k / 3), 0));
+  o.plans.emplace_back();
+  for (int k = 0; k <= 10; ++k)
+    o.plans[0].push_back(at + Eigen::Vector3d(0.5 * k, 0.25 * (k / 3), 0));
   o.readings.push_back({at + Eigen::Vector3d(0.1, -0.1, 0), at});
   o.step = 123;
   o.reward = -12.3;
@@ -61,13 +63,17 @@ OverlayData overlay_near_robot(const mjModel* m, const mjData* d) {
   return o;
 }
 
-void frame(benchmark::State& state, const std::string& path, bool overlays) {
+// `translucent`: the particles as the renderer drew them before 2026-12-17 (alpha 0.55, so
+// depth-sorted and blended), for a side-by-side figure in one run.
+void frame(benchmark::State& state, const std::string& path, bool overlays,
+           bool translucent = false) {
   Loaded l = load(path);
   OffscreenRenderer r(l.m, 640, 480);
   mjvCamera cam = make_camera(l.m, l.d.get(), l.camera, 640.0 / 480.0);
   const OverlayData o = overlay_near_robot(l.m, l.d.get());
   OverlayStyle style;
   style.scale = overlay_scale(l.m, l.d.get());
+  if (translucent) style.particle_alpha = 0.55f;
   Image img;
   for (auto _ : state) {
     render_frame(r, l.m, l.d.get(), cam, overlays ? &o : nullptr, style, img);
@@ -120,6 +126,12 @@ int main(int argc, char** argv) {
     const std::string name = fs::path(w).stem().string();
     benchmark::RegisterBenchmark(("frame/" + name + "/overlays").c_str(),
                                  [w](benchmark::State& s) { ropras3::bench::frame(s, w, true); })
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(0.5)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(
+        ("frame/" + name + "/overlays_translucent").c_str(),
+        [w](benchmark::State& s) { ropras3::bench::frame(s, w, true, true); })
         ->Unit(benchmark::kMillisecond)
         ->MinTime(0.5)
         ->UseRealTime();

@@ -1,5 +1,6 @@
 #include "sim/experiment/episode.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -37,7 +38,17 @@ BeliefRecord belief_record(const pomdp::Model& model, const pomdp::ParticleBelie
   out.entropy = sum.entropy;
   out.ess = sum.ess;
   out.of_target = model.tracks_target();
-  // An even sample of particles drawn by weight (what the video shows as the belief).
+  // The whole belief with its weights when it fits (the video colours them by weight), else a
+  // sample drawn by weight (each an equal share).
+  if (keep > 0 && b.size() <= std::size_t(keep)) {
+    double max_w = 0;
+    for (double w : b.weights()) max_w = std::max(max_w, w);
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      out.particles.push_back(model.uncertain_position(b.particle(i)));
+      out.weights.push_back(max_w > 0 ? b.weight(i) / max_w : 1.0);
+    }
+    return out;
+  }
   for (int i = 0; i < keep && b.size() > 0; ++i)
     out.particles.push_back(model.uncertain_position(b.sample(rng)));
   return out;
@@ -68,15 +79,15 @@ static EpisodeRecord episode_body(const world::World& world, const WorldPlanning
   auto solver = kit.make_solver(settings.planner);
 
   env.reset(model, world_rng);
-  if (hooks.on_start) hooks.on_start(env.model(), env.data(), scene);
+  EpisodeRecord record;
+  record.start = true_positions(model, env.state());
+  if (hooks.on_start) hooks.on_start(env.model(), env.data(), scene, record.start);
   pomdp::ParticleBelief belief = kit.initial_belief(settings.particles, agent_rng);
 
-  EpisodeRecord record;
   record.episode_seed = seed;
   record.scenario = scene.params.scenario;
   record.heuristic_used = kit.heuristic();
   record.layout = scenario.layout(scene);
-  record.start = true_positions(model, env.state());
 
   const double gamma = model.discount();
   double discount = 1;

@@ -36,7 +36,10 @@ struct EpisodeSettings {
   // its <custom> plan_seconds, else its scenario's (Light-Dark 0.1 s, others 1 s).
   planner::solvers::Budget budget;
   std::size_t particles = 1000;
-  int recorded_particles = 32;  // particles kept per step in the record (for rendering)
+  // Particles kept per step in the record (for rendering): all of them with their weights when
+  // the belief has no more, else a sample of this many drawn by weight. They come from the
+  // record's own random stream, so the count changes nothing else about the episode.
+  int recorded_particles = 32;
   int max_plans = -1;  // > 0: stop after this many planning calls; 0: never; < 0: the world's
                        // <custom> max_plans if it has one (Drone Tag: 40), else never
   int max_steps = 0;   // > 0: stop after this many primitive steps (else the world's)
@@ -46,8 +49,10 @@ struct EpisodeSettings {
 
 // Hooks for a live viewer or recorder (all optional).
 struct EpisodeHooks {
-  // Once the episode's world is set up and the robots placed, before the first plan.
-  std::function<void(const mjModel*, const mjData*, const planner::Scene&)> on_start;
+  // Once the episode's world is set up and the robots placed, before the first plan, with the
+  // true positions the episode starts from.
+  std::function<void(const mjModel*, const mjData*, const planner::Scene&, const Positions&)>
+      on_start;
   // After the last step, with the outcome ("goal", "danger", "captured", "timeout", …).
   std::function<void(const mjModel*, mjData*, const std::string& outcome)> on_end;
   // After every physics sub-step, with the step's record so far (see StepRecord).

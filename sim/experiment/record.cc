@@ -38,6 +38,11 @@ json belief(const BeliefRecord& b) {
   json particles = json::array();
   for (const Eigen::Vector3d& p : b.particles) particles.push_back(vec(p, 3));
   out["particles"] = particles;
+  if (!b.weights.empty()) {
+    json w = json::array();
+    for (double x : b.weights) w.push_back(std::round(x * 1e4) / 1e4);
+    out["weights"] = w;
+  }
   return out;
 }
 

@@ -30,6 +30,9 @@ struct BeliefRecord {
   double entropy = 0;
   double ess = 0;
   std::vector<Eigen::Vector3d> particles;  // uncertain positions (see of_target)
+  // Their weights relative to the heaviest (1) when the whole belief was recorded; empty when
+  // `particles` is a sample drawn by weight (each then stands for an equal share).
+  std::vector<double> weights;
   bool of_target = false;  // positions of the target the robots chase, not of robot 0
 };
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -26,12 +27,18 @@ std::string video_path(const std::string& file, int k, int episodes) {
 
 // Per-episode recording through the episode hooks. A video that fails (ffmpeg missing or
 // failing) is reported and noted in the record; the episode's results are saved regardless.
+bool RecordedEpisodes::chosen(int k) const {
+  if (!list.empty()) return std::find(list.begin(), list.end(), k) != list.end();
+  return every > 0 && k % every == 0;
+}
+
 HooksFor recording_hooks(const render::RecordOptions& base, const std::string& video,
-                         const BatchSettings& s) {
+                         const BatchSettings& s, const RecordedEpisodes& which) {
   const bool frames = !base.frames_dir.empty();
   if (video.empty() && !frames) return {};
   const std::string out_dir = fs::path(s.out).parent_path().string();
-  return [=](int k, nlohmann::json& extra) {
+  return [=](int k, nlohmann::json& extra) -> EpisodeHooks {
+    if (!which.chosen(k)) return {};
     struct Live {
       std::unique_ptr<render::Recorder> recorder;
       std::unique_ptr<StepOverlay> overlay;
@@ -58,13 +65,15 @@ HooksFor recording_hooks(const render::RecordOptions& base, const std::string& v
     };
     EpisodeHooks h;
     h.on_start = [live, o, fail, planner = s.episode.planner](const mjModel* m, const mjData* d,
-                                                              const planner::Scene& scene) {
+                                                              const planner::Scene& scene,
+                                                              const Positions& start) {
       try {
         render::RecordOptions framed = o;
         framed.camera = scenarios::camera_for(scene, o.camera);
+        framed.focus = scenarios::camera_focus(scene);
         live->recorder = std::make_unique<render::Recorder>(m, d, framed);
-        live->overlay =
-            std::make_unique<StepOverlay>(planner, scene.params.step_size, scene.robot.fixed_z);
+        live->overlay = std::make_unique<StepOverlay>(planner, scene.params.step_size,
+                                                      scene.robot.fixed_z, start);
       } catch (const std::exception& e) {
         live->recorder.reset();
         fail(e);
@@ -80,6 +89,7 @@ HooksFor recording_hooks(const render::RecordOptions& base, const std::string& v
       if (!live->recorder) return;
       try {
         live->recorder->capture(m, d, live->overlay->finished(outcome));
+        live->recorder->hold();  // the outcome stays on screen long enough to read
         live->recorder->finish();
       } catch (const std::exception& e) {
         fail(e);

@@ -3,7 +3,9 @@
 // PNG frames, in the world the episode ran in.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "sim/render/recorder.h"
 
@@ -22,7 +24,16 @@ struct Replayed {
 
 // Renders the trace at `trace_path` with `options` (size, camera, overlays, output) in `world`
 // (empty: the world file the trace names), at the trace's frame rate.
+// `progress(done, total)` is called after every frame.
 Replayed replay_trace(const std::string& trace_path, const std::string& world,
-                      render::RecordOptions options);
+                      render::RecordOptions options,
+                      const std::function<void(int, int)>& progress = {});
+
+// A PNG of the recorded episode at `png`: its outcome frame, or with sheet > 1 a contact sheet
+// of `sheet` frames spread from its start to its outcome (3 columns). Returns the frame
+// indices shown.
+std::vector<int> still_of_trace(const std::string& trace_path, const std::string& world,
+                                render::RecordOptions options, const std::string& png,
+                                int sheet = 1);
 
 }  // namespace ropras3::sim::experiment

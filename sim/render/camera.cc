@@ -136,7 +136,8 @@ Extent world_extent(const mjModel* m, const mjData* d) {
   return g.e;
 }
 
-mjvCamera make_camera(const mjModel* m, const mjData* d, CameraPreset preset, double aspect) {
+mjvCamera make_camera(const mjModel* m, const mjData* d, CameraPreset preset, double aspect,
+                      const std::optional<Extent>& focus) {
   if (preset == CameraPreset::Auto) preset = CameraPreset::Wide;  // see camera.h
   mjvCamera cam;
   mjv_defaultFreeCamera(m, &cam);
@@ -150,14 +151,17 @@ mjvCamera make_camera(const mjModel* m, const mjData* d, CameraPreset preset, do
   switch (preset) {
     case CameraPreset::TopDown: {
       // Straight down with +x to the right and +y up the image; far enough that the
-      // whole map fits with a small margin, measured from the top of the tallest thing.
+      // whole map (or the focus box) fits with a small margin, measured from the top of the
+      // tallest thing.
       cam.type = mjCAMERA_FREE;
-      cam.lookat[0] = e.center().x();
-      cam.lookat[1] = e.center().y();
+      const Extent& f = focus ? *focus : e;
+      const Eigen::Vector3d fhalf = 0.5 * (f.hi - f.lo);
+      cam.lookat[0] = f.center().x();
+      cam.lookat[1] = f.center().y();
       cam.lookat[2] = e.hi.z();
       cam.azimuth = 90;
       cam.elevation = -90;
-      const double fit = std::max(half.y(), half.x() / std::max(aspect, 1e-3));
+      const double fit = std::max(fhalf.y(), fhalf.x() / std::max(aspect, 1e-3));
       cam.distance = 1.04 * fit / tan_half;
       break;
     }

@@ -32,7 +32,10 @@ Extent world_extent(const mjModel* model, const mjData* data);
 // top-down view can fit the whole map. Follow tracks the body `robot` (or `drone0`); a
 // world without one falls back to Wide. Auto is resolved by the caller, who knows the world's
 // scenario (scenarios::camera_for); left unresolved it is Wide.
-mjvCamera make_camera(const mjModel* model, const mjData* data, CameraPreset preset, double aspect);
+// `focus`, when given, is what the top-down view frames instead of the whole world (Light-Dark:
+// the box episodes are drawn in, not the 24 m floor around it).
+mjvCamera make_camera(const mjModel* model, const mjData* data, CameraPreset preset, double aspect,
+                      const std::optional<Extent>& focus = std::nullopt);
 
 // Where a world point lands in the last frame drawn from `scene` (after update_scene), in
 // pixels with (0, 0) at the top left; nullopt when it is behind the camera.

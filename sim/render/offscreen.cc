@@ -10,6 +10,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "sim/render/camera.h"
 #include "sim/world/mujoco_errors.h"
 
 namespace ropras3::sim::render {
@@ -88,13 +89,31 @@ void OffscreenRenderer::update_scene(const mjModel* model, mjData* data, mjvCame
   scene_.flags[mjRND_SKYBOX] = quality_.skybox;
 }
 
-void OffscreenRenderer::draw(Image& out, const std::string& overlay_text) {
+int OffscreenRenderer::status_bar_height() const {
+  return std::min(height_ / 3, context_.charHeight + 8);
+}
+
+std::optional<Eigen::Vector2d> OffscreenRenderer::pixel(const Eigen::Vector3d& point,
+                                                        bool status_bar) const {
+  const int bar = status_bar ? status_bar_height() : 0;
+  auto p = project(scene_, width_, height_ - bar, point);
+  if (p) p->y() += bar;
+  return p;
+}
+
+void OffscreenRenderer::draw(Image& out, const std::string& overlay_text, bool status_bar) {
   OSMesaMakeCurrent(gl_->ctx, gl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_);
   const mjrRect viewport{0, 0, width_, height_};
+  const int bar = status_bar ? status_bar_height() : 0;
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-  mjr_render(viewport, &scene_, &context_);
-  if (!overlay_text.empty())
+  mjr_render({0, 0, width_, height_ - bar}, &scene_, &context_);
+  if (bar > 0) {
+    const mjrRect band{0, height_ - bar, width_, bar};
+    mjr_rectangle(band, 0.08f, 0.08f, 0.1f, 1.0f);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, band, overlay_text.c_str(), nullptr, &context_);
+  } else if (!overlay_text.empty()) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay_text.c_str(), nullptr, &context_);
+  }
   flipped_.resize(std::size_t(width_) * height_ * 3);
   mjr_readPixels(flipped_.data(), nullptr, viewport, &context_);
   // OpenGL's rows run bottom to top; images run top to bottom.

@@ -4,8 +4,10 @@
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,7 +50,14 @@ class OffscreenRenderer {
   // Rebuild the scene from the model and data as seen by `camera`.
   void update_scene(const mjModel* model, mjData* data, mjvCamera& camera);
   // Render the current scene (with an optional text line at the top left) and read it back.
-  void draw(Image& out, const std::string& overlay_text = "");
+  // With `status_bar` the text goes in a dark band across the top of the image and the scene
+  // is drawn below it, so the text hides nothing of the world.
+  void draw(Image& out, const std::string& overlay_text = "", bool status_bar = false);
+  // The band's height in pixels (one line of MuJoCo's normal font and a margin).
+  int status_bar_height() const;
+  // Where a world point lands in the image last drawn (nullopt: behind the camera), counting
+  // the status band when it was drawn with one.
+  std::optional<Eigen::Vector2d> pixel(const Eigen::Vector3d& point, bool status_bar) const;
 
   // update_scene + draw.
   Image render(const mjModel* model, mjData* data, mjvCamera& camera);

@@ -102,12 +102,14 @@ int add_overlay(mjvScene& scene, const OverlayData& o, const OverlayStyle& style
   }
 
   const float plan_rgba[4] = {0.0f, 0.85f, 0.95f, 1.0f};
-  for (std::size_t i = 1; i < o.plan.size(); ++i)
-    if (!connect(scene, o.plan[i - 1], o.plan[i], style.plan_width * k, plan_rgba))
+  for (const std::vector<Eigen::Vector3d>& plan : o.plans) {
+    for (std::size_t i = 1; i < plan.size(); ++i)
+      if (!connect(scene, plan[i - 1], plan[i], style.plan_width * k, plan_rgba))
+        return scene.ngeom - before;
+    if (plan.size() > 1 &&
+        !marker(scene, mjGEOM_SPHERE, plan.back(), 2.0 * style.plan_width * k, plan_rgba))
       return scene.ngeom - before;
-  if (!o.plan.empty() &&
-      !marker(scene, mjGEOM_SPHERE, o.plan.back(), 2.0 * style.plan_width * k, plan_rgba))
-    return scene.ngeom - before;
+  }
 
   const float reading_rgba[4] = {1.0f, 0.95f, 0.1f, 1.0f};
   for (const Reading& r : o.readings) {
@@ -120,10 +122,17 @@ int add_overlay(mjvScene& scene, const OverlayData& o, const OverlayStyle& style
   if (o.target_belief) {
     const float spread_rgba[4] = {1.0f, 0.3f, 0.8f, 0.3f};
     const float centre_rgba[4] = {1.0f, 0.3f, 0.8f, 1.0f};
-    const double r = std::max(o.target_spread, 2.0 * style.reading_radius * k);
-    if (!marker(scene, mjGEOM_SPHERE, *o.target_belief, r, spread_rgba))
-      return scene.ngeom - before;
-    marker(scene, mjGEOM_SPHERE, *o.target_belief, style.reading_radius * k, centre_rgba);
+    // One standard deviation per axis; a belief spread over the whole arena is left to its
+    // particles, which show it truly, rather than drawn as a glyph hiding the arena.
+    if (o.target_spread.maxCoeff() <= style.max_glyph) {
+      const double floor = 4.0 * style.reading_radius * k;
+      const mjtNum size[3] = {std::max(o.target_spread.x(), floor),
+                              std::max(o.target_spread.y(), floor),
+                              std::max(o.target_spread.z(), floor)};
+      const mjtNum pos[3] = {o.target_belief->x(), o.target_belief->y(), o.target_belief->z()};
+      if (!push(scene, mjGEOM_ELLIPSOID, size, pos, spread_rgba)) return scene.ngeom - before;
+    }
+    marker(scene, mjGEOM_SPHERE, *o.target_belief, 2.0 * style.reading_radius * k, centre_rgba);
   }
   return scene.ngeom - before;
 }

@@ -24,13 +24,16 @@ struct OverlayData {
   // Belief particles and their weights (same length, or weights empty for uniform).
   std::vector<Eigen::Vector3d> particles;
   std::vector<double> weights;
-  // The macro action being executed, as the positions it passes through, start first.
-  std::vector<Eigen::Vector3d> plan;
+  // The macro action being executed: per robot, the positions it passes through from the
+  // robot's true position on (Drone Tag: one polyline per drone).
+  std::vector<std::vector<Eigen::Vector3d>> plans;
   // Readings received this step (landmark, light stripe, drone sensing).
   std::vector<Reading> readings;
-  // Drone Tag: the believed target position and the belief's spread (std. dev., metres).
+  // Drone Tag: the believed target position and the belief's spread per axis (std. dev.,
+  // metres): an ellipsoid of these half-axes, unless it would hide the arena (then the
+  // target's particles alone show the belief).
   std::optional<Eigen::Vector3d> target_belief;
-  double target_spread = 0;
+  Eigen::Vector3d target_spread = Eigen::Vector3d::Zero();
   // The status line: primitive step, total reward so far, planner name, outcome
   // ("running", "goal", "danger", "timeout", "captured", …).
   int step = -1;  // < 0: no status line
@@ -46,9 +49,16 @@ struct OverlayStyle {
   double scale = 1.0;
   double particle_radius = 0.05;
   double plan_width = 0.05;
-  double reading_radius = 0.08;
-  float particle_alpha = 0.55f;
+  // Half the robot's half-width at scale 1 (Light-Dark's 0.25 m box), so a reading at the
+  // robot leaves the robot visible around it.
+  double reading_radius = 0.04;
+  // Opaque by default: translucent geoms are depth-sorted and blended, which llvmpipe pays
+  // for per pixel, and a thousand overlapping translucent boxes read as a smear anyway.
+  float particle_alpha = 1.0f;
   int max_particles = 2000;  // beyond this the heaviest are drawn (uniform: an even subsample)
+  // The target-belief ellipsoid is drawn only while every half-axis is at most this (metres,
+  // not scaled); the recorder sets it to an eighth of the map's width.
+  double max_glyph = 1e9;
 };
 
 // Appends the overlay's geoms to `scene` (after mjv_updateScene, before mjr_render); stops

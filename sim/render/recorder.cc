@@ -1,6 +1,7 @@
 #include "sim/render/recorder.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace ropras3::sim::render {
@@ -13,13 +14,21 @@ using DataPtr = std::unique_ptr<mjData, void (*)(mjData*)>;
 // not the caller has run mj_forward yet.
 struct Framing {
   mjvCamera camera;
-  double scale;
+  OverlayStyle style;
 };
-Framing frame_world(const mjModel* model, const TraceFrame& state, const RecordOptions& o) {
+Framing frame_world(const mjModel* model, const TraceFrame& state, const RecordOptions& o,
+                    const OffscreenRenderer& renderer) {
   DataPtr data(mj_makeData(model), mj_deleteData);
   restore_state(model, data.get(), state);
-  return {make_camera(model, data.get(), o.camera, double(o.width) / o.height),
-          o.style.scale > 0 ? o.style.scale : overlay_scale(model, data.get())};
+  // With overlays the status band takes the top of the frame: frame the world below it.
+  const int scene_height = o.height - (o.overlays ? renderer.status_bar_height() : 0);
+  Framing f{make_camera(model, data.get(), o.camera, double(o.width) / scene_height, o.focus),
+            o.style};
+  if (!(f.style.scale > 0)) f.style.scale = overlay_scale(model, data.get());
+  const Extent e = world_extent(model, data.get());
+  f.style.max_glyph =
+      std::min(f.style.max_glyph, std::max(e.hi.x() - e.lo.x(), e.hi.y() - e.lo.y()) / 8.0);
+  return f;
 }
 
 }  // namespace
@@ -51,7 +60,7 @@ void render_frame(OffscreenRenderer& renderer, const mjModel* model, mjData* dat
                   Image& out) {
   renderer.update_scene(model, data, camera);
   if (overlay) add_overlay(renderer.scene(), *overlay, style);
-  renderer.draw(out, overlay ? status_line(*overlay) : std::string());
+  renderer.draw(out, overlay ? status_line(*overlay) : std::string(), overlay != nullptr);
 }
 
 Recorder::Recorder(const mjModel* model, const mjData* data, const RecordOptions& options,
@@ -65,9 +74,9 @@ Recorder::Recorder(const mjModel* model, const mjData* data, const RecordOptions
   trace_.fps = options.fps;
   trace_.initial = capture_state(model, data);
   trace_.site_pos.assign(model->site_pos, model->site_pos + 3 * model->nsite);
-  const Framing f = frame_world(model, trace_.initial, options_);
+  const Framing f = frame_world(model, trace_.initial, options_, renderer_);
   camera_ = f.camera;
-  options_.style.scale = f.scale;
+  options_.style = f.style;
 }
 
 Recorder::Recorder(const mjModel* model, const mjData* data, const RecordOptions& options)
@@ -94,18 +103,26 @@ void Recorder::capture(const mjModel* model, mjData* data, const OverlayData& ov
   sink_->write(frame_);
 }
 
+void Recorder::hold() {
+  if (trace_.frames.empty()) return;
+  const long n = std::lround(options_.hold_seconds * options_.fps);
+  for (long i = 0; i < n; ++i) {
+    trace_.frames.push_back(trace_.frames.back());
+    sink_->write(frame_);
+  }
+}
+
 void Recorder::finish() {
   if (!options_.trace.empty()) save_trace(trace_, options_.trace);
   sink_->finish();
 }
 
 int replay(const mjModel* model, const EpisodeTrace& trace, const RecordOptions& options,
-           FrameSink& sink) {
+           FrameSink& sink, const std::function<void(int, int)>& progress) {
   DataPtr data(mj_makeData(model), mj_deleteData);
   OffscreenRenderer renderer(model, options.width, options.height, options.quality);
-  Framing framing = frame_world(model, trace.initial, options);
-  OverlayStyle style = options.style;
-  style.scale = framing.scale;
+  Framing framing = frame_world(model, trace.initial, options, renderer);
+  const OverlayStyle& style = framing.style;
   Image frame;
   for (const TraceFrame& f : trace.frames) {
     restore_state(model, data.get(), f);
@@ -113,6 +130,7 @@ int replay(const mjModel* model, const EpisodeTrace& trace, const RecordOptions&
         options.overlays && f.overlay >= 0 ? &trace.overlays[f.overlay] : nullptr;
     render_frame(renderer, model, data.get(), framing.camera, o, style, frame);
     sink.write(frame);
+    if (progress) progress(sink.frames(), int(trace.frames.size()));
   }
   return int(trace.frames.size());
 }

@@ -5,7 +5,9 @@
 
 #include <mujoco/mujoco.h>
 
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "sim/render/camera.h"
@@ -22,6 +24,7 @@ struct RecordOptions {
   int width = 640;
   int height = 480;
   CameraPreset camera = CameraPreset::Auto;
+  std::optional<Extent> focus;  // what the top-down view frames (unset: the whole world)
   RenderQuality quality;
   double fps = 30;
   bool overlays = true;
@@ -31,6 +34,8 @@ struct RecordOptions {
   std::string world;       // the world file, written into the trace
   VideoOptions video_options;
   OverlayStyle style;  // style.scale <= 0: chosen from the world's size
+  // How long the episode's last frame (its outcome) stays on screen: hold() repeats it.
+  double hold_seconds = 2.0;
 };
 
 // The sink `options` asks for: PNGs when frames_dir is set, else the MP4; throws
@@ -41,7 +46,8 @@ std::unique_ptr<FrameSink> make_sink(const RecordOptions& options);
 // the map's width / 16.
 double overlay_scale(const mjModel* model, const mjData* data);
 
-// Renders one frame: the world as `camera` sees it, the overlay, and the status line.
+// Renders one frame: the world as `camera` sees it, the overlay, and the status line (in a
+// band above the world, so it covers none of it).
 void render_frame(OffscreenRenderer& renderer, const mjModel* model, mjData* data,
                   mjvCamera& camera, const OverlayData* overlay, const OverlayStyle& style,
                   Image& out);
@@ -58,6 +64,9 @@ class Recorder {
   bool on_substep(const mjModel* model, mjData* data, const OverlayData& overlay);
   // Captures a frame now, whatever the clock says (the final state of an episode).
   void capture(const mjModel* model, mjData* data, const OverlayData& overlay);
+  // Repeats the last captured frame for options.hold_seconds (in the video and the trace), so
+  // the outcome it shows can be read.
+  void hold();
   // Saves the trace (when options.trace is set), then flushes the sink; throws what the sink
   // throws (an ffmpeg failure with its stderr), after the trace is safely written.
   void finish();
@@ -81,7 +90,8 @@ class Recorder {
 
 // Renders every frame of a trace into `sink` with `options`' size, camera and overlays:
 // the same frames a live recording with the same options produced. Returns the frame count.
+// `progress(done, total)` is called after every frame.
 int replay(const mjModel* model, const EpisodeTrace& trace, const RecordOptions& options,
-           FrameSink& sink);
+           FrameSink& sink, const std::function<void(int, int)>& progress = {});
 
 }  // namespace ropras3::sim::render

@@ -46,7 +46,6 @@ TraceFrame frame_from(const json& j) {
 
 json overlay_json(const OverlayData& o) {
   json j = {{"particles", points(o.particles)},
-            {"plan", points(o.plan)},
             {"step", o.step},
             {"reward", o.reward},
             {"planner", o.planner},
@@ -55,6 +54,9 @@ json overlay_json(const OverlayData& o) {
   json w = json::array();
   for (double x : o.weights) w.push_back(x);
   j["weights"] = std::move(w);
+  json plans = json::array();
+  for (const auto& plan : o.plans) plans.push_back(points(plan));
+  j["plans"] = std::move(plans);
   json r = json::array();
   for (const Reading& reading : o.readings) {
     json e = {{"value", point(reading.value)}};
@@ -64,7 +66,7 @@ json overlay_json(const OverlayData& o) {
   j["readings"] = std::move(r);
   if (o.target_belief) {
     j["target_belief"] = point(*o.target_belief);
-    j["target_spread"] = o.target_spread;
+    j["target_spread"] = point(o.target_spread);
   }
   return j;
 }
@@ -73,7 +75,13 @@ OverlayData overlay_from(const json& j) {
   OverlayData o;
   o.particles = points_from(j.at("particles"), "particles");
   o.weights = j.at("weights").get<std::vector<double>>();
-  o.plan = points_from(j.at("plan"), "plan");
+  if (j.contains("plans")) {
+    for (const json& p : j["plans"]) o.plans.push_back(points_from(p, "plans"));
+  } else if (j.contains("plan")) {  // traces before per-robot plans: robot 0's alone
+    o.plans.push_back(points_from(j["plan"], "plan"));
+  } else {
+    throw std::runtime_error("trace: an overlay has no 'plans'");
+  }
   for (const json& e : j.at("readings")) {
     Reading r;
     r.value = points_from(e.at("value"), "readings.value").at(0);
@@ -82,7 +90,10 @@ OverlayData overlay_from(const json& j) {
   }
   if (j.contains("target_belief")) {
     o.target_belief = points_from(j["target_belief"], "target_belief").at(0);
-    o.target_spread = j.value("target_spread", 0.0);
+    const json& spread = j.value("target_spread", json(0.0));
+    // Older traces kept one radius; now one standard deviation per axis.
+    o.target_spread = spread.is_number() ? Eigen::Vector3d::Constant(spread.get<double>())
+                                         : points_from(spread, "target_spread").at(0);
   }
   o.step = j.at("step").get<int>();
   o.reward = j.at("reward").get<double>();
@@ -103,7 +114,7 @@ bool same_overlay(const OverlayData& a, const OverlayData& b) {
   auto same_reading = [](const Reading& x, const Reading& y) {
     return x.value == y.value && x.sensor == y.sensor;
   };
-  return a.particles == b.particles && a.weights == b.weights && a.plan == b.plan &&
+  return a.particles == b.particles && a.weights == b.weights && a.plans == b.plans &&
          a.readings.size() == b.readings.size() &&
          std::equal(a.readings.begin(), a.readings.end(), b.readings.begin(), same_reading) &&
          a.target_belief == b.target_belief && a.target_spread == b.target_spread &&

@@ -1,6 +1,6 @@
 // Light-Dark in MuJoCo: each episode draws its light stripe, goal and start mean (SCENARIOS.md)
-// and moves the world's light and goal sites to them, so the video shows the episode the agent
-// faces. No slip, no props; framed from above; 0.1 s per plan, as the paper.
+// and moves the world's light, goal and spawn sites to them, so the video shows the episode the
+// agent faces. No slip, no props; framed from above; 0.1 s per plan, as the paper.
 #include "planner/scenarios/lightdark_rules.h"
 #include "sim/scenarios/scenario.h"
 
@@ -30,6 +30,12 @@ class LightDark final : public Scenario {
         m->site_pos[3 * site] = ep.light_x;
         m->site_size[3 * site] = ld.light_half_width;
       }
+      // The spawn marker at the episode's start mean, one start_sigma across.
+      if (regions[i].kind == planner::RegionKind::Spawn) {
+        m->site_pos[3 * site] = ep.start_mean.x();
+        m->site_pos[3 * site + 1] = ep.start_mean.y();
+        m->site_size[3 * site] = ld.start_sigma;
+      }
       if (regions[i].kind == planner::RegionKind::Goal) {
         m->site_pos[3 * site] = ep.goal.x();
         m->site_pos[3 * site + 1] = ep.goal.y();
@@ -48,6 +54,16 @@ class LightDark final : public Scenario {
 
   render::CameraPreset camera(const planner::Scene&) const override {
     return render::CameraPreset::TopDown;
+  }
+  // The box episodes are drawn in (start, goal and light all lie in it), 1.5 m around: the
+  // floor and the stripe reach 8 m beyond it, and framing those would make the robot a speck.
+  std::optional<render::Extent> camera_focus(const planner::Scene& scene) const override {
+    const rules::LightDarkRules ld = rules::LightDarkRules::from_params(scene.params);
+    const planner::Bounds b = ld.draw_box.value_or(scene.bounds);
+    render::Extent e;
+    e.lo = b.lo - Eigen::Vector3d(1.5, 1.5, 0);
+    e.hi = b.hi + Eigen::Vector3d(1.5, 1.5, 0);
+    return e;
   }
   double plan_seconds() const override { return 0.1; }
 };

@@ -16,8 +16,9 @@ class Navigation final : public Scenario {
       m = planner::pomdp::rules::draw_slip(m, model.robot_dims(), params.slip_prob, rng);
   }
 
-  render::CameraPreset camera(const planner::Scene& scene) const override {
-    return scene.robot.dims == 3 ? render::CameraPreset::Follow : render::CameraPreset::TopDown;
+  render::CameraPreset camera(const planner::Scene&) const override {
+    // Following the robot: a top view of a 50 m maze shows a 3 px robot and sub-pixel particles.
+    return render::CameraPreset::Follow;
   }
 };
 

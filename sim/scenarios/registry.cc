@@ -65,4 +65,8 @@ render::CameraPreset camera_for(const planner::Scene& scene, render::CameraPrese
   return preset == render::CameraPreset::Auto ? find(scene.params.scenario).camera(scene) : preset;
 }
 
+std::optional<render::Extent> camera_focus(const planner::Scene& scene) {
+  return find(scene.params.scenario).camera_focus(scene);
+}
+
 }  // namespace ropras3::sim::scenarios

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "planner/pomdp/model.h"
@@ -38,6 +39,10 @@ class Scenario : public physics::ScenarioPhysics {
   virtual nlohmann::json layout(const planner::Scene&) const { return nullptr; }
   // The camera preset `--camera auto` stands for in a world (scene) of this scenario.
   virtual render::CameraPreset camera(const planner::Scene& scene) const = 0;
+  // What a top-down view of an episode frames (unset: the whole world).
+  virtual std::optional<render::Extent> camera_focus(const planner::Scene&) const {
+    return std::nullopt;
+  }
   // Planning seconds per call when no flag says (a world's <custom> plan_seconds overrides).
   virtual double plan_seconds() const { return 1.0; }
 };
@@ -52,5 +57,7 @@ const Scenario& of(const world::World& world);
 double plan_seconds(const world::World& world);
 // `preset`, or for CameraPreset::Auto the preset the scene's scenario frames it with.
 render::CameraPreset camera_for(const planner::Scene& scene, render::CameraPreset preset);
+// What the scene's scenario wants a top-down view to frame (Scenario::camera_focus).
+std::optional<render::Extent> camera_focus(const planner::Scene& scene);
 
 }  // namespace ropras3::sim::scenarios

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -70,16 +71,29 @@ TEST(Episode, RecordingFewerParticlesChangesNothingElse) {
   const EpisodeRecord a = run_episode(world, planning, s, 5);
   s.recorded_particles = 0;
   const EpisodeRecord b = run_episode(world, planning, s, 5);
+  s.recorded_particles = 200;  // the whole belief, with its weights (what a video records)
+  const EpisodeRecord c = run_episode(world, planning, s, 5);
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  ASSERT_EQ(a.trajectory.size(), c.trajectory.size());
+  bool weights_differ = false;
   for (std::size_t k = 0; k < a.trajectory.size(); ++k) {
-    const StepRecord &x = a.trajectory[k], &y = b.trajectory[k];
+    const StepRecord &x = a.trajectory[k], &y = b.trajectory[k], &z = c.trajectory[k];
     EXPECT_EQ(x.belief.particles.size(), 32u);
+    EXPECT_TRUE(x.belief.weights.empty()) << "a sample drawn by weight has equal shares";
     EXPECT_TRUE(y.belief.particles.empty());
-    EXPECT_EQ(x.belief.mean, y.belief.mean) << "step " << k;
-    EXPECT_EQ(x.actual, y.actual) << "step " << k;
-    EXPECT_EQ(x.truth.robots, y.truth.robots) << "step " << k;
+    ASSERT_EQ(z.belief.particles.size(), 200u);
+    ASSERT_EQ(z.belief.weights.size(), 200u);
+    EXPECT_DOUBLE_EQ(*std::max_element(z.belief.weights.begin(), z.belief.weights.end()), 1.0);
+    for (double w : z.belief.weights) weights_differ = weights_differ || w < 0.999;
+    for (const StepRecord* o : {&y, &z}) {
+      EXPECT_EQ(x.belief.mean, o->belief.mean) << "step " << k;
+      EXPECT_EQ(x.actual, o->actual) << "step " << k;
+      EXPECT_EQ(x.truth.robots, o->truth.robots) << "step " << k;
+    }
   }
+  EXPECT_TRUE(weights_differ) << "readings reweight the belief between resamplings";
   EXPECT_EQ(a.total_reward, b.total_reward);
+  EXPECT_EQ(a.total_reward, c.total_reward);
 }
 
 TEST(Episode, Maze2dClosesTheLoop) {

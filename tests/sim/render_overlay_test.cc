@@ -48,11 +48,13 @@ struct OverlayFrame : ::testing::Test {
     render_frame(r, m.get(), d.get(), cam, o, style, img);
     return img;
   }
-  Eigen::Vector2d px(const Eigen::Vector3d& p) { return *project(r.scene(), w, h, p); }
+  // Frames with an overlay have the status band on top: the world is drawn below it.
+  Eigen::Vector2d px(const Eigen::Vector3d& p) { return *r.pixel(p, true); }
 };
 
 TEST_F(OverlayFrame, ParticlesChangeThePixelsWhereTheyAreAndOnlyThere) {
-  const Image plain = frame(nullptr);
+  const OverlayData none;
+  const Image plain = frame(&none);
   OverlayData o;
   o.particles = {{2, 2, 0.25}, {2, 5, 0.25}};
   o.weights = {1.0, 0.0};  // heaviest red, lightest blue
@@ -70,21 +72,46 @@ TEST_F(OverlayFrame, ParticlesChangeThePixelsWhereTheyAreAndOnlyThere) {
 }
 
 TEST_F(OverlayFrame, PlanReadingAndTargetBeliefAreDrawn) {
-  const Image plain = frame(nullptr);
+  const OverlayData none;
+  const Image plain = frame(&none);
   OverlayData o;
-  o.plan = {{1, 1, 0.3}, {1, 4, 0.3}, {4, 4, 0.3}};
+  // Two robots' plans, each from its own position.
+  o.plans = {{{1, 1, 0.3}, {1, 4, 0.3}, {4, 4, 0.3}}, {{7, 1, 0.3}, {7, 3, 0.3}}};
   o.readings.push_back({{3, 1.5, 0.3}, Eigen::Vector3d(6, 6, 0.3)});
   o.target_belief = Eigen::Vector3d(5, 3, 0.3);
-  o.target_spread = 0.5;
+  o.target_spread = Eigen::Vector3d::Constant(0.5);
   const Image with = frame(&o);
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(1, 2.5, 0.3), Eigen::Vector3d(2.5, 4, 0.3),
-                                   Eigen::Vector3d(3, 1.5, 0.3), Eigen::Vector3d(5, 3, 0.3)}) {
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(1, 2.5, 0.3), Eigen::Vector3d(2.5, 4, 0.3), Eigen::Vector3d(7, 2, 0.3),
+        Eigen::Vector3d(3, 1.5, 0.3), Eigen::Vector3d(5, 3, 0.3)}) {
     const Eigen::Vector2d q = px(p);
     EXPECT_GT(window_diff(plain, with, int(q.x()), int(q.y()), 0), 30) << p.transpose();
   }
   const Eigen::Vector2d seg = px({1, 2.5, 0.3});
   const Eigen::Vector3d c = chroma_at(with, int(seg.x()), int(seg.y()));
   EXPECT_LT(c[0], 0.2) << "the plan is cyan: " << c.transpose();
+}
+
+// The status line sits in a band above the world: it changes the band's pixels and no others.
+TEST_F(OverlayFrame, StatusLineCoversNoneOfTheWorld) {
+  OverlayData empty;
+  const Image plain = frame(&empty);
+  OverlayData o;
+  o.step = 123;
+  o.reward = -12.5;
+  o.planner = "rop";
+  o.outcome = "running";
+  o.note = "a long note to reach across the frame";
+  const Image with = frame(&o);
+  const int band = r.status_bar_height();
+  ASSERT_GT(band, 8);
+  double in_band = 0;
+  for (int x = 0; x < w; ++x)
+    for (int y = 0; y < band; ++y) in_band += window_diff(plain, with, x, y, 0);
+  EXPECT_GT(in_band, 1000);
+  for (int y = band; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      ASSERT_EQ(window_diff(plain, with, x, y, 0), 0) << "pixel " << x << "," << y;
 }
 
 TEST_F(OverlayFrame, StatusLineIsDrawnAtTheTopLeft) {
@@ -129,6 +156,30 @@ TEST(Overlay, DrawsTheHeaviestParticlesWhenCapped) {
   ASSERT_EQ(add_overlay(scn, o, style), 2);
   EXPECT_FLOAT_EQ(scn.geoms[0].pos[0], 3);
   EXPECT_FLOAT_EQ(scn.geoms[1].pos[0], 8);
+  mjv_freeScene(&scn);
+}
+
+// The target belief's glyph is an ellipsoid with the spread as half-axes, and is left out (the
+// particles show the belief) when it would cover more than style.max_glyph.
+TEST(Overlay, TargetGlyphIsSizedByTheBeliefAndNeverHidesTheMap) {
+  auto m = load_inline(kWorld);
+  mjvScene scn;
+  mjv_defaultScene(&scn);
+  mjv_makeScene(m.get(), &scn, 100);
+  OverlayData o;
+  o.target_belief = Eigen::Vector3d(5, 3, 1);
+  o.target_spread = Eigen::Vector3d(0.6, 0.9, 0.3);
+  OverlayStyle style;
+  style.max_glyph = 1.0;
+  ASSERT_EQ(add_overlay(scn, o, style), 2);  // the ellipsoid and the centre
+  EXPECT_EQ(scn.geoms[0].type, mjGEOM_ELLIPSOID);
+  EXPECT_FLOAT_EQ(scn.geoms[0].size[0], 0.6f);
+  EXPECT_FLOAT_EQ(scn.geoms[0].size[1], 0.9f);
+  EXPECT_FLOAT_EQ(scn.geoms[0].size[2], 0.3f);
+  scn.ngeom = 0;
+  o.target_spread = Eigen::Vector3d(13, 12, 3);  // spread over the whole arena
+  ASSERT_EQ(add_overlay(scn, o, style), 1);      // the centre alone
+  EXPECT_LT(scn.geoms[0].size[0], 0.5f);
   mjv_freeScene(&scn);
 }
 

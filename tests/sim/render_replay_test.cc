@@ -60,10 +60,10 @@ void run_episode(const mjModel* m, mjData* d, Recorder& rec) {
       o.particles.emplace_back(1 + 0.1 * i + step, 1 + 0.05 * i, 0.25);
       o.weights.push_back(1.0 / (1 + i) + step);
     }
-    o.plan = {{double(step), double(step), 0.25}, {step + 1.0, double(step), 0.25}};
+    o.plans = {{{double(step), double(step), 0.25}, {step + 1.0, double(step), 0.25}}};
     o.readings.push_back({{step + 0.9, step + 0.1, 0.25}, Eigen::Vector3d(step, step, 0.25)});
     o.target_belief = Eigen::Vector3d(6, 2 + 0.3 * step, 0.5);
-    o.target_spread = 0.4;
+    o.target_spread = Eigen::Vector3d(0.4, 0.3, 0.2);
     o.step = step;
     o.reward = -0.1 * step;
     o.planner = "rop";
@@ -112,6 +112,35 @@ TEST(Replay, GivesTheSameFramesAsLiveRecording) {
   }
   // The robot moved, so the frames are not all alike (the test would be vacuous otherwise).
   EXPECT_FALSE(live->images.front().rgb == live->images.back().rgb);
+}
+
+// The episode's last frame (its outcome) stays on screen for hold_seconds, in the video and in
+// the trace alike.
+TEST(Replay, HoldsTheOutcomeOnScreen) {
+  auto m = load_inline(kWorld);
+  DataPtr d(mj_makeData(m.get()));
+  RecordOptions o;
+  o.width = 96;
+  o.height = 72;
+  o.fps = 25;
+  o.hold_seconds = 2.0;
+  auto live_sink = std::make_unique<MemorySink>();
+  MemorySink* live = live_sink.get();
+  Recorder rec(m.get(), d.get(), o, std::move(live_sink));
+  run_episode(m.get(), d.get(), rec);
+  OverlayData end;
+  end.step = 3;
+  end.outcome = "goal";
+  rec.capture(m.get(), d.get(), end);
+  rec.hold();
+  rec.finish();
+  ASSERT_EQ(live->frames(), 16 + 1 + 50);
+  for (int i = 17; i < 67; ++i)
+    EXPECT_TRUE(live->images[i].rgb == live->images[16].rgb) << "frame " << i;
+  EXPECT_FALSE(live->images[15].rgb == live->images[16].rgb) << "the outcome frame is new";
+  MemorySink again;
+  EXPECT_EQ(replay(m.get(), rec.trace(), o, again), 67);
+  EXPECT_TRUE(again.images.back().rgb == live->images.back().rgb);
 }
 
 TEST(Replay, RefusesATraceOfAnotherWorld) {

@@ -21,7 +21,7 @@ TEST(SimScenarios, EveryPlannerScenarioHasItsSimulatorHalf) {
 
 TEST(SimScenarios, AutoCameraFollowsTheWorldsScenario) {
   const std::pair<const char*, CameraPreset> expected[] = {{"lightdark", CameraPreset::TopDown},
-                                                           {"maze2d", CameraPreset::TopDown},
+                                                           {"maze2d", CameraPreset::Follow},
                                                            {"random3d_1", CameraPreset::Follow},
                                                            {"dronetag", CameraPreset::Wide}};
   for (const auto& [name, preset] : expected) {
