@@ -1,10 +1,16 @@
 // `ropras3 render INPUT [--episode K] -o FILE`: replay a recorded episode to a video (or PNG
 // frames) without re-planning. INPUT is a results file whose record for episode K names its
 // trace (field "trace", relative to the results file), or a trace file itself.
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "sim/experiment/replay.h"
 #include "sim/render/still.h"
@@ -24,7 +30,21 @@ struct RenderArgs {
   std::string out;
   std::string world;  // overrides the trace's world file
   RecordFlags flags;
+  int contact_sheet = 0;  // > 0: a PNG of this many frames
+  bool quiet = false;
 };
+
+// What -o names: a video container ffmpeg writes H.264 into, or a PNG still.
+bool is_png(const std::string& out) {
+  return fs::path(out).extension() == ".png";
+}
+void check_video_name(const std::string& out) {
+  const std::string ext = fs::path(out).extension().string();
+  if (ext != ".mp4" && ext != ".mkv" && ext != ".mov")
+    throw std::invalid_argument("-o " + out +
+                                ": render writes a video (.mp4, .mkv or .mov) or a PNG still "
+                                "(.png: the outcome frame, or with --contact-sheet N frames)");
+}
 
 // A world file: one still of it at its first keyframe (the robot at its spawn), as the chosen
 // camera preset frames it. What renders/examples/ holds.
@@ -52,10 +72,30 @@ void run_render(RenderArgs& a) {
     return render_still(a.input, a.out, o);
   }
   if (o.frames_dir.empty() && a.out.empty())
-    throw std::invalid_argument("render needs -o FILE.mp4 or --frames DIR");
-  o.video = a.out;
+    throw std::invalid_argument("render needs -o FILE.mp4, -o FILE.png or --frames DIR");
   const std::string trace = sim::experiment::trace_to_replay(a.input, a.episode);
-  const sim::experiment::Replayed r = sim::experiment::replay_trace(trace, a.world, o);
+  if (a.contact_sheet > 0 && !is_png(a.out))
+    throw std::invalid_argument("--contact-sheet writes a PNG: give -o FILE.png");
+  if (o.frames_dir.empty() && is_png(a.out)) {
+    const std::vector<int> shown =
+        sim::experiment::still_of_trace(trace, a.world, o, a.out, std::max(1, a.contact_sheet));
+    std::printf("wrote %s: %s (%dx%d each) from %s\n", a.out.c_str(),
+                shown.size() == 1 ? fmt::format("frame {} (the outcome)", shown[0]).c_str()
+                                  : fmt::format("frames {}", fmt::join(shown, ", ")).c_str(),
+                o.width, o.height, trace.c_str());
+    return;
+  }
+  if (o.frames_dir.empty()) check_video_name(a.out);
+  o.video = a.out;
+  // Progress on stderr: a replay of a long episode takes a while.
+  std::function<void(int, int)> progress;
+  if (!a.quiet)
+    progress = [](int done, int total) {
+      if (done % 15 == 0 || done == total)
+        std::fprintf(stderr, "\rrender: frame %d/%d", done, total);
+      if (done == total) std::fputc('\n', stderr);
+    };
+  const sim::experiment::Replayed r = sim::experiment::replay_trace(trace, a.world, o, progress);
   std::printf("wrote %s: %d frames (%dx%d at %g fps) from %s\n", r.sink.c_str(), r.frames, o.width,
               o.height, r.fps, trace.c_str());
 }
@@ -74,7 +114,12 @@ void add_render(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--episode", args->episode, "which episode of the results file");
-  cmd->add_option("-o,--out", args->out, "MP4 to write");
+  cmd->add_option("-o,--out", args->out,
+                  "video to write (.mp4), or a PNG still (.png: the episode's outcome frame)");
+  cmd->add_option("--contact-sheet", args->contact_sheet,
+                  "with -o FILE.png: a sheet of N frames spread from the start to the outcome")
+      ->check(CLI::Range(2, 24));
+  cmd->add_flag("--quiet", args->quiet, "no progress line");
   cmd->add_option("--world", args->world, "world file (default: the one the episode ran in)");
   add_record_flags(*cmd, args->flags, /*with_fps=*/false);
   cmd->callback([args] { run_render(*args); });

@@ -3,6 +3,7 @@
 // with ROP-RaS3.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "planner/heuristics/targets.h"
 #include "planner/solvers/solver.h"
@@ -43,6 +45,9 @@ struct RunArgs {
   bool quiet = false;
   std::string video;  // MP4 (or, with --frames, unused): episode k goes to NAME-epK.mp4 when > 1
   RecordFlags record;
+  int particles_drawn = -1;  // < 0: 32, or with recording the whole belief up to 2000
+  int every_episode = 1;
+  std::vector<int> record_episodes;
 };
 
 void check_name(const std::string& what, const std::string& value,
@@ -90,6 +95,14 @@ int run(RunArgs a) {
   s.episode.heuristic = a.heuristic;
   s.episode.epsilon = a.epsilon;
   s.episode.particles = a.particles;
+  const bool recording = !a.video.empty() || !a.record.options.frames_dir.empty();
+  s.episode.recorded_particles =
+      a.particles_drawn >= 0 ? a.particles_drawn
+                             : (recording ? int(std::min<std::size_t>(a.particles, 2000)) : 32);
+  for (int k : a.record_episodes)
+    if (k < 0 || k >= a.episodes)
+      throw std::invalid_argument(
+          fmt::format("--record-episode {}: episodes count from 0 to {}", k, a.episodes - 1));
   if (a.sims > 0)
     s.episode.budget = planner::solvers::Budget::sims(a.sims);
   else if (a.budget > 0)
@@ -114,8 +127,8 @@ int run(RunArgs a) {
                  : fmt::format("{:g} s", r.episode.budget.seconds).c_str(),
       r.episodes, r.jobs, r.out.c_str());
   RecordFlags flags = a.record;
-  const sim::experiment::BatchSummary summary =
-      batch.run(sim::experiment::recording_hooks(finish_record_flags(flags), a.video, r));
+  const sim::experiment::BatchSummary summary = batch.run(sim::experiment::recording_hooks(
+      finish_record_flags(flags), a.video, r, {a.every_episode, a.record_episodes}));
   std::fprintf(stderr, "ran %d episodes (%d already done) -> %s\n", summary.ran, summary.skipped,
                s.out.c_str());
   std::fputs(
@@ -180,6 +193,18 @@ void add_run(CLI::App& app) {
   cmd->add_option("--video", a->video,
                   "record an MP4 while running (episode k of several: FILE-epK.mp4); a trace "
                   "beside it lets `ropras3 render` replay it");
+  cmd->add_option("--every-episode", a->every_episode,
+                  "with --video/--frames: record episodes 0, N, 2N, … only")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--record-episode", a->record_episodes,
+                  "with --video/--frames: record this episode (counting from 0); repeatable; "
+                  "overrides --every-episode");
+  cmd->add_option("--particles-drawn", a->particles_drawn,
+                  "belief particles kept per step in the record and drawn in videos: the whole "
+                  "belief with its weights when it has no more, else a sample by weight "
+                  "(default: 32; with --video/--frames the whole belief, up to 2000)")
+      ->check(CLI::Range(0, 100000));
   add_record_flags(*cmd, a->record);
   cmd->callback([a] { run(*a); });
 }
