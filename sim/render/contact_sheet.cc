@@ -16,20 +16,11 @@ bool same_frame(const TraceFrame& a, const TraceFrame& b) {
 // Renders into a list instead of a video.
 class Collect final : public FrameSink {
  public:
-  explicit Collect(const std::vector<int>& which) : which_(which) {}
-  void write(const Image& frame) override {
-    for (int w : which_)
-      if (w == seen_) images.push_back(frame);
-    ++seen_;
-  }
+  void write(const Image& frame) override { images.push_back(frame); }
   void finish() override {}
-  int frames() const override { return seen_; }
+  int frames() const override { return int(images.size()); }
   std::string describe() const override { return "stills"; }
   std::vector<Image> images;
-
- private:
-  const std::vector<int>& which_;
-  int seen_ = 0;
 };
 
 }  // namespace
@@ -57,25 +48,23 @@ std::vector<Image> render_trace_frames(const mjModel* model, const EpisodeTrace&
     if (w < 0 || w >= int(trace.frames.size()))
       throw std::invalid_argument("the trace has no frame " + std::to_string(w) + " (it has " +
                                   std::to_string(trace.frames.size()) + ")");
-  // Only the frames up to the last one asked for are rendered.
+  // Up to the last frame asked for, drawing only those asked for: the follow camera eases
+  // toward the robot frame by frame, so every frame before must still move it.
   EpisodeTrace head = trace;
   const int last = which.empty() ? -1 : *std::max_element(which.begin(), which.end());
   head.frames.resize(std::size_t(last + 1));
-  Collect sink(which);
-  replay(model, head, options, sink);
-  // `which` may repeat or be unsorted: put the images in its order.
-  std::vector<int> sorted = which;
-  std::sort(sorted.begin(), sorted.end());
+  std::vector<bool> only(head.frames.size(), false);
+  for (int w : which) only[std::size_t(w)] = true;
+  Collect sink;
+  replay(model, head, options, sink, {}, &only);
+  // The sink holds them in frame order, each once: put them in `which`'s order.
+  std::vector<int> order;
+  for (std::size_t i = 0; i < only.size(); ++i)
+    if (only[i]) order.push_back(int(i));
   std::vector<Image> out;
-  for (int w : which) {
-    std::size_t at = 0;
-    for (std::size_t i = 0; i < sorted.size(); ++i)
-      if (sorted[i] == w) {
-        at = i;
-        break;
-      }
-    out.push_back(sink.images[at]);
-  }
+  for (int w : which)
+    out.push_back(
+        sink.images[std::size_t(std::find(order.begin(), order.end(), w) - order.begin())]);
   return out;
 }
 

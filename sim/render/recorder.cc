@@ -74,6 +74,8 @@ Recorder::Recorder(const mjModel* model, const mjData* data, const RecordOptions
   trace_.fps = options.fps;
   trace_.initial = capture_state(model, data);
   trace_.site_pos.assign(model->site_pos, model->site_pos + 3 * model->nsite);
+  trace_.site_size.assign(model->site_size, model->site_size + 3 * model->nsite);
+  trace_.site_rgba.assign(model->site_rgba, model->site_rgba + 4 * model->nsite);
   const Framing f = frame_world(model, trace_.initial, options_, renderer_);
   camera_ = f.camera;
   options_.style = f.style;
@@ -118,14 +120,20 @@ void Recorder::finish() {
 }
 
 int replay(const mjModel* model, const EpisodeTrace& trace, const RecordOptions& options,
-           FrameSink& sink, const std::function<void(int, int)>& progress) {
+           FrameSink& sink, const std::function<void(int, int)>& progress,
+           const std::vector<bool>* only) {
   DataPtr data(mj_makeData(model), mj_deleteData);
   OffscreenRenderer renderer(model, options.width, options.height, options.quality);
   Framing framing = frame_world(model, trace.initial, options, renderer);
   const OverlayStyle& style = framing.style;
   Image frame;
-  for (const TraceFrame& f : trace.frames) {
+  for (std::size_t i = 0; i < trace.frames.size(); ++i) {
+    const TraceFrame& f = trace.frames[i];
     restore_state(model, data.get(), f);
+    if (only && !(i < only->size() && (*only)[i])) {
+      renderer.update_scene(model, data.get(), framing.camera);  // the camera moves on
+      continue;
+    }
     const OverlayData* o =
         options.overlays && f.overlay >= 0 ? &trace.overlays[f.overlay] : nullptr;
     render_frame(renderer, model, data.get(), framing.camera, o, style, frame);

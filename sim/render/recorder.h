@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sim/render/camera.h"
 #include "sim/render/frame_clock.h"
@@ -90,8 +91,11 @@ class Recorder {
 
 // Renders every frame of a trace into `sink` with `options`' size, camera and overlays:
 // the same frames a live recording with the same options produced. Returns the frame count.
-// `progress(done, total)` is called after every frame.
+// `progress(done, total)` is called after every frame. With `only` (one flag per frame) just
+// the flagged frames are drawn and written; the others still move the follow camera, which
+// MuJoCo eases toward the robot frame by frame.
 int replay(const mjModel* model, const EpisodeTrace& trace, const RecordOptions& options,
-           FrameSink& sink, const std::function<void(int, int)>& progress = {});
+           FrameSink& sink, const std::function<void(int, int)>& progress = {},
+           const std::vector<bool>* only = nullptr);
 
 }  // namespace ropras3::sim::render

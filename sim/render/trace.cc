@@ -165,6 +165,8 @@ nlohmann::json to_json(const EpisodeTrace& t) {
           {"fps", t.fps},
           {"initial", frame_json(t.initial)},
           {"site_pos", t.site_pos},
+          {"site_size", t.site_size},
+          {"site_rgba", t.site_rgba},
           {"overlays", std::move(overlays)},
           {"frames", std::move(frames)}};
 }
@@ -178,6 +180,8 @@ EpisodeTrace trace_from_json(const nlohmann::json& j) {
     t.fps = j.at("fps").get<double>();
     t.initial = frame_from(j.at("initial"));
     if (j.contains("site_pos")) t.site_pos = j.at("site_pos").get<std::vector<double>>();
+    if (j.contains("site_size")) t.site_size = j.at("site_size").get<std::vector<double>>();
+    if (j.contains("site_rgba")) t.site_rgba = j.at("site_rgba").get<std::vector<float>>();
     for (const json& o : j.at("overlays")) t.overlays.push_back(overlay_from(o));
     for (const json& f : j.at("frames")) {
       t.frames.push_back(frame_from(f));
@@ -218,6 +222,12 @@ void apply_sites(mjModel* model, const EpisodeTrace& trace) {
                                 " sites; the world has " + std::to_string(model->nsite) +
                                 " (a trace of another world?)");
   for (std::size_t i = 0; i < trace.site_pos.size(); ++i) model->site_pos[i] = trace.site_pos[i];
+  if (trace.site_size.size() == trace.site_pos.size())
+    for (std::size_t i = 0; i < trace.site_size.size(); ++i)
+      model->site_size[i] = trace.site_size[i];
+  if (trace.site_rgba.size() == std::size_t(4 * model->nsite))
+    for (std::size_t i = 0; i < trace.site_rgba.size(); ++i)
+      model->site_rgba[i] = trace.site_rgba[i];
 }
 
 }  // namespace ropras3::sim::render

@@ -29,6 +29,10 @@ struct EpisodeTrace {
   // The model's site positions when recorded (3 per site): Light-Dark moves its stripe and
   // goal sites per episode, so a replay must put them back. Empty in older traces.
   std::vector<double> site_pos;
+  // Their sizes (3 per site) and colours (4 per site): Light-Dark sizes its stripe and goal per
+  // episode and hides the file's spawn sphere. Empty in older traces.
+  std::vector<double> site_size;
+  std::vector<float> site_rgba;
   // Distinct overlays in order of first use: overlays change once per step, frames many
   // times per step, so frames share them.
   std::vector<OverlayData> overlays;

@@ -1,6 +1,7 @@
 // Light-Dark in MuJoCo: each episode draws its light stripe, goal and start mean (SCENARIOS.md)
-// and moves the world's light, goal and spawn sites to them, so the video shows the episode the
-// agent faces. No slip, no props; framed from above; 0.1 s per plan, as the paper.
+// and moves the world's light and goal sites to them (and hides its spawn sphere), so the video
+// shows the episode the agent faces. No slip, no props; framed from above; 0.1 s per plan, as the
+// paper.
 #include "planner/scenarios/lightdark_rules.h"
 #include "sim/scenarios/scenario.h"
 
@@ -30,12 +31,10 @@ class LightDark final : public Scenario {
         m->site_pos[3 * site] = ep.light_x;
         m->site_size[3 * site] = ld.light_half_width;
       }
-      // The spawn marker at the episode's start mean, one start_sigma across.
-      if (regions[i].kind == planner::RegionKind::Spawn) {
-        m->site_pos[3 * site] = ep.start_mean.x();
-        m->site_pos[3 * site + 1] = ep.start_mean.y();
-        m->site_size[3 * site] = ld.start_sigma;
-      }
+      // The file's spawn sphere is not this episode's start: hide it (the planner's spawn
+      // region, which sets its lattice, stays as the file has it). The first frames' particles
+      // show the start belief where it is.
+      if (regions[i].kind == planner::RegionKind::Spawn) m->site_rgba[4 * site + 3] = 0;
       if (regions[i].kind == planner::RegionKind::Goal) {
         m->site_pos[3 * site] = ep.goal.x();
         m->site_pos[3 * site + 1] = ep.goal.y();
