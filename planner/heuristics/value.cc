@@ -6,6 +6,26 @@
 #include <limits>
 
 namespace ropras3::planner::heuristics {
+namespace {
+
+// The move from p that most shortens the moves to the goal, ties broken at random (a random
+// move where every neighbour is unreachable): the rollouts' policy.
+Move downhill(const MovesToGoal& moves, const Eigen::Vector3d& p, double step, int nm, Rng& rng) {
+  double best = std::numeric_limits<double>::infinity();
+  std::array<Move, kMaxMoves> ties{};
+  int nties = 0;
+  for (int m = 0; m < nm; ++m) {
+    const double d = moves(p + move_delta(Move(m), step));
+    if (d < best) {
+      best = d;
+      nties = 0;
+    }
+    if (d == best) ties[nties++] = Move(m);
+  }
+  return nties > 0 ? ties[rng.below(std::uint64_t(nties))] : Move(rng.below(nm));
+}
+
+}  // namespace
 
 double geometric(double gamma, double n) {
   return gamma == 1.0 ? n : (1 - std::pow(gamma, n)) / (1 - gamma);
@@ -42,19 +62,7 @@ double RolloutValue::value(const pomdp::State& s0, Rng& rng) const {
   const double step = model_.params().step_size;
   const int nm = model_.moves_per_robot();
   for (int k = 0; k < steps_ && !s.terminal; ++k) {
-    const Eigen::Vector3d p = model_.robot_position(s, 0);
-    double best = std::numeric_limits<double>::infinity();
-    std::array<Move, kMaxMoves> ties{};
-    int nties = 0;
-    for (int m = 0; m < nm; ++m) {
-      const double d = moves_(p + move_delta(Move(m), step));
-      if (d < best) {
-        best = d;
-        nties = 0;
-      }
-      if (d == best) ties[nties++] = Move(m);
-    }
-    const Move mv = nties > 0 ? ties[rng.below(std::uint64_t(nties))] : Move(rng.below(nm));
+    const Move mv = downhill(moves_, model_.robot_position(s, 0), step, nm, rng);
     const pomdp::Step st = model_.step(s, std::span<const Move>(&mv, 1), rng);
     total += gk * st.reward;
     gk *= model_.discount();
@@ -88,18 +96,7 @@ double BeliefRolloutValue::value(const pomdp::State& s0, std::span<const pomdp::
   const double step = model_.params().step_size;
   const int nm = model_.moves_per_robot();
   for (int k = 0; k < steps_ && !s.terminal; ++k) {
-    double best = std::numeric_limits<double>::infinity();
-    std::array<Move, kMaxMoves> ties{};
-    int nties = 0;
-    for (int m = 0; m < nm; ++m) {
-      const double d = moves_(anchor + move_delta(Move(m), step));
-      if (d < best) {
-        best = d;
-        nties = 0;
-      }
-      if (d == best) ties[nties++] = Move(m);
-    }
-    const Move mv = nties > 0 ? ties[rng.below(std::uint64_t(nties))] : Move(rng.below(nm));
+    const Move mv = downhill(moves_, anchor, step, nm, rng);
     // The anchor takes the move when it leads to a cell the field reaches (a wall or a danger
     // zone does not) inside the bounds (the field clamps points outside to its edge), else
     // stays, as a blocked robot does.

@@ -28,6 +28,21 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A whole number in [lo, hi], parsed exactly (CLI11's own conversion lets "-1" wrap and "2^64"
+// saturate): the message names the range and the text given.
+template <class T>
+CLI::Validator whole_number(T lo, T hi, const std::string& name) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        T v{};
+        const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (r.ec != std::errc() || r.ptr != text.data() + text.size() || v < lo || v > hi)
+          return fmt::format("must be a whole number from {} to {}, not '{}'", lo, hi, text);
+        return {};
+      },
+      name);
+}
+
 struct RunArgs {
   std::string world = "maze2d";
   std::string planner = "rop";
@@ -162,36 +177,18 @@ void add_run(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   // CLI11 would wrap "-1" and saturate 2^64 into 2^64 - 1: parse the whole text exactly.
-  const CLI::Validator whole_u64(
-      [](std::string& text) -> std::string {
-        std::uint64_t v = 0;
-        const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-        if (r.ec != std::errc() || r.ptr != text.data() + text.size())
-          return "must be a whole number from 0 to 18446744073709551615, not '" + text + "'";
-        return {};
-      },
-      "UINT64");
   cmd->add_option("--seed", a->seed, "base seed; episode k uses a seed derived from it")
       ->capture_default_str()
-      ->check(whole_u64);
+      ->check(whole_number<std::uint64_t>(0, UINT64_MAX, "UINT64"));
   cmd->add_option("--jobs", a->jobs, "episodes in parallel (default: all cores)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", a->out,
                   "results file, JSON lines (default results/WORLD-PLANNER-HEURISTIC.jsonl)");
   // A size_t option would wrap "-1" and take 2^32 + 1 (then fail in the allocator): parse whole
   // numbers in a range a run can hold.
-  const CLI::Validator particle_count(
-      [](std::string& text) -> std::string {
-        long long v = 0;
-        const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-        if (r.ec != std::errc() || r.ptr != text.data() + text.size() || v < 1 || v > 10000000)
-          return "must be a whole number from 1 to 10000000, not '" + text + "'";
-        return {};
-      },
-      "1..10000000");
   cmd->add_option("--particles", a->particles, "belief particles")
       ->capture_default_str()
-      ->check(particle_count);
+      ->check(whole_number<long long>(1, 10000000, "1..10000000"));
   cmd->add_option("--epsilon", a->epsilon, "epsilon-exploration of the sampling heuristic")
       ->capture_default_str();
   cmd->add_option("--max-plans", a->max_plans,

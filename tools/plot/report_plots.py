@@ -25,6 +25,16 @@ matplotlib.use("Agg")  # no display: files only
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+
+def panel_grid(n):
+    """One panel per world, three to a row; the unused panels of the last row hidden."""
+    cols = min(3, n)
+    nrows = math.ceil(n / cols)
+    fig, axes = plt.subplots(nrows, cols, figsize=(4.2 * cols, 3.4 * nrows), squeeze=False)
+    for ax in axes.flat[n:]:
+        ax.set_visible(False)
+    return fig, axes
+
 def budget_of(text):
     """'0.1 s' -> ('s', 0.1); '20 sims' -> ('sims', 20.0)."""
     value, unit = text.split()
@@ -51,11 +61,7 @@ def main(csv_path, out_dir):
     out.mkdir(parents=True, exist_ok=True)
     # A panel plots time budgets when it has any (the paper's axis), else simulation budgets.
     for metric in ("success", "reward"):
-        cols = min(3, len(worlds))
-        nrows = math.ceil(len(worlds) / cols)
-        fig, axes = plt.subplots(nrows, cols, figsize=(4.2 * cols, 3.4 * nrows), squeeze=False)
-        for ax in axes.flat[len(worlds):]:
-            ax.set_visible(False)
+        fig, axes = panel_grid(len(worlds))
         for ax, world in zip(axes.flat, worlds):
             unit = "s" if "s" in panels[world] else "sims"
             for label, points in sorted(panels[world][unit].items()):
@@ -120,11 +126,7 @@ def entropy_plot(results_files, out_dir):
     if not panels:
         return
     worlds = sorted(panels)
-    cols = min(3, len(worlds))
-    nrows = math.ceil(len(worlds) / cols)
-    fig, axes = plt.subplots(nrows, cols, figsize=(4.2 * cols, 3.4 * nrows), squeeze=False)
-    for ax in axes.flat[len(worlds):]:
-        ax.set_visible(False)
+    fig, axes = panel_grid(len(worlds))
     for ax, world in zip(axes.flat, worlds):
         episodes = sorted({e for e, _ in panels[world].values()})
         for label, (_, ys) in sorted(panels[world].items()):
