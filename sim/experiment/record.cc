@@ -49,17 +49,17 @@ json belief(const BeliefRecord& b) {
 json plan(const PlanRecord& plan) {
   const planner::solvers::PlanStats& s = plan.stats;
   json out = {{"macro", moves_text(plan.action.moves)},
-          {"robots", plan.action.robots},
-          {"simulations", s.simulations},
-          {"tree_nodes", s.tree_nodes},
-          {"depth", s.depth_reached},
-          {"root_actions", s.root_actions},
-          {"sbmp_calls", s.sbmp_calls},
-          {"sbmp_failures", s.sbmp_failures},
-          {"sbmp_seconds", s.sbmp_seconds},
-          {"seconds", s.total_seconds},
-          {"wall_seconds", s.wall_seconds},
-          {"value", s.root_value}};
+              {"robots", plan.action.robots},
+              {"simulations", s.simulations},
+              {"tree_nodes", s.tree_nodes},
+              {"depth", s.depth_reached},
+              {"root_actions", s.root_actions},
+              {"sbmp_calls", s.sbmp_calls},
+              {"sbmp_failures", s.sbmp_failures},
+              {"sbmp_seconds", s.sbmp_seconds},
+              {"seconds", s.total_seconds},
+              {"wall_seconds", s.wall_seconds},
+              {"value", s.root_value}};
   if (s.capped) out["capped"] = true;  // only then: records of uncapped calls are unchanged
   return out;
 }
