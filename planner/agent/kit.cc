@@ -38,6 +38,7 @@ PlannerKit::PlannerKit(const Scene& scene, pomdp::FreeSpace free, solvers::PlanF
 
   scenarios::LeafValue leaf = scenario_->leaf_value(m, spaces);
   field_ = std::move(leaf.field);
+  via_field_ = std::move(leaf.via_field);
   if (leaf.value) {
     context_.value = std::move(leaf.value);
   } else {
@@ -55,6 +56,10 @@ PlannerKit::PlannerKit(const Scene& scene, pomdp::FreeSpace free, solvers::PlanF
     else if (rollout_steps > 0)
       context_.value =
           std::make_shared<heuristics::RolloutValue>(m, leaf.moves, distance, rollout_steps);
+    else if (leaf.via_landmark && m.params().extra_or("leaf_landmark_detour", 0, 0, 1, true) != 0)
+      // An unsure leaf is worth the way to the goal by a landmark (LandmarkDetourValue).
+      context_.value =
+          std::make_shared<heuristics::LandmarkDetourValue>(distance, leaf.via_landmark);
     else
       context_.value = distance;
   }

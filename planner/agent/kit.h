@@ -56,6 +56,7 @@ class PlannerKit {
   const scenarios::Scenario* scenario_;  // the scene's (planner/scenarios/)
   std::unique_ptr<pomdp::Model> model_;
   std::unique_ptr<heuristics::DistanceField> field_;
+  std::unique_ptr<heuristics::DistanceField> via_field_;  // read by a LandmarkDetourValue leaf
   solvers::SolverContext context_;
 };
 

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "planner/scene.h"
@@ -33,6 +34,14 @@ class DistanceField {
   DistanceField(const Scene& scene, const Eigen::Vector3d& anchor, const MoveValid& move_valid,
                 const MoveValid& fill_valid = {});
 
+  // The moves to a goal by way of one of `regions` (e.g. landmarks, to localise on the way):
+  // for each node, the fewest moves to some node inside such a region plus that node's moves
+  // to the goal in `to_goal`, whose lattice it shares. Same move_valid/fill_valid rules as the
+  // constructor's (the moves to the region); unreachable nodes (or no region): +infinity.
+  static DistanceField through(const Scene& scene, const std::vector<const Region*>& regions,
+                               const DistanceField& to_goal, const MoveValid& move_valid,
+                               const MoveValid& fill_valid = {});
+
   // Moves from the lattice node nearest p to the nearest goal; +infinity if unreachable.
   // Points outside the bounds are clamped to the nearest lattice node inside them.
   double moves_to_goal(const Eigen::Vector3d& p) const;
@@ -46,6 +55,11 @@ class DistanceField {
   Eigen::Vector3i shape() const { return n_; }
 
  private:
+  DistanceField() = default;
+  // Fills moves_ from `seeds` (lattice cells with their starting distances) by the rules
+  // described at the constructor; sets reachable_.
+  void search(const std::vector<std::pair<Eigen::Vector3i, std::int32_t>>& seeds, int axes,
+              const MoveValid& move_valid, const MoveValid& fill_valid);
   std::size_t index(const Eigen::Vector3i& c) const {
     return (std::size_t(c.z()) * n_.y() + c.y()) * n_.x() + c.x();
   }

@@ -112,4 +112,24 @@ double BeliefRolloutValue::value(const pomdp::State& s0, std::span<const pomdp::
   return total;
 }
 
+LandmarkDetourValue::LandmarkDetourValue(std::shared_ptr<const GoalDistanceValue> goal,
+                                         MovesToGoal via_landmark)
+    : goal_(std::move(goal)), via_(std::move(via_landmark)) {}
+
+double LandmarkDetourValue::value(const pomdp::State& s, Rng& rng) const {
+  return goal_->value(s, rng);
+}
+
+double LandmarkDetourValue::value(const pomdp::State& s, std::span<const pomdp::State>,
+                                  double uncertainty, Rng& rng) const {
+  const double direct = goal_->value(s, rng);
+  const double u = std::clamp(uncertainty, 0.0, 1.0);
+  if (s.terminal || u <= 0) return direct;
+  const Eigen::Vector3d p = goal_->model().robot_position(s, 0);
+  const double via = via_(p);
+  if (!std::isfinite(via)) return direct;
+  const int remaining = goal_->model().params().max_steps - s.t;
+  return (1 - u) * direct + u * goal_->value_at(via, remaining);
+}
+
 }  // namespace ropras3::planner::heuristics

@@ -30,6 +30,14 @@ class ValueHeuristic {
                        Rng& rng) const {
     return value(s, rng);
   }
+  // Whether value(s, history, uncertainty, rng) reads the uncertainty (the solver then works it
+  // out for every leaf, as it does for the entropy sampling heuristic).
+  virtual bool reads_uncertainty() const { return false; }
+  // The same, given how unsure the leaf history is (pomdp::Uncertainty, 0 sure .. 1 unsure).
+  virtual double value(const pomdp::State& s, std::span<const pomdp::State> history,
+                       double /*uncertainty*/, Rng& rng) const {
+    return value(s, history, rng);
+  }
 };
 
 // Moves from a position to the goal (+infinity when unreachable).
@@ -42,6 +50,7 @@ class GoalDistanceValue final : public ValueHeuristic {
   double value(const pomdp::State& s, Rng& rng) const override;
   // The value of a state d moves from the goal with `remaining` steps of horizon left.
   double value_at(double d, int remaining) const;
+  const pomdp::Model& model() const { return model_; }
 
  private:
   const pomdp::Model& model_;
@@ -87,6 +96,26 @@ class BeliefRolloutValue final : public ValueHeuristic {
   MovesToGoal moves_;
   std::shared_ptr<const ValueHeuristic> tail_;
   int steps_;
+};
+
+// A leaf value that knows a lost robot must localise before it can go to the goal: with the
+// leaf history's uncertainty u, V = (1 - u) * V(moves to the goal) + u * V(moves to the goal
+// by way of a landmark), both discounted as GoalDistanceValue does. A sure leaf (u = 0, e.g.
+// just after a reading) is worth the direct value, an unsure one the detour's; the difference
+// is what reaching a landmark is worth, which a state-only leaf values at nothing: it scores
+// every particle as if its position were known. Where no landmark is reachable the detour is
+// not counted (the direct value alone).
+class LandmarkDetourValue final : public ValueHeuristic {
+ public:
+  LandmarkDetourValue(std::shared_ptr<const GoalDistanceValue> goal, MovesToGoal via_landmark);
+  double value(const pomdp::State& s, Rng& rng) const override;
+  bool reads_uncertainty() const override { return true; }
+  double value(const pomdp::State& s, std::span<const pomdp::State> history, double uncertainty,
+               Rng& rng) const override;
+
+ private:
+  std::shared_ptr<const GoalDistanceValue> goal_;
+  MovesToGoal via_;
 };
 
 // sum_{k<n} gamma^k: the discounted count of n steps (the scenarios' leaf values use it too).

@@ -33,6 +33,25 @@ class Navigation final : public Scenario {
         m.scene(), anchor, spaces.reference.step_valid, spaces.band.step_valid);
     const heuristics::DistanceField* f = leaf.field.get();
     leaf.moves = [f](const Eigen::Vector3d& p) { return f->moves_to_goal(p); };
+    // The landmarks a lost robot can localise at on its way: not one that holds the goal (as
+    // the Figure 1(b) maze's does), which only the way to the goal itself reaches.
+    std::vector<const Region*> on_the_way;
+    for (const Region* l : m.scene().regions_of(RegionKind::Landmark)) {
+      bool holds_goal = false;
+      for (const Region* g : m.scene().regions_of(RegionKind::Goal)) {
+        Eigen::Vector3d c = g->center;
+        if (m.robot_dims() == 2) c.z() = l->center.z();
+        holds_goal = holds_goal || l->contains(c);
+      }
+      if (!holds_goal) on_the_way.push_back(l);
+    }
+    if (!on_the_way.empty()) {
+      leaf.via_field =
+          std::make_unique<heuristics::DistanceField>(heuristics::DistanceField::through(
+              m.scene(), on_the_way, *f, spaces.reference.step_valid, spaces.band.step_valid));
+      const heuristics::DistanceField* via = leaf.via_field.get();
+      leaf.via_landmark = [via](const Eigen::Vector3d& p) { return via->moves_to_goal(p); };
+    }
     return leaf;
   }
 };

@@ -27,6 +27,10 @@ struct LeafValue {
   heuristics::MovesToGoal moves;
   double horizon_reward = 0;  // paid when the horizon ends an episode (see GoalDistanceValue)
   std::unique_ptr<heuristics::DistanceField> field;  // what `moves` reads, when it needs one
+  // Where the scenario has landmarks: the moves to the goal by way of one (for
+  // heuristics::LandmarkDetourValue), and the field it reads. Empty otherwise.
+  heuristics::MovesToGoal via_landmark;
+  std::unique_ptr<heuristics::DistanceField> via_field;
   // Other scenarios: their own leaf value, used as it is.
   std::shared_ptr<const heuristics::ValueHeuristic> value;
 };

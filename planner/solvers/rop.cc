@@ -101,7 +101,10 @@ double RefSolver::simulate(int h) {
   stats_.depth_reached = std::max(stats_.depth_reached, depth);
   if (s.terminal) return tree_.record_leaf(h, 0.0);
   if (depth > depth_) {
-    double v = context_.value->value(s, tree_.history(h).particles, rng_);
+    const auto& particles = tree_.history(h).particles;
+    double v = context_.value->reads_uncertainty()
+                   ? context_.value->value(s, particles, node_entropy(h), rng_)
+                   : context_.value->value(s, particles, rng_);
     if (options_.leaf_entropy_weight > 0)
       v -= options_.leaf_entropy_weight * node_entropy(h) * std::abs(v);
     return tree_.record_leaf(h, v);
@@ -112,9 +115,12 @@ double RefSolver::simulate(int h) {
   // A child too small for its own histogram inherits its parent's entropy, except after a
   // position reading: readings pin the position to about obs_noise (under a step), so such a
   // history is localised (0) whatever its parent was.
-  const double inherited = ms.last_reading.reading ? 0.0
-                           : h == 0                ? root_entropy_
-                                                   : tree_.history(h).entropy;
+  // A leaf value that reads the uncertainty gets the parent's as it now is (the entropy
+  // heuristic keeps it so; the others would leave it at what the parent inherited).
+  const double inherited = ms.last_reading.reading               ? 0.0
+                           : h == 0                              ? root_entropy_
+                           : context_.value->reads_uncertainty() ? node_entropy(h)
+                                                                 : tree_.history(h).entropy;
   const int hao = tree_.child(a, ms.key, depth + 1, inherited);
   tree_.history(hao).particles.push_back(ms.next);
   const RefTree::Pending pending = tree_.begin_update(a, hao, ms.reward);
@@ -134,6 +140,7 @@ Plan RefSolver::plan(const pomdp::ParticleBelief& belief, const Budget& budget,
   tree_.clear();
   const pomdp::Model& model = *context_.model;
   const bool entropy_needed = options_.leaf_entropy_weight > 0 ||
+                              context_.value->reads_uncertainty() ||
                               (reference_ == Reference::Sbmp && context_.targets->uses_entropy());
   root_entropy_ =
       entropy_needed ? context_.uncertainty(model, belief.particles(), belief.weights()) : 0.0;

@@ -62,6 +62,22 @@ void UctSolver::expand(int h, const pomdp::State& s) {
   }
 }
 
+double UctSolver::node_uncertainty(int h) {
+  HistoryNode& hn = histories_[h];
+  const std::size_t k = hn.particles.size();
+  if (h != 0 && k >= 16 && double(k) >= 1.25 * double(hn.entropy_particles)) {
+    hn.entropy = context_.uncertainty(*context_.model, hn.particles);
+    hn.entropy_particles = k;
+  }
+  return hn.entropy;
+}
+
+double UctSolver::leaf_value(int h, const pomdp::State& s) {
+  const heuristics::ValueHeuristic& value = *context_.value;
+  if (!value.reads_uncertainty()) return value.value(s, rng_);
+  return value.value(s, histories_[h].particles, node_uncertainty(h), rng_);
+}
+
 int UctSolver::ucb(int h) {
   if (actions_ == Actions::Primitive && histories_[h].actions.size() < primitive_.size()) {
     HistoryNode& hn = histories_[h];
@@ -89,13 +105,13 @@ double UctSolver::simulate(int h, const pomdp::State& s) {
   const int depth = histories_[h].depth;
   stats_.depth_reached = std::max(stats_.depth_reached, depth);
   if (s.terminal) return 0;
-  if (depth > depth_) return context_.value->value(s, rng_);
+  if (depth > depth_) return leaf_value(h, s);
   if (!histories_[h].expanded) {
     expand(h, s);
     if (h != 0) {
       // A new node: its value estimate stands in for the rollout.
       histories_[h].n += 1;
-      return context_.value->value(s, rng_);
+      return leaf_value(h, s);
     }
   }
   const int a = ucb(h);
@@ -106,7 +122,11 @@ double UctSolver::simulate(int h, const pomdp::State& s) {
   if (child < 0) {
     HistoryNode hn;
     hn.depth = depth + 1;
-    hn.entropy = histories_[h].entropy;
+    // A leaf value that reads the uncertainty gets the parent's as it now is, and takes a
+    // reading as localising (as ROP-RaS3 does).
+    hn.entropy = !context_.value->reads_uncertainty() ? histories_[h].entropy
+                 : ms.last_reading.reading            ? 0.0
+                                                      : node_uncertainty(h);
     histories_.push_back(std::move(hn));
     child = int(histories_.size()) - 1;
     action_nodes_[a].children.emplace_back(ms.key, child);
@@ -131,7 +151,8 @@ Plan UctSolver::plan(const pomdp::ParticleBelief& belief, const Budget& budget,
   histories_.assign(1, HistoryNode{});
   action_nodes_.clear();
   belief_ = &belief;
-  if (actions_ == Actions::SbmpMacro && context_.targets->uses_entropy())
+  if ((actions_ == Actions::SbmpMacro && context_.targets->uses_entropy()) ||
+      context_.value->reads_uncertainty())
     histories_[0].entropy =
         context_.uncertainty(*context_.model, belief.particles(), belief.weights());
   while (true) {

@@ -37,8 +37,14 @@ class UctSolver final : public Solver {
     std::uint64_t first_untried = 0;  // POMCP: primitive actions are added from here, in turn
     std::vector<int> actions;
     std::vector<pomdp::State> particles;
-    double entropy = 0;  // uncertainty, the parent's until the node has 16 particles
+    double entropy = 0;                 // uncertainty, the parent's until the node has 16 particles
+    std::size_t entropy_particles = 0;  // particles when a leaf value last worked it out
   };
+  // The value heuristic at a leaf (the depth limit, or a new node): told the node's uncertainty
+  // when it reads one (ROP-RaS3's rule: from the node's particles once it has 16, re-worked
+  // as they grow by a quarter, else the parent's; 0 after a reading).
+  double leaf_value(int h, const pomdp::State& s);
+  double node_uncertainty(int h);
   double simulate(int h, const pomdp::State& s);
   void expand(int h, const pomdp::State& s);
   int ucb(int h);

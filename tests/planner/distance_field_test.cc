@@ -57,6 +57,54 @@ TEST(DistanceField, UnreachableIsInfinite) {
   EXPECT_DOUBLE_EQ(f.moves_to_goal({9, 9, 0.5}), 0);
 }
 
+// Landmarks A at (0, 9) and B at (4, 0) in the open room of walled_room().
+Scene room_with_landmarks() {
+  Scene s = walled_room();
+  for (const Eigen::Vector3d c : {Eigen::Vector3d(0, 9, 0.5), Eigen::Vector3d(4, 0, 0.5)}) {
+    Region l;
+    l.kind = RegionKind::Landmark;
+    l.center = c;
+    l.half = {0.2, 0.2, 0.5};
+    s.regions.push_back(l);
+  }
+  return s;
+}
+
+TEST(DistanceField, ThroughALandmarkIsTheShortestDetourByOne) {
+  const Scene s = room_with_landmarks();
+  const auto open = [](const auto&, const auto&) { return true; };
+  const DistanceField goal(s, {0, 0, 0.5}, open);
+  const DistanceField via =
+      DistanceField::through(s, s.regions_of(RegionKind::Landmark), goal, open);
+  // From (9, 0): by A 9 + 9 + 9 = 27, by B 5 + 14 = 19; the direct way is 9.
+  EXPECT_DOUBLE_EQ(goal.moves_to_goal({9, 0, 0.5}), 9);
+  EXPECT_DOUBLE_EQ(via.moves_to_goal({9, 0, 0.5}), 19);
+  // From (0, 0) both landmarks lie on shortest ways: 18 either way, as direct.
+  EXPECT_DOUBLE_EQ(via.moves_to_goal({0, 0, 0.5}), 18);
+  // On a landmark the detour is nothing: the moves from there.
+  EXPECT_DOUBLE_EQ(via.moves_to_goal({4, 0, 0.5}), goal.moves_to_goal({4, 0, 0.5}));
+  // From (0, 8) A (1 move, then 9) beats B (8 + 4, then 14).
+  EXPECT_DOUBLE_EQ(via.moves_to_goal({0, 8, 0.5}), 10);
+  EXPECT_EQ(via.reachable_nodes(), 100u);
+}
+
+TEST(DistanceField, ThroughAnUnreachableLandmarkIsInfinite) {
+  Scene s = room_with_landmarks();
+  std::erase_if(s.regions, [](const Region& r) {
+    return r.kind == RegionKind::Landmark && r.center.x() > 1;  // keep A only
+  });
+  // Nothing may enter column x = 0 where A lies: A is cut off, so no detour exists.
+  const auto no_west_column = [](const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+    return from.x() > 0.5 && to.x() > 0.5;
+  };
+  const DistanceField goal(s, {0, 0, 0.5}, no_west_column);
+  const DistanceField via =
+      DistanceField::through(s, s.regions_of(RegionKind::Landmark), goal, no_west_column);
+  EXPECT_DOUBLE_EQ(goal.moves_to_goal({5, 5, 0.5}), 8);
+  EXPECT_TRUE(std::isinf(via.moves_to_goal({5, 5, 0.5})));
+  EXPECT_EQ(via.reachable_nodes(), 0u);
+}
+
 TEST(DistanceField, ThreeDimensionalLatticeThroughOffsetAnchor) {
   Scene s;
   s.bounds.lo = {0, 0, 0};

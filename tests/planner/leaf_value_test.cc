@@ -2,6 +2,7 @@
 // on the small maze, with slips off so every rollout is one path.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -83,6 +84,41 @@ TEST(BeliefRolloutValue, AReadingMovesTheAnchorOntoTheState) {
   const double v_dark = in_dark.value(s, lost, r3);
   EXPECT_GE(v_lit, v_sure - 10);  // at most one move spent on the far particle's way
   EXPECT_LT(v_dark, v_lit - 5);
+}
+
+TEST(LandmarkDetourValue, AnUnsureLeafIsWorthTheWayByALandmark) {
+  SmallMaze m;
+  const DistanceField via =
+      DistanceField::through(m.scene, m.scene.regions_of(RegionKind::Landmark), m.field,
+                             agent::keepout_free_space(m.scene, m.free).step_valid,
+                             agent::keepout_free_space(m.scene, m.free, 0.0).step_valid);
+  auto goal = std::make_shared<GoalDistanceValue>(m.model, m.moves);
+  const LandmarkDetourValue detour(
+      goal, [&via](const Eigen::Vector3d& p) { return via.moves_to_goal(p); });
+  ASSERT_TRUE(detour.reads_uncertainty());
+  // (16, 12): east of the wall, six moves below the goal, far from the landmark at (8, 15).
+  const pomdp::State s = testing::at(16, 12, 0.5);
+  const double d = m.field.moves_to_goal({16, 12, 0.5});
+  const double dv = via.moves_to_goal({16, 12, 0.5});
+  ASSERT_LT(d + 4, dv);
+  const std::vector<pomdp::State> h{s};
+  const int left = m.scene.params.max_steps - s.t;
+  Rng rng(1);
+  EXPECT_DOUBLE_EQ(detour.value(s, h, 0.0, rng), goal->value_at(d, left));
+  EXPECT_DOUBLE_EQ(detour.value(s, h, 1.0, rng), goal->value_at(dv, left));
+  EXPECT_DOUBLE_EQ(detour.value(s, h, 0.5, rng),
+                   0.5 * goal->value_at(d, left) + 0.5 * goal->value_at(dv, left));
+  EXPECT_LT(detour.value(s, h, 1.0, rng), detour.value(s, h, 0.0, rng) - 10);
+  // The state-only call (no history) is the direct value; on the landmark unsure costs nothing.
+  EXPECT_DOUBLE_EQ(detour.value(s, rng), goal->value_at(d, left));
+  const pomdp::State at_landmark = testing::at(8, 15, 0.5);
+  const std::vector<pomdp::State> h2{at_landmark};
+  EXPECT_DOUBLE_EQ(detour.value(at_landmark, h2, 1.0, rng),
+                   detour.value(at_landmark, h2, 0.0, rng));
+  // Without a reachable landmark only the direct value counts.
+  const LandmarkDetourValue none(
+      goal, [](const Eigen::Vector3d&) { return std::numeric_limits<double>::infinity(); });
+  EXPECT_DOUBLE_EQ(none.value(s, h, 1.0, rng), goal->value_at(d, left));
 }
 
 }  // namespace

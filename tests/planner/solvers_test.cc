@@ -1,6 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "planner/agent/kit.h"
 #include "planner/agent/motion_adapter.h"
@@ -145,6 +150,89 @@ TEST(Rop, LeafEntropyWeightLowersTheValueOfAnUncertainBelief) {
   EXPECT_EQ(plain.stats.tree_nodes, weighted.stats.tree_nodes);
   EXPECT_EQ(plain.stats.sbmp_calls, weighted.stats.sbmp_calls);
   EXPECT_LT(weighted.stats.root_value, plain.stats.root_value - 1e-6);
+}
+
+TEST(Rop, LandmarkDetourLeafChargesAnUnsureBeliefForTheWayByALandmark) {
+  // As the leaf entropy weight test: the uniform heuristic grows the same tree either way,
+  // so only the leaf values differ. Split over both spawns the belief is unsure, and its
+  // leaves (none at the landmark: depth 1) are worth the detour by the landmark, less; one
+  // particle's belief is sure, its leaves worth the direct way, as without the option.
+  Scene scene = testing::small_maze();
+  const agent::PlannerKit plain_kit = make_kit(scene, "uniform");
+  scene.params.extra["leaf_landmark_detour"] = 1;
+  const agent::PlannerKit detour_kit = make_kit(scene, "uniform");
+  Rng rng(12);
+  const pomdp::ParticleBelief split = plain_kit.initial_belief(300, rng);
+  const pomdp::ParticleBelief sure = plain_kit.initial_belief(1, rng);
+  SolverOptions o = plain_kit.default_options();
+  o.depth = 1;
+  const auto plan = [&](const agent::PlannerKit& kit, const pomdp::ParticleBelief& b) {
+    return kit.make_solver("rop", o)->plan(b, Budget::sims(200), 4);
+  };
+  const Plan p_split = plan(plain_kit, split), d_split = plan(detour_kit, split);
+  EXPECT_EQ(p_split.stats.tree_nodes, d_split.stats.tree_nodes);
+  EXPECT_LT(d_split.stats.root_value, p_split.stats.root_value - 1);
+  const Plan p_sure = plan(plain_kit, sure), d_sure = plan(detour_kit, sure);
+  EXPECT_DOUBLE_EQ(d_sure.stats.root_value, p_sure.stats.root_value);
+}
+
+TEST(Rop, ALandmarkAroundTheGoalIsNoDetour) {
+  // Only the goal's own landmark (the Figure 1(b) maze has one): reaching it means reaching the
+  // goal, so it is not a way to localise first, and the option leaves the leaves as they were.
+  Scene scene = testing::small_maze();
+  for (Region& r : scene.regions)
+    if (r.kind == RegionKind::Landmark) r.center = {18, 18, 0.5};
+  const agent::PlannerKit plain_kit = make_kit(scene, "uniform");
+  scene.params.extra["leaf_landmark_detour"] = 1;
+  const agent::PlannerKit detour_kit = make_kit(scene, "uniform");
+  Rng rng(12);
+  const pomdp::ParticleBelief split = plain_kit.initial_belief(300, rng);
+  SolverOptions o = plain_kit.default_options();
+  o.depth = 1;
+  const Plan p = plain_kit.make_solver("rop", o)->plan(split, Budget::sims(200), 4);
+  const Plan d = detour_kit.make_solver("rop", o)->plan(split, Budget::sims(200), 4);
+  EXPECT_DOUBLE_EQ(d.stats.root_value, p.stats.root_value);
+}
+
+// A leaf value that reads the uncertainty and keeps what it was told (the kit's value below).
+class TellingValue final : public heuristics::ValueHeuristic {
+ public:
+  TellingValue(std::shared_ptr<const heuristics::ValueHeuristic> inner, std::vector<double>* told)
+      : inner_(std::move(inner)), told_(told) {}
+  double value(const pomdp::State& s, Rng& rng) const override { return inner_->value(s, rng); }
+  bool reads_uncertainty() const override { return true; }
+  double value(const pomdp::State& s, std::span<const pomdp::State>, double u,
+               Rng& rng) const override {
+    told_->push_back(u);
+    return inner_->value(s, rng);
+  }
+
+ private:
+  std::shared_ptr<const heuristics::ValueHeuristic> inner_;
+  std::vector<double>* told_;
+};
+
+TEST(EverySearch, TellsTheLeafValueTheHistorysUncertainty) {
+  // The belief split over both spawns is unsure (1 at the root, inherited without readings);
+  // the landmark beside the second spawn gives readings within the tree, after which a leaf is
+  // sure (0). ROP-RaS3, Ref-Basic and both POMCPs tell their leaves so, or a belief-aware leaf
+  // would compare planners unlike for like.
+  const Scene scene = testing::small_maze();
+  const agent::PlannerKit kit = make_kit(scene, "entropy");
+  Rng rng(12);
+  const pomdp::ParticleBelief split = kit.initial_belief(300, rng);
+  for (const char* name : {"rop", "refbasic", "pomcp", "rpomcp"}) {
+    std::vector<double> told;
+    SolverContext c = kit.context();
+    c.value = std::make_shared<TellingValue>(c.value, &told);
+    SolverOptions o = kit.default_options();
+    o.depth = 2;  // macro levels: leaves short of the goal
+    const bool primitive = std::string(name) == "pomcp" || std::string(name) == "refbasic";
+    make_solver(name, c, o)->plan(split, Budget::sims(primitive ? 5000 : 300), 5);
+    ASSERT_FALSE(told.empty()) << name;
+    EXPECT_GT(*std::max_element(told.begin(), told.end()), 0.5) << name;
+    EXPECT_EQ(*std::min_element(told.begin(), told.end()), 0.0) << name;
+  }
 }
 
 TEST(Rop, HeadsForTheGoalWhenItsPositionIsKnown) {
