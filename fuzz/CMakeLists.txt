@@ -22,7 +22,8 @@ set(flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omi
 # The results reader and the resume check: read_results, format_report, unique_episodes and
 # ResultsFile on arbitrary bytes.
 add_executable(results_reader_fuzz results_reader_fuzz.cc
-  ${root}/sim/experiment/results.cc ${root}/sim/experiment/run_identity.cc
+  ${root}/sim/experiment/results.cc ${root}/sim/experiment/report.cc
+  ${root}/sim/experiment/run_identity.cc
   ${root}/sim/experiment/stats.cc)
 target_include_directories(results_reader_fuzz PRIVATE ${root} ${MUJOCO_INCLUDE_DIR})
 target_compile_options(results_reader_fuzz PRIVATE ${flags})

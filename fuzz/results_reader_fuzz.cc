@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/experiment/report.h"
 #include "sim/experiment/results.h"
 #include "sim/experiment/run_identity.h"
 

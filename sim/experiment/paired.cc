@@ -3,49 +3,37 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <map>
 #include <sstream>
 #include <stdexcept>
-#include <tuple>
 
+#include "sim/experiment/report.h"
 #include "sim/experiment/stats.h"
 
 namespace ropras3::sim::experiment {
-namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-std::string field(const json& r, const char* key) {
-  const auto it = r.find(key);
-  return it == r.end() ? std::string() : it->dump();
+// The sort key: the row's settings, then the episode.
+std::pair<RowKey, long> sort_key(const json& r) {
+  const auto e = r.find("episode");
+  return {row_key(r), e != r.end() && e->is_number_integer() ? e->get<long>() : -1L};
 }
 
-// The sort key: the run's identity fields, then the episode.
-std::tuple<std::string, std::string, std::string, std::string, std::string, std::string,
-           std::string, long>
-sort_key(const json& r) {
-  return {field(r, "world"),   field(r, "set"),    field(r, "planner"), field(r, "heuristic"),
-          field(r, "epsilon"), field(r, "budget"), field(r, "seed"),    r.value("episode", -1L)};
+// What pairs two runs: every setting of their rows but the planner and its heuristic (world
+// file, --set entries, budget, --max-plans, particles and base seed).
+RowKey cell_key(const json& r) {
+  RowKey k = row_key(r);
+  k.planner.clear();
+  k.heuristic.clear();
+  k.epsilon.clear();
+  return k;
 }
-
-std::string budget_text(const json& b) {
-  if (b.is_object()) {
-    if (b.contains("sims")) return fmt::format("{} sims", b["sims"].get<long>());
-    if (b.contains("seconds")) return fmt::format("{:g} s", b["seconds"].get<double>());
-  }
-  return b.dump();
-}
-
-// What pairs two runs: world (with --set entries), budget and base seed.
-struct CellKey {
-  std::string world, budget, seed;
-  auto operator<=>(const CellKey&) const = default;
-};
 
 struct Run {
   std::string planner, heuristic;                    // heuristic with " ε=…" for the ablation
+  std::string world, budget;                         // for a user
   std::map<long, std::pair<bool, double>> episodes;  // episode -> (success, total reward)
 };
 
@@ -67,19 +55,18 @@ std::string format_paired_report(const std::vector<json>& records, const std::st
   const std::string ref_heuristic = colon == std::string::npos ? "" : against.substr(colon + 1);
 
   // cell -> (planner, heuristic) -> run
-  std::map<CellKey, std::map<std::pair<std::string, std::string>, Run>> cells;
+  std::map<RowKey, std::map<std::pair<std::string, std::string>, Run>> cells;
   for (const json& r : records) {
-    std::string world = fs::path(r.value("world", "?")).stem().string();
-    if (r.contains("set") && r["set"].is_object())
-      for (const auto& [k, v] : r["set"].items()) world += fmt::format(" {}={}", k, v.dump());
-    const CellKey key{world, budget_text(r.value("budget", json())), field(r, "seed")};
-    std::string heuristic = r.value("heuristic", "-");
-    if (r.value("epsilon", 0.0) != 0) heuristic += fmt::format(" ε={:g}", r.value("epsilon", 0.0));
+    const RowKey key = cell_key(r);
+    const std::string heuristic = heuristic_text(r);
     Run& run = cells[key][{r.value("planner", "?"), heuristic}];
-    run.planner = r.value("planner", "?");
-    run.heuristic = heuristic;
-    run.episodes[r.value("episode", -1L)] = {r.value("success", false),
-                                             r.value("total_reward", 0.0)};
+    if (run.episodes.empty()) {
+      run.planner = r.value("planner", "?");
+      run.heuristic = heuristic;
+      run.world = world_text(r);
+      run.budget = budget_text(r.value("budget", json()));
+    }
+    run.episodes[sort_key(r).second] = {r.value("success", false), r.value("total_reward", 0.0)};
   }
 
   std::ostringstream out;
@@ -133,7 +120,7 @@ std::string format_paired_report(const std::vector<json>& records, const std::st
           out << fmt::format(
               "| {} | {} | {} | {} | {} | {} [{:.0f}, {:.0f}] | {} [{:.0f}, {:.0f}] | {:+.0f} "
               "[{:+.0f}, {:+.0f}] | {:.3g} ({} / {}) | {:+.1f} [{:+.1f}, {:+.1f}] | {:.3g} |\n",
-              key.world, key.budget, ref_name, base_name, n, percent(t.both + t.first_only, n),
+              ref.world, ref.budget, ref_name, base_name, n, percent(t.both + t.first_only, n),
               100 * w1.lo, 100 * w1.hi, percent(t.both + t.second_only, n), 100 * w2.lo,
               100 * w2.hi, 100 * t.difference(), 100 * d.lo, 100 * d.hi, p, t.first_only,
               t.second_only, m.mean, m.ci.lo, m.ci.hi, m.p);
@@ -141,7 +128,7 @@ std::string format_paired_report(const std::vector<json>& records, const std::st
           out << fmt::format(
               "{},{},{},{},{},{},{},{:.2f},{:.2f},{:.2f},{:.2f},{:.2f},{:.2f},{:.2f},{:.2f},{:.2f},"
               "{:.6g},{},{},{:.3f},{:.3f},{:.3f},{:.6g}\n",
-              key.world, key.budget, ref.planner, ref.heuristic, base.planner, base.heuristic, n,
+              ref.world, ref.budget, ref.planner, ref.heuristic, base.planner, base.heuristic, n,
               100.0 * (t.both + t.first_only) / n, 100 * w1.lo, 100 * w1.hi,
               100.0 * (t.both + t.second_only) / n, 100 * w2.lo, 100 * w2.hi, 100 * t.difference(),
               100 * d.lo, 100 * d.hi, p, t.first_only, t.second_only, m.mean, m.ci.lo, m.ci.hi,

@@ -1,6 +1,7 @@
 // The paired report: a reference planner against each baseline run on the same episodes.
 //
-// Runs with the same world (and --set entries), budget and base seed are paired episode by
+// Runs with the same world (file and --set entries), budget, --max-plans, particles and base
+// seed (every setting of their report rows but planner and heuristic) are paired episode by
 // episode: episode k of both started from the same state and drew the same slips, so the
 // difference between them is the planners' alone. Per pair of runs: each success rate with its
 // Wilson interval, the paired difference in success (reference − baseline, Newcombe's interval)
@@ -11,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/experiment/results.h"
+#include "sim/experiment/report.h"
 
 namespace ropras3::sim::experiment {
 

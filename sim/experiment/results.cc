@@ -6,17 +6,13 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
 #include <stdexcept>
-#include <tuple>
 
 #include "sim/experiment/run_identity.h"
-#include "sim/experiment/stats.h"
 
 namespace ropras3::sim::experiment {
 namespace fs = std::filesystem;
@@ -201,96 +197,6 @@ void ResultsFile::append(json record) {
   ::fsync(fd);
   ::close(fd);
   done_.insert(record.at("episode").get<int>());
-}
-
-namespace {
-
-struct Row {
-  std::string world, planner, heuristic, budget;
-  int n = 0, successes = 0;
-  double reward_sum = 0, reward_sq = 0, steps_sum = 0, plans_sum = 0;
-  long sbmp_calls = 0, sbmp_failures = 0;
-  double simulations = 0, plans_with_stats = 0;  // over the trajectories' plan records
-};
-
-std::string budget_text(const json& b) {
-  if (b.is_object()) {
-    if (b.contains("sims")) return fmt::format("{} sims", b["sims"].get<long>());
-    if (b.contains("seconds")) return fmt::format("{:g} s", b["seconds"].get<double>());
-  }
-  return b.dump();
-}
-
-}  // namespace
-
-std::string format_report(const std::vector<json>& records, ReportFormat format) {
-  std::map<std::tuple<std::string, std::string, std::string, std::string>, Row> rows;
-  for (const json& r : records) {
-    // Overridden entries (run --set) are part of the row's name: never merged with a plain run.
-    std::string world = fs::path(r.value("world", "?")).stem().string();
-    if (r.contains("set") && r["set"].is_object())
-      for (const auto& [k, v] : r["set"].items()) world += fmt::format(" {}={}", k, v.dump());
-    const std::string budget = budget_text(r.value("budget", json()));
-    // The ε ablation: epsilon-exploration is a variant of the heuristic.
-    std::string heuristic = r.value("heuristic", "-");
-    if (r.value("epsilon", 0.0) != 0) heuristic += fmt::format(" ε={:g}", r.value("epsilon", 0.0));
-    Row& row = rows[{world, r.value("planner", "?"), heuristic, budget}];
-    row.world = world;
-    row.planner = r.value("planner", "?");
-    row.heuristic = heuristic;
-    row.budget = budget;
-    ++row.n;
-    row.successes += r.value("success", false) ? 1 : 0;
-    const double reward = r.value("total_reward", 0.0);
-    row.reward_sum += reward;
-    row.reward_sq += reward * reward;
-    row.steps_sum += r.value("steps", 0);
-    row.plans_sum += r.value("plans", 0);
-    row.sbmp_calls += r.value("sbmp_calls", 0L);
-    row.sbmp_failures += r.value("sbmp_failures", 0L);
-    // Simulations per plan, so a row planned at a time budget can be re-run at a fixed --sims.
-    if (const auto t = r.find("trajectory"); t != r.end() && t->is_array())
-      for (const json& step : *t)
-        if (const auto plan = step.find("plan");
-            plan != step.end() && plan->is_object() && plan->contains("simulations")) {
-          row.simulations += plan->value("simulations", 0.0);
-          row.plans_with_stats += 1;
-        }
-  }
-  std::ostringstream out;
-  const bool md = format == ReportFormat::Markdown;
-  if (md) {
-    out << "| world | planner | heuristic | budget | sims/plan | runs | # episodes | success % "
-           "[95 % CI] | E[total reward] (std err) | steps | ref. policy fail % |\n";
-    out << "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
-  } else {
-    out << "world,planner,heuristic,budget,sims_per_plan,runs,episodes,success_pct,success_lo_pct,"
-           "success_hi_pct,mean_reward,reward_stderr,steps,ref_fail_pct\n";
-  }
-  for (const auto& [key, r] : rows) {
-    const double n = r.n;
-    const double mean = r.reward_sum / n;
-    const double var = r.n > 1 ? std::max(0.0, (r.reward_sq - n * mean * mean) / (n - 1)) : 0.0;
-    const double se = std::sqrt(var / n);
-    const double fail =
-        r.sbmp_calls > 0 ? 100.0 * double(r.sbmp_failures) / double(r.sbmp_calls) : 0.0;
-    const Interval ci = wilson_interval(r.successes, r.n);
-    const double sims = r.plans_with_stats > 0 ? r.simulations / r.plans_with_stats : 0.0;
-    if (md) {
-      out << fmt::format(
-          "| {} | {} | {} | {} | {:.0f} | {} | {:.0f} | {:.0f} [{:.0f}, {:.0f}] | {:.1f} ({:.1f}) "
-          "| "
-          "{:.0f} | {:.1f} |\n",
-          r.world, r.planner, r.heuristic, r.budget, sims, r.n, r.plans_sum / n,
-          100.0 * r.successes / n, 100 * ci.lo, 100 * ci.hi, mean, se, r.steps_sum / n, fail);
-    } else {
-      out << fmt::format(
-          "{},{},{},{},{:.1f},{},{:.2f},{:.2f},{:.2f},{:.2f},{:.3f},{:.3f},{:.2f},{:.2f}\n",
-          r.world, r.planner, r.heuristic, r.budget, sims, r.n, r.plans_sum / n,
-          100.0 * r.successes / n, 100 * ci.lo, 100 * ci.hi, mean, se, r.steps_sum / n, fail);
-    }
-  }
-  return out.str();
 }
 
 }  // namespace ropras3::sim::experiment

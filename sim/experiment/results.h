@@ -52,8 +52,4 @@ class ResultsFile {
 // Read every record of a results file; errors name the file and line.
 std::vector<nlohmann::json> read_results(const std::string& path);
 
-// The paper's table: one row per (world, planner, heuristic, budget).
-enum class ReportFormat { Markdown, Csv };
-std::string format_report(const std::vector<nlohmann::json>& records, ReportFormat format);
-
 }  // namespace ropras3::sim::experiment

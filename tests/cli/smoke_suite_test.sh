@@ -13,6 +13,6 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 [ "$(ls "$tmp"/smoke/*.jsonl | wc -l)" = 20 ] || fail "expected 20 results files"
 for f in "$tmp"/smoke/*.jsonl; do [ "$(wc -l < "$f")" = 2 ] || fail "$f: not 2 records"; done
 "$bin" report "$tmp"/smoke/*.jsonl --against rop > "$tmp/report.md"
-[ "$(grep -c ' | 20 sims | [0-9]* | 2 | ' "$tmp/report.md")" = 20 ] || fail "table: $(cat "$tmp/report.md")"
+[ "$(grep -c ' | 20 sims, ≤ 8 plans | 1000 | [0-9]* | 2 | ' "$tmp/report.md")" = 20 ] || fail "table: $(cat "$tmp/report.md")"
 [ "$(grep -c ' | 20 sims | rop [a-z]* | ' "$tmp/report.md")" = 16 ] || fail "paired: $(cat "$tmp/report.md")"
 echo "smoke_suite_test: ok"

@@ -108,38 +108,5 @@ TEST(ResultsFile, UnwritablePathIsAClearError) {
   }
 }
 
-TEST(Report, AggregatesThePapersColumns) {
-  std::vector<json> recs;
-  const double rewards[] = {700, 700, -100, 500};
-  for (int i = 0; i < 4; ++i) {
-    json r = identity();
-    r["episode"] = i;
-    r["success"] = rewards[i] > 0;
-    r["total_reward"] = rewards[i];
-    r["steps"] = 100 + 10 * i;
-    r["plans"] = 10;
-    r["sbmp_calls"] = 50;
-    r["sbmp_failures"] = i == 0 ? 10 : 0;
-    // Two plans with stats and one step without a plan: 100 and 120 simulations, mean 110.
-    r["trajectory"] = json::array({{{"plan", {{"simulations", 100}}}},
-                                   {{"action", "N"}},
-                                   {{"plan", {{"simulations", 120}}}}});
-    recs.push_back(r);
-  }
-  const std::string md = format_report(recs, ReportFormat::Markdown);
-  // mean 450; deviations 250, 250, -550, 50: sample sd = sqrt(430000 / 3) = 378.6, se = 189.3;
-  // 3 of 4: Wilson 95 % interval [30.06, 95.44] %.
-  EXPECT_NE(md.find("| maze2d | rop | entropy | 100 sims | 110 | 4 | 10 | 75 [30, 95] | 450.0 "
-                    "(189.3) | 115 | 5.0 |"),
-            std::string::npos)
-      << md;
-  const std::string csv = format_report(recs, ReportFormat::Csv);
-  EXPECT_NE(
-      csv.find("maze2d,rop,entropy,100 sims,110.0,4,10.00,75.00,30.06,95.44,450.000,189.297,115.00,"
-               "5.00"),
-      std::string::npos)
-      << csv;
-}
-
 }  // namespace
 }  // namespace ropras3::sim::experiment

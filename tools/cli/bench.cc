@@ -15,6 +15,7 @@
 
 #include "sim/experiment/batch.h"
 #include "sim/experiment/paired.h"
+#include "sim/experiment/report.h"
 #include "sim/experiment/results.h"
 #include "sim/experiment/suite.h"
 #include "tools/cli/commands.h"

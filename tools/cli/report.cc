@@ -1,6 +1,8 @@
 // `ropras3 report FILE… [--csv] [--against PLANNER] [--plot DIR]`: the paper's table from one or
 // more results files; with --against, the paired comparison of that planner with each baseline
 // (sim/experiment/paired.h); with --plot, the figures (tools/plot/report_plots.py).
+#include "sim/experiment/report.h"
+
 #include <fmt/format.h>
 #include <spawn.h>
 #include <sys/wait.h>

@@ -18,6 +18,7 @@
 #include "planner/solvers/solver.h"
 #include "sim/experiment/batch.h"
 #include "sim/experiment/recording.h"
+#include "sim/experiment/report.h"
 #include "sim/experiment/results.h"
 #include "sim/world/world_files.h"
 #include "tools/cli/commands.h"

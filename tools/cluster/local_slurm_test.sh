@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The Slurm path tested for real on this machine: a private single-node Slurm (Debian's
 # slurm-wlm and munge), the suite submitted as a 2-task job array plus the afterok merge step
-# (submit.sh), a bounded wait, and the merged report compared byte for byte with the same suite
+# (submit.sh), a bounded wait, and the merged report compared byte for byte (but the measured
+# CPU seconds per plan) with the same suite
 # run locally without Slurm.
 #   tools/cluster/local_slurm_test.sh [SUITE] [TIMEOUT_SECONDS]     (default: smoke, 1800)
 # Needs root (munged, slurmd). Starts its own slurmctld and slurmd on private ports with a
@@ -105,7 +106,9 @@ while squeue -h -j "$array,$merge" 2>/dev/null | grep -q .; do
   sleep 2
 done
 [ -s "$work/cluster/report.md" ] || { echo "local_slurm_test: FAIL: no merged report (task failed?): $(cat "$work"/cluster/*.out 2>/dev/null | tail -20)" >&2; exit 1; }
-if ! cmp "$work/local.md" "$work/cluster/report.md"; then
+# The report without its one measured column (ms/plan, the 15th field of a table row).
+untimed() { awk 'BEGIN { FS = OFS = "|" } NF == 18 { $15 = " " } { print }' "$1"; }
+if ! cmp <(untimed "$work/local.md") <(untimed "$work/cluster/report.md"); then
   diff "$work/local.md" "$work/cluster/report.md" || true
   echo "local_slurm_test: FAIL: merged report differs from the local one" >&2
   exit 1

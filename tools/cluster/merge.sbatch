@@ -3,7 +3,8 @@
 #   sbatch tools/cluster/merge.sbatch OUT_DIR [AGAINST] [ROPRAS3]
 # writes OUT_DIR/report.md (the table and, with AGAINST, e.g. rop, the paired comparison),
 # OUT_DIR/report.csv and the figures under OUT_DIR/plots/. `ropras3 report` sorts the records,
-# so the merged report is byte for byte the one an unsharded run gives.
+# so the merged report is byte for byte the one an unsharded run gives (but the measured CPU
+# seconds per plan, ms/plan).
 #SBATCH --job-name=ropras3-merge
 #SBATCH --output=ropras3-merge-%j.out
 set -euo pipefail
