@@ -38,7 +38,7 @@ std::string trace_of_episode(const std::string& results, int episode) {
     if (!r.contains("trace") || !r["trace"].is_string())
       throw std::runtime_error(results + ": episode " + std::to_string(episode) +
                                " was run without recording (no \"trace\" field); run it again "
-                               "with --video FILE or --trace");
+                               "with --video FILE or --frames DIR");
     const fs::path t = r["trace"].get<std::string>();
     return t.is_absolute() ? t.string() : (fs::path(results).parent_path() / t).string();
   }

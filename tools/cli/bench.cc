@@ -19,6 +19,7 @@
 #include "sim/experiment/results.h"
 #include "sim/experiment/suite.h"
 #include "tools/cli/commands.h"
+#include "tools/cli/validators.h"
 
 namespace ropras3::cli {
 namespace fs = std::filesystem;
@@ -111,7 +112,7 @@ void add_bench(CLI::App& app) {
                   "run only the runs whose label has these words (world, planner, heuristic), "
                   "e.g. --only lightdark --only rop; the rest can run later into the same --out");
   cmd->add_option("--jobs", a->jobs, "episodes in parallel (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, 4096));
   cmd->add_flag("--dry-run", a->dry_run, "list the runs and their results files; run nothing");
   cmd->add_flag("--quiet", a->quiet, "no per-episode progress lines");
   cmd->callback([a] { bench(*a); });

@@ -3,13 +3,12 @@
 #include <exception>
 
 #include "tools/cli/commands.h"
+#include "tools/cli/parse_errors.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"ropras3: a MuJoCo testbed for long-horizon online POMDP planning (ROP-RaS3)"};
   app.set_version_flag("--version", std::string("ropras3 ") + ROPRAS3_VERSION);
   app.require_subcommand(0, 1);
-  // On a bad flag or subcommand, show the usage, not only the one-line error.
-  app.failure_message(CLI::FailureMessage::help);
 
   CLI::App* world = app.add_subcommand("world", "inspect, generate or snapshot world files");
   world->require_subcommand(1);
@@ -24,8 +23,16 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line naming the flag and where the flags are listed, not the whole help.
+    std::fprintf(stderr, "%s\n", ropras3::cli::one_line_error(app, e).c_str());
+    return e.get_exit_code();
   } catch (const std::exception& e) {
     // Subcommands run inside parse(); anything a user can cause ends here as one message.
     std::fprintf(stderr, "ropras3: %s\n", e.what());

@@ -18,6 +18,7 @@
 #include "sim/world/world.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/render_options.h"
+#include "tools/cli/validators.h"
 
 namespace ropras3::cli {
 namespace {
@@ -113,12 +114,15 @@ void add_render(CLI::App& app) {
                   "world file (.xml) for a still")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--episode", args->episode, "which episode of the results file");
+  cmd->add_option("--episode", args->episode,
+                  "which episode of the results file, counting from 0 as `run` does (needed when "
+                  "the file holds more than one)")
+      ->check(whole_number(0, std::numeric_limits<int>::max()));
   cmd->add_option("-o,--out", args->out,
                   "video to write (.mp4), or a PNG still (.png: the episode's outcome frame)");
   cmd->add_option("--contact-sheet", args->contact_sheet,
                   "with -o FILE.png: a sheet of N frames spread from the start to the outcome")
-      ->check(CLI::Range(2, 24));
+      ->check(whole_number(2, 24));
   cmd->add_flag("--quiet", args->quiet, "no progress line");
   cmd->add_option("--world", args->world, "world file (default: the one the episode ran in)");
   add_record_flags(*cmd, args->flags, /*with_fps=*/false);

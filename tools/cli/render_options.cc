@@ -2,20 +2,22 @@
 
 #include <stdexcept>
 
+#include "tools/cli/validators.h"
+
 namespace ropras3::cli {
 
 void add_record_flags(CLI::App& cmd, RecordFlags& f, bool with_fps) {
   sim::render::RecordOptions& o = f.options;
   cmd.add_option("--width", o.width, "frame width in pixels")
       ->capture_default_str()
-      ->check(CLI::Range(16, 8192));
+      ->check(whole_number(16, 8192));
   cmd.add_option("--height", o.height, "frame height in pixels")
       ->capture_default_str()
-      ->check(CLI::Range(16, 8192));
+      ->check(whole_number(16, 8192));
   if (with_fps)
     cmd.add_option("--fps", o.fps, "frames per second of simulated time")
         ->capture_default_str()
-        ->check(CLI::Range(1.0, 240.0));
+        ->check(number_in(1, 240));
   cmd.add_option("--camera", f.camera,
                  "auto (by world: top for Maze2D/Light-Dark, follow for Random3D, wide for "
                  "Drone Tag), top, follow, wide or free")
@@ -28,7 +30,7 @@ void add_record_flags(CLI::App& cmd, RecordFlags& f, bool with_fps) {
   cmd.add_flag("--shadows", o.quality.shadows, "draw shadows");
   cmd.add_flag("--reflections", o.quality.reflections, "draw reflections");
   cmd.add_option("--msaa", o.quality.multisamples, "multisamples (0 = off)")
-      ->check(CLI::Range(0, 16));
+      ->check(whole_number(0, 16));
   cmd.add_flag(
       "--no-overlays", [&o](std::int64_t) { o.overlays = false; },
       "draw only the world: no belief, plan, readings or status line");

@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -23,26 +22,12 @@
 #include "sim/world/world_files.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/render_options.h"
+#include "tools/cli/validators.h"
 
 namespace ropras3::cli {
 namespace fs = std::filesystem;
 
 namespace {
-
-// A whole number in [lo, hi], parsed exactly (CLI11's own conversion lets "-1" wrap and "2^64"
-// saturate): the message names the range and the text given.
-template <class T>
-CLI::Validator whole_number(T lo, T hi, const std::string& name) {
-  return CLI::Validator(
-      [lo, hi](std::string& text) -> std::string {
-        T v{};
-        const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-        if (r.ec != std::errc() || r.ptr != text.data() + text.size() || v < lo || v > hi)
-          return fmt::format("must be a whole number from {} to {}, not '{}'", lo, hi, text);
-        return {};
-      },
-      name);
-}
 
 struct RunArgs {
   std::string world = "maze2d";
@@ -78,6 +63,12 @@ int run(RunArgs a) {
   if (!a.heuristic.empty())
     check_name("heuristic", a.heuristic, planner::heuristics::TargetSampler::kinds());
   if (a.sims < 0) throw std::invalid_argument("--sims must be > 0");
+  // One budget per planning call: the two would each stop it, so which one ran is unclear.
+  if (a.sims > 0 && a.budget > 0)
+    throw std::invalid_argument(fmt::format(
+        "--budget {:g} and --sims {} together: give a time budget (--budget SECONDS) or a "
+        "simulation budget (--sims N), not both",
+        a.budget, a.sims));
   if (a.episodes <= 0) throw std::invalid_argument("--episodes must be > 0");
   if (a.particles == 0) throw std::invalid_argument("--particles must be > 0");
   // Written so that NaN fails too (every comparison with NaN is false).
@@ -138,7 +129,7 @@ int run(RunArgs a) {
   std::fprintf(
       stderr,
       "ropras3 run: %s, planner %s, heuristic %s, %s per plan, %d episodes, %d jobs -> %s\n",
-      r.world.c_str(), a.planner.c_str(), a.heuristic.empty() ? "default" : a.heuristic.c_str(),
+      r.world.c_str(), a.planner.c_str(), r.episode.heuristic.c_str(),
       a.sims > 0 ? fmt::format("{} simulations", a.sims).c_str()
                  : fmt::format("{:g} s", r.episode.budget.seconds).c_str(),
       r.episodes, r.jobs, r.out.c_str());
@@ -170,32 +161,34 @@ void add_run(CLI::App& app) {
          "--budget", a->budget,
          "planning time per call: CPU seconds of the planning thread (default: the world's "
          "plan_seconds, else its scenario's: 0.1 Light-Dark, 1 elsewhere)")
-      ->check(CLI::PositiveNumber);
+      ->check(number_above(0));
   cmd->add_option("--sims", a->sims,
-                  "simulations per planning call instead of a time budget (reproducible)")
-      ->check(CLI::PositiveNumber);
+                  "simulations per planning call instead of a time budget (reproducible); not "
+                  "with --budget")
+      ->check(whole_number(1));
   cmd->add_option("--episodes", a->episodes, "number of episodes")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, std::numeric_limits<int>::max()));
   // CLI11 would wrap "-1" and saturate 2^64 into 2^64 - 1: parse the whole text exactly.
   cmd->add_option("--seed", a->seed, "base seed; episode k uses a seed derived from it")
       ->capture_default_str()
-      ->check(whole_number<std::uint64_t>(0, UINT64_MAX, "UINT64"));
+      ->check(any_uint64());
   cmd->add_option("--jobs", a->jobs, "episodes in parallel (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, 4096));
   cmd->add_option("--out", a->out,
                   "results file, JSON lines (default results/WORLD-PLANNER-HEURISTIC.jsonl)");
   // A size_t option would wrap "-1" and take 2^32 + 1 (then fail in the allocator): parse whole
   // numbers in a range a run can hold.
   cmd->add_option("--particles", a->particles, "belief particles")
       ->capture_default_str()
-      ->check(whole_number<long long>(1, 10000000, "1..10000000"));
+      ->check(whole_number(1, 10000000));
   cmd->add_option("--epsilon", a->epsilon, "epsilon-exploration of the sampling heuristic")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(number_in(0, 1));
   cmd->add_option("--max-plans", a->max_plans,
                   "stop an episode after this many planning calls (0: no cap; default: the world's "
                   "max_plans, 40 in Drone Tag, else none)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number(0, std::numeric_limits<int>::max()));
   cmd->add_option("--set", a->set,
                   "NAME=VALUE: set an optional <custom> entry of the world for this run (planner "
                   "and scenario knobs, worlds/README.md), as if the file had it; repeatable. "
@@ -207,7 +200,7 @@ void add_run(CLI::App& app) {
   cmd->add_option("--every-episode", a->every_episode,
                   "with --video/--frames: record episodes 0, N, 2N, … only")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, std::numeric_limits<int>::max()));
   cmd->add_option("--record-episode", a->record_episodes,
                   "with --video/--frames: record this episode (counting from 0); repeatable; "
                   "overrides --every-episode");
@@ -215,7 +208,7 @@ void add_run(CLI::App& app) {
                   "belief particles kept per step in the record and drawn in videos: the whole "
                   "belief with its weights when it has no more, else a sample by weight "
                   "(default: 32; with --video/--frames the whole belief, up to 2000)")
-      ->check(CLI::Range(0, 100000));
+      ->check(whole_number(0, 100000));
   add_record_flags(*cmd, a->record);
   cmd->callback([a] { run(*a); });
 }

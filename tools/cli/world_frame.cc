@@ -6,6 +6,7 @@
 #include "sim/render/still.h"
 #include "sim/world/world.h"
 #include "tools/cli/commands.h"
+#include "tools/cli/validators.h"
 
 namespace ropras3::cli {
 namespace {
@@ -38,14 +39,16 @@ int run_frame(const FrameArgs& a) {
 void add_world_frame(CLI::App& world) {
   auto args = std::make_shared<FrameArgs>();
   CLI::App* cmd = world.add_subcommand("frame", "render one off-screen frame of a world to PNG");
-  cmd->add_option("file", args->world, "MJCF world file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("file", args->world, "world name (worlds/NAME.xml) or MJCF file")
+      ->required()
+      ->transform(world_file());
   cmd->add_option("-o,--out", args->out, "PNG to write")->capture_default_str();
   cmd->add_option("--width", args->width, "image width")
       ->capture_default_str()
-      ->check(CLI::Range(16, 8192));
+      ->check(whole_number(16, 8192));
   cmd->add_option("--height", args->height, "image height")
       ->capture_default_str()
-      ->check(CLI::Range(16, 8192));
+      ->check(whole_number(16, 8192));
   cmd->callback([args] { run_frame(*args); });
 }
 

@@ -8,6 +8,7 @@
 
 #include "sim/worldgen/worldgen.h"
 #include "tools/cli/commands.h"
+#include "tools/cli/validators.h"
 
 namespace ropras3::cli {
 namespace {
@@ -62,18 +63,20 @@ void add_world_gen(CLI::App& world) {
   CLI::App* r3 = gen->add_subcommand("random3d", "write a seeded Random3D world");
   r3->add_option("--obstacles", args->spec.obstacles, "number of obstacle boxes")
       ->capture_default_str()
-      ->check(CLI::Range(0, 5000));
+      ->check(whole_number(0, 5000));
   r3->add_option("--dangers", args->spec.dangers, "number of danger zones")
       ->capture_default_str()
-      ->check(CLI::Range(0, 500));
+      ->check(whole_number(0, 500));
   r3->add_option("--landmarks", args->spec.landmarks, "number of landmark regions")
       ->capture_default_str()
-      ->check(CLI::Range(0, 500));
-  r3->add_option("--seed", args->spec.seed, "generator seed")->capture_default_str();
+      ->check(whole_number(0, 500));
+  r3->add_option("--seed", args->spec.seed, "generator seed")
+      ->capture_default_str()
+      ->check(any_uint64());
   r3->add_option("--min-goal-moves", args->spec.min_goal_moves,
                  "least length of the goal's shortest free path from the spawn, in moves")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 1000.0));
+      ->check(number_in(1, 1000));
   r3->add_option("-o,--out", args->out, "MJCF file to write")->required();
   r3->callback([args] { run_random3d(*args); });
 

@@ -6,6 +6,7 @@
 #include "sim/experiment/world_planning.h"
 #include "sim/world/world.h"
 #include "tools/cli/commands.h"
+#include "tools/cli/validators.h"
 
 namespace ropras3::cli {
 namespace {
@@ -55,7 +56,9 @@ void add_world_inspect(CLI::App& world) {
   auto file = std::make_shared<std::string>();
   CLI::App* cmd =
       world.add_subcommand("inspect", "print what the scene extractor reads from a world");
-  cmd->add_option("file", *file, "MJCF world file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("file", *file, "world name (worlds/NAME.xml) or MJCF file")
+      ->required()
+      ->transform(world_file());
   cmd->callback([file] { run_inspect(*file); });
 }
 

@@ -10,6 +10,7 @@
 #include "sim/experiment/reference_check.h"
 #include "sim/world/world.h"
 #include "tools/cli/commands.h"
+#include "tools/cli/validators.h"
 
 namespace ropras3::cli {
 namespace {
@@ -60,11 +61,14 @@ void add_world_reference(CLI::App& world) {
   auto a = std::make_shared<ReferenceArgs>();
   CLI::App* cmd = world.add_subcommand(
       "reference", "measure the reference policy's (RRT-Connect) failure rate in a world");
-  cmd->add_option("file", a->file, "MJCF world file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("file", a->file, "world name (worlds/NAME.xml) or MJCF file")
+      ->required()
+      ->transform(world_file());
   cmd->add_option("--starts", a->starts, "random lattice starts")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, 10000000));
   cmd->add_option("--seed", a->seed, "seed of the starts and of RRT-Connect")
+      ->check(any_uint64())
       ->capture_default_str();
   cmd->callback([a] { run_reference(*a); });
 }
