@@ -87,7 +87,15 @@ BatchSummary Batch::run(const HooksFor& hooks_for) const {
       const int k = pending[i];
       try {
         json extra = json::object();
-        const EpisodeHooks hooks = hooks_for ? hooks_for(k, extra) : EpisodeHooks{};
+        EpisodeHooks hooks = hooks_for ? hooks_for(k, extra) : EpisodeHooks{};
+        if (s.progress) {
+          // The progress line moves at every planning call, so a long episode shows it runs.
+          hooks.on_step = [&progress, k, plans = 0, inner = std::move(hooks.on_step)](
+                              const mjModel* m, mjData* d, const StepRecord& step) mutable {
+            if (inner) inner(m, d, step);
+            if (step.plan) progress.planned(k, ++plans, step.t + 1);
+          };
+        }
         json rec = to_json(run_episode(world, planning, s.episode, episode_seed(s.seed, k), hooks));
         rec["episode"] = k;
         for (auto& [key, v] : extra.items()) rec[key] = v;
@@ -97,7 +105,7 @@ BatchSummary Batch::run(const HooksFor& hooks_for) const {
         std::lock_guard lock(mutex);
         ++summary.ran;
         summary.successes += success ? 1 : 0;
-        if (s.progress) progress.episode_done(success, reward);
+        if (s.progress) progress.episode_done(k, success, reward);
       } catch (...) {
         std::lock_guard lock(mutex);
         if (!failure) failure = std::current_exception();

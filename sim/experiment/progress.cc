@@ -14,11 +14,14 @@ std::string format_duration(double s) {
 }
 
 Progress::Progress(int total, int already_done, std::FILE* out)
+    : Progress(total, already_done, out, ::isatty(::fileno(out)) != 0) {}
+
+Progress::Progress(int total, int already_done, std::FILE* out, bool tty)
     : total_(total),
       done_(already_done),
       started_from_(already_done),
       out_(out),
-      tty_(::isatty(::fileno(out)) != 0),
+      tty_(tty),
       start_(std::chrono::steady_clock::now()) {
   if (already_done > 0)
     std::fprintf(out_, "resuming: %d of %d episodes already in the results file\n", already_done,
@@ -26,17 +29,42 @@ Progress::Progress(int total, int already_done, std::FILE* out)
   if (tty_) draw();
 }
 
-void Progress::episode_done(bool success, double reward) {
+void Progress::planned(int episode, int plans, int steps) {
   std::lock_guard lock(mutex_);
+  running_[episode] = {plans, steps};
+  if (!tty_) return;  // a log gets one line per episode, not one per planning call
+  // A planning call can take a millisecond: redraw at most 10 times a second.
+  if (std::chrono::steady_clock::now() - last_draw_ < std::chrono::milliseconds(100)) return;
+  draw();
+}
+
+void Progress::episode_done(int episode, bool success, double reward) {
+  std::lock_guard lock(mutex_);
+  running_.erase(episode);
   ++done_;
   successes_ += success ? 1 : 0;
   reward_sum_ += reward;
   draw();
 }
 
+// "episode 3: 14 plans, 120 steps" for one or two episodes, else their totals.
+std::string Progress::in_flight() const {
+  if (running_.empty()) return "";
+  if (running_.size() <= 2) {
+    std::string out;
+    for (const auto& [k, ps] : running_)
+      out += fmt::format("{}episode {}: {} plans, {} steps", out.empty() ? "" : "; ", k, ps.first,
+                         ps.second);
+    return out;
+  }
+  int plans = 0, steps = 0;
+  for (const auto& [k, ps] : running_) plans += ps.first, steps += ps.second;
+  return fmt::format("{} episodes running: {} plans, {} steps", running_.size(), plans, steps);
+}
+
 void Progress::draw() {
-  const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  last_draw_ = std::chrono::steady_clock::now();
+  const double elapsed = std::chrono::duration<double>(last_draw_ - start_).count();
   const int ran = done_ - started_from_;
   const double left = ran > 0 ? elapsed / ran * (total_ - done_) : -1;
   const int width = 24;
@@ -46,13 +74,15 @@ void Progress::draw() {
   const std::string stats = ran > 0 ? fmt::format("success {:.0f}% of {}  mean reward {:.1f}",
                                                   100.0 * successes_ / ran, ran, reward_sum_ / ran)
                                     : std::string("running…");
-  const std::string line =
+  std::string line =
       fmt::format("[{}] {}/{} episodes  {}  elapsed {}  left {}", bar, done_, total_, stats,
                   format_duration(elapsed), left >= 0 ? format_duration(left) : std::string("?"));
-  if (tty_)
+  if (tty_) {
+    if (const std::string f = in_flight(); !f.empty()) line += "  (" + f + ")";
     std::fprintf(out_, "\r%s\033[K", line.c_str());
-  else
+  } else {
     std::fprintf(out_, "%s\n", line.c_str());
+  }
   std::fflush(out_);
 }
 

@@ -63,7 +63,7 @@ int run(RunArgs a) {
   if (!a.heuristic.empty())
     check_name("heuristic", a.heuristic, planner::heuristics::TargetSampler::kinds());
   if (a.sims < 0) throw std::invalid_argument("--sims must be > 0");
-  // One budget per planning call: the two would each stop it, so which one ran is unclear.
+  // One budget per planning call: given both, --sims used to win silently.
   if (a.sims > 0 && a.budget > 0)
     throw std::invalid_argument(fmt::format(
         "--budget {:g} and --sims {} together: give a time budget (--budget SECONDS) or a "
@@ -160,7 +160,7 @@ void add_run(CLI::App& app) {
   cmd->add_option(
          "--budget", a->budget,
          "planning time per call: CPU seconds of the planning thread (default: the world's "
-         "plan_seconds, else its scenario's: 0.1 Light-Dark, 1 elsewhere)")
+         "plan_seconds, else its scenario's: 0.1 Light-Dark, 1 elsewhere); not with --sims")
       ->check(number_above(0));
   cmd->add_option("--sims", a->sims,
                   "simulations per planning call instead of a time budget (reproducible); not "
