@@ -7,6 +7,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"ropras3: a MuJoCo testbed for long-horizon online POMDP planning (ROP-RaS3)"};
+  app.name("ropras3");  // else CLI11 takes argv[0], a build path, for the usage lines
   app.set_version_flag("--version", std::string("ropras3 ") + ROPRAS3_VERSION);
   app.require_subcommand(0, 1);
 

@@ -75,7 +75,9 @@ void add_report(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
       "report",
-      "print # episodes, success %, E[total reward] (std err), steps and ref-policy fail %");
+      "print one row per run setting: success % [Wilson 95 % CI], outcomes, total and "
+      "discounted reward, steps (std errs), planning calls, ms and sims per plan, ref-policy fail "
+      "%; runs that differ in any setting are never merged");
   cmd->add_option("files", args->files, "results files (JSON lines) written by `ropras3 run`")
       ->required()
       ->check(CLI::ExistingFile);
