@@ -30,6 +30,12 @@ std::optional<double> number(const json& r, const char* key) {
   return it->get<double>();
 }
 
+// A text field of a record, or `fallback` when it lacks one or holds another type.
+std::string text(const json& r, const char* key, const std::string& fallback) {
+  const auto it = r.find(key);
+  return it != r.end() && it->is_string() ? it->get<std::string>() : fallback;
+}
+
 }  // namespace
 
 RowKey row_key(const json& r) {
@@ -177,7 +183,7 @@ std::string format_report(const std::vector<json>& records, ReportFormat format)
   auto world_of = [&](const RowKey& key, const Row& row) {
     std::string w = world_text(row.first);
     if (files_of_name[w].size() < 2) return w;
-    const std::string hash = row.first.value("world_hash", std::string());
+    const std::string hash = text(row.first, "world_hash", "");
     const auto colon = hash.find(':');
     return w + " @" +
            (hash.empty() ? key.world : hash.substr(colon == std::string::npos ? 0 : colon + 1, 8));
@@ -206,7 +212,7 @@ std::string format_report(const std::vector<json>& records, ReportFormat format)
         r.sbmp_calls > 0 ? 100.0 * double(r.sbmp_failures) / double(r.sbmp_calls) : 0.0;
     const double sims = r.plans_with_stats > 0 ? r.simulations / r.plans_with_stats : 0.0;
     const double secs = r.plans > 0 ? r.plan_seconds / r.plans : 0.0;
-    const std::string planner = f.value("planner", "?");
+    const std::string planner = text(f, "planner", "?");
     const std::string budget = budget_text(f.value("budget", json()));
     const std::string particles = f.contains("particles") ? field(f, "particles") : "-";
     const std::string seed = f.contains("seed") ? field(f, "seed") : "-";
@@ -230,7 +236,7 @@ std::string format_report(const std::vector<json>& records, ReportFormat format)
       };
       out << fmt::format(
           "{},{},{},{},{},{},{:g},{},{},{},{:.2f},{:.2f},{:.2f}", csv_cell(world_of(key, r)),
-          csv_cell(f.value("world_hash", "")), csv_cell(planner), csv_cell(heuristic_text(f)),
+          csv_cell(text(f, "world_hash", "")), csv_cell(planner), csv_cell(heuristic_text(f)),
           number(f, "epsilon").value_or(0), csv_cell(budget), max_plans, csv_cell(particles),
           csv_cell(seed), r.n, 100.0 * r.successes / n, 100 * ci.lo, 100 * ci.hi);
       for (const std::string& o : outcomes) {

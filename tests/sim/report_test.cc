@@ -154,8 +154,9 @@ TEST(Report, DefaultHeuristicShowsTheOneResolved) {
 
 // Records edited by hand with fields missing or of other types still report, with "-".
 TEST(Report, MissingSummaryFieldsShowADash) {
-  json r = {{"episode", 0}, {"success", true}, {"discounted_reward", "lots"}};
+  json r = {{"episode", 0}, {"success", true}, {"discounted_reward", "lots"}, {"world_hash", 5}};
   const std::string md = format_report({r}, ReportFormat::Markdown);
+  EXPECT_NO_THROW(format_report({r}, ReportFormat::Csv));
   EXPECT_NE(md.find("| 1 unrecorded | - | - | - |"), std::string::npos) << md;
 }
 

@@ -82,10 +82,11 @@ void add_report(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_flag("--csv", args->csv, "CSV instead of a Markdown table");
-  cmd->add_option("--against", args->against,
-                  "PLANNER or PLANNER:HEURISTIC (e.g. rop): also the paired comparison with every "
-                  "other planner on the same episodes (same world, budget and seed): success "
-                  "difference (exact McNemar p, Newcombe 95 % CI), total-reward difference (t CI)");
+  cmd->add_option(
+      "--against", args->against,
+      "PLANNER or PLANNER:HEURISTIC (e.g. rop): also the paired comparison with every "
+      "other planner on the same episodes (same world, budget, particles, seed and cap): success "
+      "difference (exact McNemar p, Newcombe 95 % CI), total-reward difference (t CI)");
   cmd->add_option("--plot", args->plot,
                   "DIR: also write success and mean reward against planning time per step, one "
                   "panel per world, and one episode's belief entropy per step (PNG and SVG, "
