@@ -203,7 +203,8 @@ void add_run(CLI::App& app) {
       ->check(whole_number(1, std::numeric_limits<int>::max()));
   cmd->add_option("--record-episode", a->record_episodes,
                   "with --video/--frames: record this episode (counting from 0); repeatable; "
-                  "overrides --every-episode");
+                  "overrides --every-episode")
+      ->check(whole_number(0, std::numeric_limits<int>::max()));
   cmd->add_option("--particles-drawn", a->particles_drawn,
                   "belief particles kept per step in the record and drawn in videos: the whole "
                   "belief with its weights when it has no more, else a sample by weight "
