@@ -40,6 +40,7 @@ std::string text(const json& r, const char* key, const std::string& fallback) {
 
 RowKey row_key(const json& r) {
   RowKey k;
+  k.name = world_text(r);
   k.world = r.contains("world_hash") ? field(r, "world_hash") : field(r, "world");
   k.set = field(r, "set");
   k.planner = field(r, "planner");

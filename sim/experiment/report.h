@@ -24,6 +24,7 @@ namespace ropras3::sim::experiment {
 // The settings that make a row, each as the record stores it (JSON text; "" when the record
 // lacks it, as records written before the setting was recorded do).
 struct RowKey {
+  std::string name;   // world_text: first, so that rows are in the order of their worlds' names
   std::string world;  // the world's hash when the record has one, else its path
   std::string set, planner, heuristic, epsilon, budget, max_plans, particles, seed;
   auto operator<=>(const RowKey&) const = default;

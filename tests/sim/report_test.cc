@@ -143,6 +143,20 @@ TEST(Report, NeverMergesRunsWithDifferentSettings) {
   EXPECT_NE(one.find("| maze2d | rop |"), std::string::npos) << one;
 }
 
+// Rows come in the order of their worlds' names, not of their hashes.
+TEST(Report, RowsAreInTheOrderOfTheWorldsNames) {
+  json zeta = base_record(0), alpha = base_record(0);
+  zeta["world"] = "worlds/zeta.xml";
+  zeta["world_hash"] = "fnv1a64:0000000000000000";
+  alpha["world"] = "worlds/alpha.xml";
+  alpha["world_hash"] = "fnv1a64:ffffffffffffffff";
+  const std::vector<std::string> rows =
+      body_rows(format_report({zeta, alpha}, ReportFormat::Markdown));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].rfind("| alpha |", 0), 0u) << rows[0];
+  EXPECT_EQ(rows[1].rfind("| zeta |", 0), 0u) << rows[1];
+}
+
 // A record from before the run's identity named the default heuristic shows the one it used.
 TEST(Report, DefaultHeuristicShowsTheOneResolved) {
   json r = base_record(0);
