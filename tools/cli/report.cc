@@ -1,6 +1,8 @@
 // `ropras3 report FILE… [--csv] [--against PLANNER] [--plot DIR]`: the paper's table from one or
 // more results files; with --against, the paired comparison of that planner with each baseline
 // (sim/experiment/paired.h); with --plot, the figures (tools/plot/report_plots.py).
+#include "sim/experiment/report.h"
+
 #include <fmt/format.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -73,15 +75,18 @@ void add_report(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
       "report",
-      "print # episodes, success %, E[total reward] (std err), steps and ref-policy fail %");
+      "print one row per run setting: success % [Wilson 95 % CI], outcomes, total and "
+      "discounted reward, steps (std errs), planning calls, ms and sims per plan, ref-policy fail "
+      "%; runs that differ in any setting are never merged");
   cmd->add_option("files", args->files, "results files (JSON lines) written by `ropras3 run`")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_flag("--csv", args->csv, "CSV instead of a Markdown table");
-  cmd->add_option("--against", args->against,
-                  "PLANNER or PLANNER:HEURISTIC (e.g. rop): also the paired comparison with every "
-                  "other planner on the same episodes (same world, budget and seed): success "
-                  "difference (exact McNemar p, Newcombe 95 % CI), total-reward difference (t CI)");
+  cmd->add_option(
+      "--against", args->against,
+      "PLANNER or PLANNER:HEURISTIC (e.g. rop): also the paired comparison with every "
+      "other planner on the same episodes (same world, budget, particles, seed and cap): success "
+      "difference (exact McNemar p, Newcombe 95 % CI), total-reward difference (t CI)");
   cmd->add_option("--plot", args->plot,
                   "DIR: also write success and mean reward against planning time per step, one "
                   "panel per world, and one episode's belief entropy per step (PNG and SVG, "
