@@ -42,9 +42,15 @@ constexpr int kSims = 150;       // simulations of the recording plans
 constexpr int kMacroSteps = 10;  // the POMDP's macro-action length
 constexpr int kChecks = 4000;    // states and motions per checker measurement
 
-// The planning thread's CPU clock, the one the planner's budgets use.
+// The planning thread's CPU clock, the one the planner's budgets use: read twice per plan, at
+// its ends. It is a system call, about 3 µs a reading on this VM (measured), so the phases
+// inside a plan are timed with the steady clock (about 70 ns a reading) for every pairing: six
+// CPU-clock readings inside a plan were most of a 20 µs plan.
 double cpu_now() {
   return ropras3::planner::thread_cpu_seconds();
+}
+double wall_now() {
+  return pm::now_seconds(pm::PhaseClock::Wall);
 }
 
 std::string loadavg() {
@@ -109,7 +115,7 @@ struct Planners {
       for (auto* v : {&ours, &reference}) {
         auto& ws = v == &ours ? ours_ws : reference_ws;
         ws.push_back(v->back()->make_workspace());
-        ws.back()->clock = pm::PhaseClock::ThreadCpu;
+        ws.back()->clock = pm::PhaseClock::Wall;  // the phases (see cpu_now)
       }
       const int d = ours.back()->dims();
       if (pairings.count("ompl+simd"))
@@ -150,22 +156,20 @@ Run run_ompl(OmplSetup& o, const Query& q) {
   o.planner->clear();
   o.planner->setProblemDefinition(pdef);
   Run out;
-  const double t0 = cpu_now();
+  const double t0 = cpu_now(), w0 = wall_now();
   const ob::PlannerStatus status = o.planner->solve(ob::timedPlannerTerminationCondition(kCap));
-  const double t1 = cpu_now();
-  out.search = t1 - t0;
+  const double w1 = wall_now();
+  out.search = w1 - w0;
   out.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
-  double t2 = t1;
   if (out.solved) {
     og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
     out.raw_cost = path.length();
     og::PathSimplifier simplifier(o.si);
     simplifier.reduceVertices(path, 32, 0, 1.0);
-    t2 = cpu_now();
-    out.simplify = t2 - t1;
+    out.simplify = wall_now() - w1;
     out.cost = path.length();
   }
-  out.total = t2 - t0;
+  out.total = cpu_now() - t0;
   ob::PlannerData data(o.si);
   o.planner->getPlannerData(data);
   out.nodes = data.numVertices();
