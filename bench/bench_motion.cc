@@ -12,6 +12,7 @@
 //   build/bin/bench_motion                       # everything: the tables of bench/README.md
 //   build/bin/bench_motion maze2d random3d_4     # only problems whose name contains these
 //   build/bin/bench_motion --pairings ours       # only these pairings (for a profile)
+//   build/bin/bench_motion --min-runs 20000      # more runs per problem (default 100)
 //   build/bin/bench_motion --worlds DIR          # the worlds of another folder
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -19,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -37,7 +39,7 @@ namespace {
 constexpr double kCap = 2.0;     // seconds per plan, every pairing
 constexpr int kHard = 120;       // non-trivial queries kept per problem
 constexpr int kEasy = 40;        // trivial (straight-line) queries kept per problem
-constexpr int kMinRuns = 100;    // runs per problem and kind (queries repeat with new seeds)
+int g_min_runs = 100;  // runs per problem and kind (queries repeat with new seeds); --min-runs
 constexpr int kSims = 150;       // simulations of the recording plans
 constexpr int kMacroSteps = 10;  // the POMDP's macro-action length
 constexpr int kChecks = 4000;    // states and motions per checker measurement
@@ -187,7 +189,7 @@ std::map<std::string, std::array<Stats, 2>> run_pairings(const ProblemSet& set,
     for (const Query& q : set.queries)
       if (q.trivial == bool(kind)) qs.push_back(&q);
     if (qs.empty()) continue;
-    const int reps = (kMinRuns + int(qs.size()) - 1) / int(qs.size());
+    const int reps = (g_min_runs + int(qs.size()) - 1) / int(qs.size());
     int turn = 0;
     for (int rep = 0; rep < reps; ++rep)
       for (std::size_t i = 0; i < qs.size(); ++i, ++turn) {
@@ -332,6 +334,8 @@ int main(int argc, char** argv) {
         pairings.insert(list.substr(p, q - p));
         p = q + 1;
       }
+    } else if (a == "--min-runs" && i + 1 < argc) {  // more runs, e.g. for a profile
+      g_min_runs = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--no-checks") {
       checks = false;
     } else {

@@ -108,6 +108,22 @@ std::size_t SimdChecker::kind_size(int kind) const {
   return cull_[kind].lo.size();
 }
 
+// Whether a robot centred inside the bounds can touch the obstacle at all. A centre in bounds
+// lies in [lo + extent, hi - extent] (up to rounding, which the slack covers), and an obstacle
+// the kernels report at p always has p inside its grown box: an obstacle whose grown box
+// misses that region (the walls around a world, outside its bounds) never decides an answer,
+// so the broad phase leaves it out. 2-D robots are not bounded along z.
+bool SimdChecker::reachable(int kind, std::size_t index) const {
+  const int n = robot_.dims == 2 ? 2 : 3;
+  for (int i = 0; i < n; ++i) {
+    const double lo = bounds_.lo[i] + extent_[i], hi = bounds_.hi[i] - extent_[i];
+    const double s =
+        1e-9 + 1e-12 * (std::abs(bounds_.lo[i]) + std::abs(bounds_.hi[i]) + extent_[i]);
+    if (cull_[kind].hi[index][i] < lo - s || cull_[kind].lo[index][i] > hi + s) return false;
+  }
+  return true;
+}
+
 SimdChecker::SimdChecker(const Scene& scene, bool broad_phase)
     : robot_(scene.robot), bounds_(scene.bounds), broad_phase_(broad_phase) {
   validate_robot(robot_);
@@ -155,7 +171,7 @@ SimdChecker::SimdChecker(const Scene& scene, bool broad_phase)
     for (int a = 0; a < 3; ++a)
       std::fill(flat_[std::size_t(a)].begin(), flat_[std::size_t(a)].end(), 1e30f);
     for (std::size_t i = 0; i < aabbs_.size(); ++i)
-      for (int a = 0; a < 3; ++a) {
+      for (int a = 0; a < 3 && reachable(kAabb, i); ++a) {  // else padding: never hit
         flat_[std::size_t(a)][i] = float(aabbs_[i].center[a]);
         flat_[std::size_t(3 + a)][i] = float(aabbs_[i].limit[a]);
         scale = std::max(scale, std::abs(aabbs_[i].center[a]) + aabbs_[i].limit[a]);
@@ -175,11 +191,60 @@ void SimdChecker::build_bvh() {
   std::vector<std::uint32_t> items;  // kind << 28 | index
   for (int k = 0; k < kKinds; ++k)
     for (std::size_t i = 0; i < kind_size(k); ++i)
-      items.push_back(std::uint32_t(k) << kKindShift | std::uint32_t(i));
+      if (reachable(k, i)) items.push_back(std::uint32_t(k) << kKindShift | std::uint32_t(i));
   if (items.empty()) return;
   if (items.size() >= (std::size_t(1) << kKindShift))
     throw std::invalid_argument(fmt::format("scene: {} obstacles, at most 2^28", items.size()));
-  build_node(items, 0, int(items.size()));
+  // Obstacles longer than a quarter of the scene along one of its long axes (the walls around
+  // a world lie along its bounds) would stretch every node above them over the map, and every
+  // query would descend there: up to kFanout - 1 of them hang from the root directly, beside
+  // one subtree of the others.
+  const Vector3d span = bounds_.hi - bounds_.lo;
+  auto big = [&](std::uint32_t it) {
+    const Vector3d ext = item_hi(it) - item_lo(it);
+    for (int i = 0; i < 3; ++i)
+      if (span[i] >= 0.5 * span.maxCoeff() && ext[i] > 0.25 * span[i]) return true;
+    return false;
+  };
+  const int hoisted = std::min(
+      int(std::stable_partition(items.begin(), items.end(), big) - items.begin()), kFanout - 1);
+  const int n = int(items.size());
+  if (hoisted == 0 || n - hoisted < 2) {
+    build_node(items, 0, n);
+    return;
+  }
+  bvh_.emplace_back();
+  for (int k = 0; k < kFanout; ++k)
+    set_slot(0, k, 0, k < hoisted ? k : 0, k < hoisted ? k + 1 : 0, items);
+  set_slot(0, hoisted, build_node(items, hoisted, n), hoisted, n, items);
+}
+
+const Vector3d& SimdChecker::item_lo(std::uint32_t item) const {
+  return cull_[item >> kKindShift].lo[item & ((1u << kKindShift) - 1)];
+}
+const Vector3d& SimdChecker::item_hi(std::uint32_t item) const {
+  return cull_[item >> kKindShift].hi[item & ((1u << kKindShift) - 1)];
+}
+
+// Slot k of node `id`: child (an inner node > 0; 0: the obstacle items[a] when b == a + 1, an
+// empty slot when b == a) with the box of items [a, b).
+void SimdChecker::set_slot(int id, int k, std::int32_t child, int a, int b,
+                           const std::vector<std::uint32_t>& items) {
+  Vector3d l = Vector3d::Constant(std::numeric_limits<double>::infinity()), h = -l;
+  for (int i = a; i < b; ++i) {
+    l = l.cwiseMin(item_lo(items[i]));
+    h = h.cwiseMax(item_hi(items[i]));
+  }
+  if (b - a == 1) child = ~std::int32_t(items[a]);
+  BvhNode& node = bvh_[std::size_t(id)];
+  node.child[k] = child;
+  for (int ax = 0; ax < 3; ++ax) {
+    const bool empty = b == a;  // its box (lo > hi) never matches
+    node.lo[ax][k] =
+        empty ? std::numeric_limits<float>::infinity() : float_below(l[ax] - float_margin(l[ax]));
+    node.hi[ax][k] =
+        empty ? -std::numeric_limits<float>::infinity() : float_above(h[ax] + float_margin(h[ax]));
+  }
 }
 
 // Splits items [lo, hi) into kFanout groups (median splits of the box centres along the widest
@@ -187,12 +252,8 @@ void SimdChecker::build_bvh() {
 int SimdChecker::build_node(std::vector<std::uint32_t>& items, int lo, int hi) {
   const int id = int(bvh_.size());
   bvh_.emplace_back();
-  auto box_lo = [&](std::uint32_t it) -> const Vector3d& {
-    return cull_[it >> kKindShift].lo[it & ((1u << kKindShift) - 1)];
-  };
-  auto box_hi = [&](std::uint32_t it) -> const Vector3d& {
-    return cull_[it >> kKindShift].hi[it & ((1u << kKindShift) - 1)];
-  };
+  auto box_lo = [&](std::uint32_t it) -> const Vector3d& { return item_lo(it); };
+  auto box_hi = [&](std::uint32_t it) -> const Vector3d& { return item_hi(it); };
   auto split = [&](int a, int b) {  // the median of [a, b) along the centres' widest axis
     if (b - a < 2) return a + (b - a) / 2;
     Vector3d cmin = Vector3d::Constant(std::numeric_limits<double>::infinity()), cmax = -cmin;
@@ -222,23 +283,7 @@ int SimdChecker::build_node(std::vector<std::uint32_t>& items, int lo, int hi) {
   }
   for (int k = 0; k < kFanout; ++k) {
     const int a = bound[k], b = bound[k + 1];
-    std::int32_t child = 0;  // an empty slot: its box (lo > hi) never matches
-    Vector3d l = Vector3d::Constant(std::numeric_limits<double>::infinity()), h = -l;
-    for (int i = a; i < b; ++i) {
-      l = l.cwiseMin(box_lo(items[i]));
-      h = h.cwiseMax(box_hi(items[i]));
-    }
-    if (b - a == 1) child = ~std::int32_t(items[a]);
-    if (b - a > 1) child = build_node(items, a, b);
-    BvhNode& node = bvh_[std::size_t(id)];
-    node.child[k] = child;
-    for (int ax = 0; ax < 3; ++ax) {
-      const bool empty = b == a;
-      node.lo[ax][k] =
-          empty ? std::numeric_limits<float>::infinity() : float_below(l[ax] - float_margin(l[ax]));
-      node.hi[ax][k] = empty ? -std::numeric_limits<float>::infinity()
-                             : float_above(h[ax] + float_margin(h[ax]));
-    }
+    set_slot(id, k, b - a > 1 ? build_node(items, a, b) : 0, a, b, items);
   }
   return id;
 }

@@ -111,6 +111,10 @@ class SimdChecker {
 
   void build_bvh();
   int build_node(std::vector<std::uint32_t>& items, int lo, int hi);
+  void set_slot(int id, int k, std::int32_t child, int a, int b,
+                const std::vector<std::uint32_t>& items);
+  const Eigen::Vector3d& item_lo(std::uint32_t item) const;
+  const Eigen::Vector3d& item_hi(std::uint32_t item) const;
   // Every obstacle whose grown box hit_mask accepts (kFanout child boxes at once), by kind;
   // keep(kind, index) refines the leaves (exact double tests).
   template <class HitMask, class Keep>
@@ -156,6 +160,7 @@ class SimdChecker {
   bool team_in_bounds(std::span<const double> q) const;
   void add_cull(int kind, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
   std::size_t kind_size(int kind) const;
+  bool reachable(int kind, std::size_t index) const;
 
   Robot robot_;
   Bounds bounds_;
