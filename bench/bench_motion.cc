@@ -36,11 +36,11 @@
 namespace bench {
 namespace {
 
-constexpr double kCap = 2.0;     // seconds per plan, every pairing
-constexpr int kHard = 120;       // non-trivial queries kept per problem
-constexpr int kEasy = 40;        // trivial (straight-line) queries kept per problem
-int g_min_runs = 100;  // runs per problem and kind (queries repeat with new seeds); --min-runs
-constexpr int kSims = 150;       // simulations of the recording plans
+constexpr double kCap = 2.0;  // seconds per plan, every pairing
+constexpr int kHard = 120;    // non-trivial queries kept per problem
+constexpr int kEasy = 40;     // trivial (straight-line) queries kept per problem
+int g_min_runs = 100;       // runs per problem and kind (queries repeat with new seeds); --min-runs
+constexpr int kSims = 150;  // simulations of the recording plans
 constexpr int kMacroSteps = 10;  // the POMDP's macro-action length
 constexpr int kChecks = 4000;    // states and motions per checker measurement
 
@@ -213,14 +213,14 @@ std::map<std::string, std::array<Stats, 2>> run_pairings(const ProblemSet& set,
 
 // The checkers alone on one scene: seconds per call (median of 5 interleaved passes).
 struct CheckRow {
-  double simd_state = 0, nobp_state = 0, scalar_state = 0;
-  double simd_motion = 0, nobp_motion = 0, scalar_motion = 0;
+  double simd_state = 0, nobp_state = 0, scalar_state = 0, tree_state = 0;
+  double simd_motion = 0, nobp_motion = 0, scalar_motion = 0, tree_motion = 0;
   double valid_states = 0, valid_motions = 0;
 };
 
 CheckRow run_checks(const ProblemSet& set) {
   const planner::Scene& s = set.scenes[0];
-  const pm::SimdChecker simd(s), nobp(s, false);
+  const pm::SimdChecker simd(s), nobp(s, false), tree(s, pm::SimdChecker::BroadPhase::Tree);
   const pm::ScalarChecker scalar(s);
   const int d = set.single || s.robot.count == 1 ? (s.robot.dims == 2 ? 2 : 3) : 12;
   const double z = s.robot.fixed_z;
@@ -257,38 +257,40 @@ CheckRow run_checks(const ProblemSet& set) {
     const auto& b = to[i];
     if (d == 12) {
       if (mode == 2) return scalar.team_motion_valid(a, b, res);
-      return (mode == 0 ? simd : nobp).team_motion_valid(a, b, res);
+      return (mode == 0 ? simd : mode == 1 ? nobp : tree).team_motion_valid(a, b, res);
     }
     const Eigen::Vector3d ca = centre(a.data(), d, z), cb = centre(b.data(), d, z);
     if (mode == 2) return scalar.motion_valid(ca, cb, res);
-    return (mode == 0 ? simd : nobp).motion_valid(ca, cb, res);
+    return (mode == 0 ? simd : mode == 1 ? nobp : tree).motion_valid(ca, cb, res);
   };
   auto state = [&](int mode, int i) {
     if (mode == 2) return scalar.valid(states[i]);
-    return (mode == 0 ? simd : nobp).valid(states[i]);
+    return (mode == 0 ? simd : mode == 1 ? nobp : tree).valid(states[i]);
   };
-  std::array<std::vector<double>, 6> t;
+  std::array<std::vector<double>, 8> t;  // states 0-3, motions 4-7: SIMD, no bp, scalar, tree
   CheckRow row;
   for (int pass = 0; pass < 5; ++pass)
-    for (int mode = 0; mode < 3; ++mode) {
+    for (int mode : {0, 1, 3, 2}) {  // modes 0 grid (the default), 1 none, 2 scalar, 3 tree
       int valid = 0;
       double t0 = cpu_now();
       for (int rep = 0; rep < 5; ++rep)
         for (int i = 0; i < kChecks; ++i) valid += state(mode, i);
-      t[mode].push_back((cpu_now() - t0) / (5.0 * kChecks));
+      t[std::size_t(mode)].push_back((cpu_now() - t0) / (5.0 * kChecks));
       row.valid_states = valid / (5.0 * kChecks);
       valid = 0;
       t0 = cpu_now();
       for (int i = 0; i < kChecks; ++i) valid += motion(mode, i);
-      t[3 + mode].push_back((cpu_now() - t0) / kChecks);
+      t[std::size_t(4 + mode)].push_back((cpu_now() - t0) / kChecks);
       row.valid_motions = valid / double(kChecks);
     }
   row.simd_state = quantile(t[0], 0.5);
   row.nobp_state = quantile(t[1], 0.5);
   row.scalar_state = quantile(t[2], 0.5);
-  row.simd_motion = quantile(t[3], 0.5);
-  row.nobp_motion = quantile(t[4], 0.5);
-  row.scalar_motion = quantile(t[5], 0.5);
+  row.tree_state = quantile(t[3], 0.5);
+  row.simd_motion = quantile(t[4], 0.5);
+  row.nobp_motion = quantile(t[5], 0.5);
+  row.scalar_motion = quantile(t[6], 0.5);
+  row.tree_motion = quantile(t[7], 0.5);
   return row;
 }
 
@@ -436,22 +438,23 @@ int main(int argc, char** argv) {
   }
   if (checks) {
     std::printf(
-        "\n## Checkers alone (median of 5 interleaved passes; SIMD with the tree broad phase)\n\n");
+        "\n## Checkers alone (median of 5 interleaved passes; SIMD with its default broad phase, "
+        "the grid where it fits; `tree`: the same checker with the bounding-volume tree)\n\n");
     std::printf(
-        "| problem | state: SIMD | state: SIMD, no broad phase | state: scalar | scalar / SIMD | "
-        "scalar / SIMD no-bp | motion: SIMD | motion: SIMD, no bp | motion: scalar | scalar / SIMD "
-        "| broad-phase gain | valid states | valid motions "
-        "|\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+        "| problem | state: SIMD | state: tree | state: SIMD, no broad phase | state: scalar | "
+        "scalar / SIMD | scalar / SIMD no-bp | motion: SIMD | motion: tree | motion: SIMD, no bp | "
+        "motion: scalar | scalar / SIMD | broad-phase gain | valid states | valid motions "
+        "|\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for (const Done& d : done) {
       const CheckRow& c = d.checks;
       std::printf(
-          "| %s | %s | %s | %s | %.1f× | %.1f× | %s | %s | %s | %.1f× | %.1f× | %.0f %% | %.0f %% "
-          "|\n",
-          d.name.c_str(), us(c.simd_state).c_str(), us(c.nobp_state).c_str(),
-          us(c.scalar_state).c_str(), c.scalar_state / c.simd_state, c.scalar_state / c.nobp_state,
-          us(c.simd_motion).c_str(), us(c.nobp_motion).c_str(), us(c.scalar_motion).c_str(),
-          c.scalar_motion / c.simd_motion, c.nobp_motion / c.simd_motion, 100 * c.valid_states,
-          100 * c.valid_motions);
+          "| %s | %s | %s | %s | %s | %.1f× | %.1f× | %s | %s | %s | %s | %.1f× | %.1f× | %.0f %% "
+          "| %.0f %% |\n",
+          d.name.c_str(), us(c.simd_state).c_str(), us(c.tree_state).c_str(),
+          us(c.nobp_state).c_str(), us(c.scalar_state).c_str(), c.scalar_state / c.simd_state,
+          c.scalar_state / c.nobp_state, us(c.simd_motion).c_str(), us(c.tree_motion).c_str(),
+          us(c.nobp_motion).c_str(), us(c.scalar_motion).c_str(), c.scalar_motion / c.simd_motion,
+          c.nobp_motion / c.simd_motion, 100 * c.valid_states, 100 * c.valid_motions);
     }
   }
   std::printf("\nload average at end: %s\n", loadavg().c_str());

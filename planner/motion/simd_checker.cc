@@ -124,8 +124,11 @@ bool SimdChecker::reachable(int kind, std::size_t index) const {
   return true;
 }
 
-SimdChecker::SimdChecker(const Scene& scene, bool broad_phase)
-    : robot_(scene.robot), bounds_(scene.bounds), broad_phase_(broad_phase) {
+SimdChecker::SimdChecker(const Scene& scene, BroadPhase broad_phase)
+    : robot_(scene.robot),
+      bounds_(scene.bounds),
+      mode_(broad_phase),
+      broad_phase_(broad_phase != BroadPhase::None) {
   validate_robot(robot_);
   const bool box_robot = robot_.shape == RobotShape::Box;
   extent_ = box_robot ? robot_.half : Vector3d::Constant(robot_.radius);
@@ -160,11 +163,14 @@ SimdChecker::SimdChecker(const Scene& scene, bool broad_phase)
                c.radius * std::sqrt(std::max(0.0, 1 - c.axis[i] * c.axis[i]));
     add_cull(kCylinder, c.center - ext, c.center + ext);
   }
-  build_bvh();
+  for (int k = 0; k < kKinds; ++k)
+    dense_first_[k + 1] = dense_first_[k] + std::uint32_t(kind_size(k));
+  if (mode_ == BroadPhase::Grid && !build_grid()) mode_ = BroadPhase::Tree;
+  if (mode_ == BroadPhase::Tree) build_bvh();
   // Few axis-aligned boxes: valid() scans them all in float lanes instead of asking the tree.
   others_ = false;
   for (int k = kAabb + 1; k < kKinds; ++k) others_ = others_ || kind_size(k) > 0;
-  if (broad_phase_ && !aabbs_.empty() && aabbs_.size() <= kFlatStates) {
+  if (mode_ == BroadPhase::Tree && !aabbs_.empty() && aabbs_.size() <= kFlatStates) {
     const std::size_t w = FLanes::size(), n = (aabbs_.size() + w - 1) / w * w;
     double scale = 1;
     for (auto& v : flat_) v.assign(n, 0.0f);
@@ -215,8 +221,8 @@ void SimdChecker::build_bvh() {
   }
   bvh_.emplace_back();
   for (int k = 0; k < kFanout; ++k)
-    set_slot(0, k, 0, k < hoisted ? k : 0, k < hoisted ? k + 1 : 0, items);
-  set_slot(0, hoisted, build_node(items, hoisted, n), hoisted, n, items);
+    set_slot(bvh_, 0, k, 0, k < hoisted ? k : 0, k < hoisted ? k + 1 : 0, items);
+  set_slot(bvh_, 0, hoisted, build_node(items, hoisted, n), hoisted, n, items);
 }
 
 const Vector3d& SimdChecker::item_lo(std::uint32_t item) const {
@@ -228,15 +234,15 @@ const Vector3d& SimdChecker::item_hi(std::uint32_t item) const {
 
 // Slot k of node `id`: child (an inner node > 0; 0: the obstacle items[a] when b == a + 1, an
 // empty slot when b == a) with the box of items [a, b).
-void SimdChecker::set_slot(int id, int k, std::int32_t child, int a, int b,
-                           const std::vector<std::uint32_t>& items) {
+void SimdChecker::set_slot(std::vector<BvhNode>& nodes, int id, int k, std::int32_t child, int a,
+                           int b, const std::vector<std::uint32_t>& items) const {
   Vector3d l = Vector3d::Constant(std::numeric_limits<double>::infinity()), h = -l;
   for (int i = a; i < b; ++i) {
     l = l.cwiseMin(item_lo(items[i]));
     h = h.cwiseMax(item_hi(items[i]));
   }
   if (b - a == 1) child = ~std::int32_t(items[a]);
-  BvhNode& node = bvh_[std::size_t(id)];
+  BvhNode& node = nodes[std::size_t(id)];
   node.child[k] = child;
   for (int ax = 0; ax < 3; ++ax) {
     const bool empty = b == a;  // its box (lo > hi) never matches
@@ -283,9 +289,140 @@ int SimdChecker::build_node(std::vector<std::uint32_t>& items, int lo, int hi) {
   }
   for (int k = 0; k < kFanout; ++k) {
     const int a = bound[k], b = bound[k + 1];
-    set_slot(id, k, b - a > 1 ? build_node(items, a, b) : 0, a, b, items);
+    set_slot(bvh_, id, k, b - a > 1 ? build_node(items, a, b) : 0, a, b, items);
   }
   return id;
+}
+
+int SimdChecker::Grid::coord(double v, int axis) const {
+  // Rounding makes t a monotone function of v, and so is the clamp: a point inside a box is
+  // never outside the cells of the box's corners. NaN maps to 0 (callers pass finite points).
+  const double t = (v - origin[axis]) * inv[axis];
+  if (!(t > 0)) return 0;
+  return t >= double(n[axis] - 1) ? n[axis] - 1 : int(t);
+}
+
+// Cubic cells over the bounds (one layer for 2-D robots, whose
+// z is fixed); each reachable obstacle listed in every cell its grown box covers. False (the
+// tree is used) when the scene has few obstacles (the tree and valid()'s flat scan measured
+// faster on the mazes and Drone Tag, 4-44 boxes; the grid faster on Random3D, 100-400) or is too
+// large for the grid's dedup or cell count.
+bool SimdChecker::build_grid() {
+  std::uint32_t items = 0;
+  for (int k = 0; k < kKinds; ++k)
+    for (std::size_t i = 0; i < kind_size(k); ++i) items += reachable(k, i);
+  if (items < std::uint32_t(kGridMinItems) || items > std::uint32_t(kGridItems)) return false;
+  const int dims = robot_.dims == 2 ? 2 : 3;
+  const Vector3d span = (bounds_.hi - bounds_.lo).cwiseMax(1e-9);
+  double volume = 1;
+  for (int a = 0; a < dims; ++a) volume *= span[a];
+  // Cells twice the side of one obstacle's share of the volume (measured on Random3D #2 and #4:
+  // 0.5x and 1x are slower for motions, 3x and 4x no faster).
+  const double side =
+      2 * std::pow(volume / double(std::max<std::uint32_t>(items, 8)), 1.0 / double(dims));
+  Grid& g = grid_;
+  g.origin = bounds_.lo;
+  long cells = 1;
+  for (int a = 0; a < 3; ++a) {
+    g.n[a] = a < dims ? std::clamp(int(std::ceil(span[a] / side)), 1, 256) : 1;
+    g.inv[a] = a < dims ? double(g.n[a]) / span[a] : 0.0;
+    cells *= g.n[a];
+  }
+  if (cells > kGridCells) return false;
+  std::vector<std::vector<std::uint32_t>> lists(static_cast<std::size_t>(cells));
+  for (int k = 0; k < kKinds; ++k)
+    for (std::size_t i = 0; i < kind_size(k); ++i) {
+      if (!reachable(k, i)) continue;
+      const Vector3d& lo = cull_[k].lo[i];
+      const Vector3d& hi = cull_[k].hi[i];
+      std::array<int, 3> c0, c1;
+      for (int a = 0; a < 3; ++a) {
+        c0[a] = g.coord(lo[a], a);
+        c1[a] = g.coord(hi[a], a);
+      }
+      for (int z = c0[2]; z <= c1[2]; ++z)
+        for (int y = c0[1]; y <= c1[1]; ++y)
+          for (int x = c0[0]; x <= c1[0]; ++x)
+            lists[std::size_t(x + g.n[0] * (y + g.n[1] * z))].push_back(
+                std::uint32_t(k) << kKindShift | std::uint32_t(i));
+    }
+  g.first.assign(std::size_t(cells) + 1, 0);
+  g.blocks.clear();
+  for (long c = 0; c < cells; ++c) {
+    const auto& list = lists[std::size_t(c)];
+    for (std::size_t at = 0; at < list.size(); at += kFanout) {
+      const int id = int(g.blocks.size());
+      g.blocks.emplace_back();
+      const int m = int(std::min<std::size_t>(kFanout, list.size() - at));
+      const std::vector<std::uint32_t> part(list.begin() + long(at), list.begin() + long(at) + m);
+      for (int k = 0; k < kFanout; ++k)
+        set_slot(g.blocks, id, k, 0, k < m ? k : 0, k < m ? k + 1 : 0, part);
+    }
+    g.first[std::size_t(c) + 1] = int(g.blocks.size());
+  }
+  return true;
+}
+
+template <class HitMask, class Keep>
+void SimdChecker::grid_collect(const Vector3d& lo, const Vector3d& hi, HitMask hit_mask, Keep keep,
+                               Candidates& out, int first_kind) const {
+  for (int k = 0; k <= kKinds; ++k) out.begin[k] = 0;
+  out.all.fill(false);
+  const Grid& g = grid_;
+  std::array<int, 3> c0, c1;
+  for (int a = 0; a < 3; ++a) {
+    c0[a] = g.coord(lo[a], a);
+    c1[a] = g.coord(hi[a], a);
+  }
+  const bool one_cell = c0 == c1;
+  // Obstacles listed in several cells are kept once: a bit per obstacle, cleared as used.
+  std::array<std::uint64_t, kGridItems / 64> seen;
+  if (!one_cell) std::fill_n(seen.begin(), (dense_first_[kKinds] + 63) / 64, 0);
+  std::array<std::uint32_t, Candidates::kCapacity> found;
+  std::array<int, kKinds> count{};
+  int n = 0;
+  for (int z = c0[2]; z <= c1[2]; ++z)
+    for (int y = c0[1]; y <= c1[1]; ++y)
+      for (int x = c0[0]; x <= c1[0]; ++x) {
+        const int c = x + g.n[0] * (y + g.n[1] * z);
+        for (int b = g.first[std::size_t(c)]; b < g.first[std::size_t(c) + 1]; ++b) {
+          const BvhNode& block = g.blocks[std::size_t(b)];
+          const FMask m = hit_mask(block);
+          if (stdx::none_of(m)) continue;
+          for (int k = 0; k < kFanout; ++k) {
+            if (!m[k]) continue;
+            const std::uint32_t item = std::uint32_t(~block.child[std::size_t(k)]);
+            const int kind = int(item >> kKindShift);
+            const std::uint32_t index = item & ((1u << kKindShift) - 1);
+            if (kind < first_kind) continue;
+            if (!one_cell) {
+              const std::uint32_t d = dense_first_[std::size_t(kind)] + index;
+              std::uint64_t& w = seen[d / 64];
+              if (w >> (d % 64) & 1) continue;
+              w |= std::uint64_t(1) << (d % 64);
+            }
+            if (!keep(cull_[kind].lo[index], cull_[kind].hi[index])) continue;
+            if (n == Candidates::kCapacity) {  // too many to list: every obstacle of every kind
+              for (int j = 0; j < kKinds; ++j) out.all[j] = kind_size(j) > 0;
+              return;
+            }
+            found[std::size_t(n++)] = item;
+            ++count[std::size_t(kind)];
+          }
+        }
+      }
+  int at = 0;
+  std::array<int, kKinds> put;
+  for (int k = 0; k < kKinds; ++k) {
+    out.begin[k] = at;
+    put[std::size_t(k)] = at;
+    at += count[std::size_t(k)];
+  }
+  out.begin[kKinds] = at;
+  for (int i = 0; i < n; ++i) {
+    const std::uint32_t item = found[std::size_t(i)];
+    out.index[std::size_t(put[item >> kKindShift]++)] = item & ((1u << kKindShift) - 1);
+  }
 }
 
 template <class HitMask, class Keep>
@@ -370,16 +507,18 @@ void SimdChecker::gather_box(const Vector3d& lo, const Vector3d& hi, Candidates&
   // Rounding the query to floats moves it by far less than the tree boxes' margin.
   const std::array<float, 3> flo{float(lo.x()), float(lo.y()), float(lo.z())};
   const std::array<float, 3> fhi{float(hi.x()), float(hi.y()), float(hi.z())};
-  traverse(
-      [&](const BvhNode& node) {
-        FMask m = loadf(node.lo[0].data()) <= fhi[0] && loadf(node.hi[0].data()) >= flo[0];
-        for (int a = 1; a < 3; ++a)
-          m = m && loadf(node.lo[std::size_t(a)].data()) <= fhi[std::size_t(a)] &&
-              loadf(node.hi[std::size_t(a)].data()) >= flo[std::size_t(a)];
-        return m;
-      },
-      [&](const Vector3d& l, const Vector3d& h) { return boxes_meet(l, h, lo, hi); }, out,
-      first_kind);
+  auto hit_mask = [&](const BvhNode& node) {
+    FMask m = loadf(node.lo[0].data()) <= fhi[0] && loadf(node.hi[0].data()) >= flo[0];
+    for (int a = 1; a < 3; ++a)
+      m = m && loadf(node.lo[std::size_t(a)].data()) <= fhi[std::size_t(a)] &&
+          loadf(node.hi[std::size_t(a)].data()) >= flo[std::size_t(a)];
+    return m;
+  };
+  auto keep = [&](const Vector3d& l, const Vector3d& h) { return boxes_meet(l, h, lo, hi); };
+  if (mode_ == BroadPhase::Grid)
+    grid_collect(lo, hi, hit_mask, keep, out, first_kind);
+  else
+    traverse(hit_mask, keep, out, first_kind);
 }
 
 void SimdChecker::gather_segment(const Vector3d& a, const Vector3d& b, Candidates& out) const {
@@ -395,26 +534,30 @@ void SimdChecker::gather_segment(const Vector3d& a, const Vector3d& b, Candidate
   const bool flat_f[3] = {seg.flat[0] || !std::isfinite(finv[0]),
                           seg.flat[1] || !std::isfinite(finv[1]),
                           seg.flat[2] || !std::isfinite(finv[2])};
-  traverse(
-      [&](const BvhNode& node) {
-        FLanes t0(0.0f), t1(1.0f);
-        const FLanes lo0 = loadf(node.lo[0].data()), hi0 = loadf(node.hi[0].data());
-        FMask m = lo0 <= hi0;  // not an empty slot
-        for (int i = 0; i < 3; ++i) {
-          const FLanes lo = i == 0 ? lo0 : loadf(node.lo[std::size_t(i)].data());
-          const FLanes hi = i == 0 ? hi0 : loadf(node.hi[std::size_t(i)].data());
-          // Every axis's box test (exact in floats, the boxes rounded outwards) ...
-          m = m && lo <= fhi[std::size_t(i)] && hi >= flo[std::size_t(i)];
-          if (flat_f[i]) continue;
-          // ... and the slab test's parameters, whose rounding the boxes' margin covers.
-          const FLanes ta = (lo - fa[std::size_t(i)]) * finv[std::size_t(i)];
-          const FLanes tb = (hi - fa[std::size_t(i)]) * finv[std::size_t(i)];
-          t0 = stdx::max(t0, stdx::min(ta, tb));
-          t1 = stdx::min(t1, stdx::max(ta, tb));
-        }
-        return FMask(m && t0 <= t1);
-      },
-      [&](const Vector3d& l, const Vector3d& h) { return seg.meets(l, h); }, out, 0);
+  auto hit_mask = [&](const BvhNode& node) {
+    FLanes t0(0.0f), t1(1.0f);
+    const FLanes lo0 = loadf(node.lo[0].data()), hi0 = loadf(node.hi[0].data());
+    FMask m = lo0 <= hi0;  // not an empty slot
+    for (int i = 0; i < 3; ++i) {
+      const FLanes lo = i == 0 ? lo0 : loadf(node.lo[std::size_t(i)].data());
+      const FLanes hi = i == 0 ? hi0 : loadf(node.hi[std::size_t(i)].data());
+      // Every axis's box test (exact in floats, the boxes rounded outwards) ...
+      m = m && lo <= fhi[std::size_t(i)] && hi >= flo[std::size_t(i)];
+      if (flat_f[i]) continue;
+      // ... and the slab test's parameters, whose rounding the boxes' margin covers.
+      const FLanes ta = (lo - fa[std::size_t(i)]) * finv[std::size_t(i)];
+      const FLanes tb = (hi - fa[std::size_t(i)]) * finv[std::size_t(i)];
+      t0 = stdx::max(t0, stdx::min(ta, tb));
+      t1 = stdx::min(t1, stdx::max(ta, tb));
+    }
+    return FMask(m && t0 <= t1);
+  };
+  auto keep = [&](const Vector3d& l, const Vector3d& h) { return seg.meets(l, h); };
+  // The cells of the segment's box, grown by more than a sample point's rounding can leave it.
+  if (mode_ == BroadPhase::Grid)
+    grid_collect(seg.lo - slack(seg.lo), seg.hi + slack(seg.hi), hit_mask, keep, out, 0);
+  else
+    traverse(hit_mask, keep, out, 0);
 }
 
 // NaN-safe: "in" is written as the comparisons that hold, so a NaN coordinate is out.

@@ -26,10 +26,21 @@ namespace ropras3::planner::motion {
 
 class SimdChecker {
  public:
-  // Throws std::invalid_argument naming the field when the robot is unusable. Without the
-  // broad phase every obstacle is tested at every sample (the benchmark's comparison; same
-  // answers).
-  explicit SimdChecker(const Scene& scene, bool broad_phase = true);
+  // The broad phase: none (every obstacle tested at every sample: the benchmark's comparison),
+  // the bounding-volume tree, or a uniform grid of cells over the bounds, each listing the
+  // obstacles its cell may meet in blocks of kFanout float boxes (the tree's leaves without the
+  // tree: a query reads the blocks of the cells its box covers). All three give the same
+  // answers. Grid asks for the grid where it pays and fits (kGridMinItems to kGridItems
+  // obstacles the robot can reach, at most kGridCells cells) and takes the tree otherwise.
+  enum class BroadPhase { None, Tree, Grid };
+  static constexpr int kGridMinItems = 96;
+  static constexpr int kGridItems = 8192;
+  static constexpr int kGridCells = 32768;
+  // Throws std::invalid_argument naming the field when the robot is unusable.
+  explicit SimdChecker(const Scene& scene, BroadPhase broad_phase = BroadPhase::Grid);
+  SimdChecker(const Scene& scene, bool broad_phase)
+      : SimdChecker(scene, broad_phase ? BroadPhase::Grid : BroadPhase::None) {}
+  BroadPhase broad_phase() const { return mode_; }
 
   // One robot centred at c (2-D robots: c.z() = robot.fixed_z), as ScalarChecker::valid.
   // Non-finite coordinates are invalid.
@@ -85,6 +96,8 @@ class SimdChecker {
   void gather_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, Candidates& out) const;
   // Nodes of the bounding-volume tree (0 without obstacles or without the broad phase).
   int tree_nodes() const { return int(bvh_.size()); }
+  // Cells of the grid (0 when the tree or no broad phase is used).
+  int grid_cells() const { return mode_ == BroadPhase::Grid ? int(grid_.first.size()) - 1 : 0; }
 
  private:
   struct AabbObs {
@@ -109,10 +122,25 @@ class SimdChecker {
   };
   using P = kernel::P3<Lanes>;
 
+  // The grid's cells: cell coordinates of a point along each axis, monotone in the point (an
+  // obstacle listed in the cells of its grown box's corners' range is in the cell of every
+  // point inside that box, whatever the rounding), clamped to the grid.
+  struct Grid {
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero(), inv = Eigen::Vector3d::Zero();
+    std::array<int, 3> n{1, 1, 1};
+    std::vector<int> first;  // cell c's blocks: [first[c], first[c + 1]), c = x + n0 (y + n1 z)
+    std::vector<BvhNode> blocks;  // kFanout obstacles each (empty slots: lo > hi)
+    int coord(double v, int axis) const;
+  };
   void build_bvh();
+  bool build_grid();
+  // Every obstacle in the blocks of the cells covering [lo, hi] that hit_mask accepts, once.
+  template <class HitMask, class Keep>
+  void grid_collect(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, HitMask hit_mask,
+                    Keep keep, Candidates& out, int first_kind) const;
   int build_node(std::vector<std::uint32_t>& items, int lo, int hi);
-  void set_slot(int id, int k, std::int32_t child, int a, int b,
-                const std::vector<std::uint32_t>& items);
+  void set_slot(std::vector<BvhNode>& nodes, int id, int k, std::int32_t child, int a, int b,
+                const std::vector<std::uint32_t>& items) const;
   const Eigen::Vector3d& item_lo(std::uint32_t item) const;
   const Eigen::Vector3d& item_hi(std::uint32_t item) const;
   // Every obstacle whose grown box hit_mask accepts (kFanout child boxes at once), by kind;
@@ -164,6 +192,7 @@ class SimdChecker {
 
   Robot robot_;
   Bounds bounds_;
+  BroadPhase mode_;
   bool broad_phase_;
   Eigen::Vector3d extent_;  // robot half-extents (sphere: radius on every axis)
   std::vector<AabbObs> aabbs_;
@@ -174,6 +203,8 @@ class SimdChecker {
   std::vector<CylObs> cylinders_;
   std::array<CullBoxes, kKinds> cull_;
   std::vector<BvhNode> bvh_;
+  Grid grid_;
+  std::array<std::uint32_t, kKinds + 1> dense_first_{};  // an obstacle's number across kinds
   // valid()'s flat float scan of the axis-aligned boxes (scenes with at most kFlatStates of
   // them): centre x, y, z and limit x, y, z, padded to whole float vectors.
   static constexpr std::size_t kFlatStates = 128;

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <vector>
 
 #include "planner/motion/scalar_checker.h"
@@ -133,6 +134,81 @@ INSTANTIATE_TEST_SUITE_P(Spaces, SimdAgreement, ::testing::ValuesIn(kSpaces),
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return n;
                          });
+
+// The grid (used from SimdChecker::kGridMinItems reachable obstacles), the tree and no broad
+// phase at all give the scalar checker's verdicts and the same first invalid sample, on a
+// scene crowded enough for the grid, in every space.
+TEST(SimdChecker, EveryBroadPhaseAgreesOnACrowdedScene) {
+  using BP = SimdChecker::BroadPhase;
+  for (const Space& sp : kSpaces) {
+    Rng rng(3000 + sp.dims * 10 + sp.count + int(sp.shape));
+    const Scene scene = mixed_scene(rng, sp.shape, sp.dims, sp.count, 150);
+    const ScalarChecker scalar(scene);
+    const SimdChecker grid(scene), tree(scene, BP::Tree), none(scene, BP::None);
+    ASSERT_EQ(grid.broad_phase(), BP::Grid) << sp.name;
+    ASSERT_GT(grid.grid_cells(), 1) << sp.name;
+    ASSERT_GT(tree.tree_nodes(), 1) << sp.name;
+    const SimdChecker* simd[] = {&grid, &tree, &none};
+    int mismatches = 0, valid_states = 0, valid_motions = 0;
+    constexpr int kStates = 20'000, kMotions = 6'000;
+    for (int i = 0; i < kStates / sp.count; ++i) {
+      bool ref = false;
+      std::array<bool, 3> got;
+      if (sp.count == 1) {
+        const Vector3d c = tricky_centre(rng, scene);
+        ref = scalar.valid(c);
+        for (int k = 0; k < 3; ++k) got[k] = simd[k]->valid(c);
+      } else {
+        const std::vector<double> q = team_state(rng, scene);
+        ref = scalar.valid_team(q);
+        for (int k = 0; k < 3; ++k) got[k] = simd[k]->team_valid(q);
+      }
+      valid_states += ref;
+      for (int k = 0; k < 3; ++k)
+        if (got[k] != ref && ++mismatches <= 5)
+          ADD_FAILURE() << sp.name << ": state " << i << ", broad phase " << k << ", scalar "
+                        << ref;
+    }
+    for (int i = 0; i < kMotions / sp.count; ++i) {
+      const double res = rng.uniform(0.05, 0.5);
+      bool ref = false;
+      std::array<bool, 3> got;
+      std::array<int, 3> prefix;
+      int n = 0;
+      if (sp.count == 1) {
+        const Vector3d a = tricky_centre(rng, scene);
+        Vector3d b = a + rng.uniform(0, 3) * testing::unit_vector(rng);
+        if (sp.dims == 2) b.z() = a.z();
+        ref = scalar.motion_valid(a, b, res);
+        for (int k = 0; k < 3; ++k) {
+          got[k] = simd[k]->motion_valid(a, b, res);
+          prefix[k] = simd[k]->valid_prefix(a, b, res, &n);
+        }
+      } else {
+        const std::vector<double> a = team_state(rng, scene);
+        std::vector<double> b = a;
+        for (double& v : b) v += rng.uniform(-0.5, 0.5);
+        ref = scalar.team_motion_valid(a, b, res);
+        for (int k = 0; k < 3; ++k) {
+          got[k] = simd[k]->team_motion_valid(a, b, res);
+          prefix[k] = simd[k]->team_valid_prefix(a, b, res, &n);
+        }
+      }
+      valid_motions += ref;
+      for (int k = 0; k < 3; ++k)
+        if ((got[k] != ref || prefix[k] != prefix[2] || (prefix[k] == n + 1) != ref) &&
+            ++mismatches <= 5)
+          ADD_FAILURE() << sp.name << ": motion " << i << ", broad phase " << k << ", scalar "
+                        << ref << ", prefix " << prefix[k] << " against " << prefix[2];
+    }
+    EXPECT_EQ(mismatches, 0) << sp.name;
+    // Both verdicts are common, or the comparison would prove little.
+    EXPECT_GT(valid_states, kStates / sp.count / 100) << sp.name;
+    EXPECT_LT(valid_states, kStates / sp.count * 99 / 100) << sp.name;
+    EXPECT_GT(valid_motions, kMotions / sp.count / 200) << sp.name;
+    EXPECT_LT(valid_motions, kMotions / sp.count * 199 / 200) << sp.name;
+  }
+}
 
 TEST(SimdChecker, BroadPhaseOverflowStillChecksEveryObstacle) {
   // More candidates than the list holds: the kind falls back to testing all of them.
