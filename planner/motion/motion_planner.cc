@@ -104,6 +104,7 @@ class PlannerImpl final : public MotionPlanner {
     auto* ws = dynamic_cast<Ws*>(&workspace);
     if (!ws) throw std::invalid_argument("plan: the workspace was made by another planner");
     ws->rrt.clock = ws->clock;
+    ws->rrt.deadline = ws->deadline;
     Ends ends;
     ends.lattice = &lattice_;
     ends.fixed_z = exact_.robot().fixed_z;

@@ -58,6 +58,10 @@ class MotionPlanner {
    public:
     virtual ~Workspace() = default;
     PhaseClock clock = PhaseClock::Wall;  // what PlanResult's phase times are measured with
+    // The next plan()'s own time cap: a steady-clock time (now_seconds(PhaseClock::Wall)) after
+    // which RRT-Connect stops as TimeCap (read every 32 iterations; the lattice fallback, a
+    // bounded search, still runs after it). 0: none, only the settings' caps.
+    double deadline = 0;
   };
 
   // The planner of the scene's robot(s): dims() = robot.dims for one robot, 3 * count for a

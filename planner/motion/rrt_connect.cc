@@ -239,8 +239,10 @@ typename RrtConnect<D>::Outcome RrtConnect<D>::plan(const double* start, const d
   int grow_from = 0;  // the tree extended towards the sample; the other connects to it
   double sample[D];
   for (out.iterations = 0; out.iterations < settings_.max_iterations; ++out.iterations) {
-    if (settings_.max_seconds > 0 && (out.iterations & 31) == 31 &&
-        std::chrono::duration<double>(Clock::now() - t0).count() > settings_.max_seconds) {
+    if ((settings_.max_seconds > 0 || ws.deadline > 0) && (out.iterations & 31) == 31 &&
+        ((settings_.max_seconds > 0 &&
+          std::chrono::duration<double>(Clock::now() - t0).count() > settings_.max_seconds) ||
+         (ws.deadline > 0 && now_seconds(PhaseClock::Wall) > ws.deadline))) {
       out.status = PlanStatus::TimeCap;
       stop_search();
       return out;

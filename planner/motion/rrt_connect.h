@@ -82,6 +82,10 @@ class RrtConnect {
     std::vector<double> path;  // waypoints, D each
     int path_size = 0;
     PhaseClock clock = PhaseClock::Wall;
+    // This call's own cap, beside settings.max_seconds: a steady-clock time
+    // (now_seconds(PhaseClock::Wall)) after which the search stops as TimeCap; read with the
+    // iteration check every 32 iterations. 0: none.
+    double deadline = 0;
   };
   struct Outcome {
     PlanStatus status = PlanStatus::IterationCap;

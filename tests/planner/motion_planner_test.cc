@@ -277,6 +277,50 @@ TEST(MotionPlanner, TheLatticeFailsCutOffGoalsAtOnceAndSolvesWhatRrtGivesUpOn) {
   EXPECT_TRUE(u.path.empty());
 }
 
+// A workspace's deadline bounds one call whatever the settings allow: RRT-Connect alone, no
+// clock cap, a goal walled in (the search could never end by itself).
+TEST(MotionPlanner, AWorkspaceDeadlineBoundsOneCall) {
+  Problem p = maze_problem(7);
+  Box cage;
+  cage.center = {47.5, 47.5, 0.5};
+  for (int side = 0; side < 4; ++side) {
+    Box w = cage;
+    const int axis = side / 2;
+    w.center[axis] += (side % 2 ? -1 : 1) * 2;
+    w.half = {2.5, 2.5, 0.5};
+    w.half[axis] = 0.2;
+    p.scene.boxes.push_back(w);
+  }
+  RrtSettings settings;
+  settings.max_seconds = 0;
+  settings.max_iterations = 100'000'000;
+  settings.max_nodes = 100'000;
+  settings.lattice_fallback = false;
+  auto planner = MotionPlanner::create(p.scene, settings);
+  auto ws = planner->make_workspace();
+  Rng rng(4);
+  // Already passed: stopped at the first check, after 32 iterations.
+  ws->deadline = now_seconds(PhaseClock::Wall) - 1;
+  const PlanResult passed = planner->plan(p.start, p.goal, rng, 100, *ws);
+  EXPECT_EQ(passed.status, PlanStatus::TimeCap) << to_string(passed.status);
+  EXPECT_EQ(passed.iterations, 31);
+  EXPECT_FALSE(passed.solved);
+  // 20 ms from now: stopped by the deadline, well before the node cap.
+  const double t0 = now_seconds(PhaseClock::Wall);
+  ws->deadline = t0 + 0.02;
+  const PlanResult soon = planner->plan(p.start, p.goal, rng, 100, *ws);
+  EXPECT_EQ(soon.status, PlanStatus::TimeCap) << to_string(soon.status);
+  EXPECT_GE(now_seconds(PhaseClock::Wall), t0 + 0.02);
+  EXPECT_LT(soon.tree_nodes, 200'000);
+  // No deadline: the same call runs on to a cap of its own (the node cap here).
+  ws->deadline = 0;
+  settings.max_nodes = 2000;
+  auto small = MotionPlanner::create(p.scene, settings);
+  auto ws_small = small->make_workspace();
+  const PlanResult capped = small->plan(p.start, p.goal, rng, 100, *ws_small);
+  EXPECT_EQ(capped.status, PlanStatus::NodeCap) << to_string(capped.status);
+}
+
 TEST(MotionPlanner, StepValidMatchesTheScalarChecker) {
   const Problem p = maze_problem(8);
   auto planner = MotionPlanner::create(p.scene);
