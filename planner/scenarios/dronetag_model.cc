@@ -16,17 +16,23 @@ DroneTagModel::DroneTagModel(const Scene& scene, FreeSpace free)
         scene_.robot.dims, scene_.robot.count));
   if (!free_.step_valid || !free_.valid)
     throw std::invalid_argument("dronetag: the FreeSpace needs valid and step_valid");
-  auto spawns = scene_.regions_of(RegionKind::Spawn);
+  for (const DroneStart& s : scenarios::drone_starts(scene_)) starts_.push_back(s.at);
+}
+
+std::vector<DroneStart> drone_starts(const Scene& scene) {
+  auto spawns = scene.regions_of(RegionKind::Spawn);
   std::sort(spawns.begin(), spawns.end(),
             [](const Region* a, const Region* b) { return a->name < b->name; });
-  const Eigen::Vector3d c = 0.5 * (scene_.bounds.lo + scene_.bounds.hi);
-  for (int i = 0; i < robots(); ++i) {
-    if (int(spawns.size()) >= robots()) {
-      starts_.push_back(spawns[i]->center);
-    } else {
-      starts_.push_back(c + Eigen::Vector3d((i % 2 ? 0.75 : -0.75), (i / 2 ? 0.75 : -0.75), 0));
-    }
+  const Eigen::Vector3d c = 0.5 * (scene.bounds.lo + scene.bounds.hi);
+  const int n = scene.robot.count;
+  std::vector<DroneStart> out;
+  for (int i = 0; i < n; ++i) {
+    if (int(spawns.size()) >= n)
+      out.push_back({spawns[std::size_t(i)]->center, spawns[std::size_t(i)]->name});
+    else
+      out.push_back({c + Eigen::Vector3d((i % 2 ? 0.75 : -0.75), (i / 2 ? 0.75 : -0.75), 0), ""});
   }
+  return out;
 }
 
 void DroneTagModel::set_drone_starts(const std::vector<Eigen::Vector3d>& starts) {

@@ -6,6 +6,7 @@
 // them. State x: drone i at x[3i .. 3i+3), the target at x[3*count .. 3*count+3).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "planner/pomdp/model.h"
@@ -20,6 +21,16 @@ using pomdp::Observation;
 using pomdp::ObsKey;
 using pomdp::State;
 using pomdp::Step;
+
+// Where the drones start: the centres of the first robot.count spawn regions (by name) when
+// the scene has that many, else a square of side 1.5 around the map's centre at mid-height.
+// `spawn` names the spawn region a start came from ("" for the square). World loading checks
+// these starts (sim/world/task_checks.h); the model starts from them.
+struct DroneStart {
+  Eigen::Vector3d at;
+  std::string spawn;
+};
+std::vector<DroneStart> drone_starts(const Scene& scene);
 
 class DroneTagModel final : public Model {
  public:

@@ -1,5 +1,7 @@
 #include "sim/experiment/batch.h"
 
+#include <fmt/format.h>
+
 #include <atomic>
 #include <exception>
 #include <mutex>
@@ -10,6 +12,7 @@
 #include "sim/experiment/results.h"
 #include "sim/experiment/run_identity.h"
 #include "sim/scenarios/scenario.h"
+#include "sim/world/mujoco_errors.h"
 #include "sim/world/world.h"
 
 namespace ropras3::sim::experiment {
@@ -98,6 +101,13 @@ BatchSummary Batch::run(const HooksFor& hooks_for) const {
         ++summary.ran;
         summary.successes += success ? 1 : 0;
         if (s.progress) progress.episode_done(success, reward);
+      } catch (const world::MujocoError& e) {
+        // MuJoCo's messages know no file: say which world and episode it was.
+        std::lock_guard lock(mutex);
+        if (!failure)
+          failure = std::make_exception_ptr(std::runtime_error(
+              fmt::format("{}: episode {}: {}", s.world, k, world::naming_size_setting(e.what()))));
+        stop = true;
       } catch (...) {
         std::lock_guard lock(mutex);
         if (!failure) failure = std::current_exception();

@@ -1,5 +1,6 @@
 #include "sim/world/mujoco_errors.h"
 
+#include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
 #include <mutex>
@@ -17,6 +18,13 @@ void raise_warning(const char* msg) {
 }
 
 }  // namespace
+
+std::string naming_size_setting(const std::string& msg) {
+  for (const char* setting : {"nconmax", "njmax", "nstack"})
+    if (msg.find(setting) != std::string::npos)
+      return msg + fmt::format(" (set <size {}=\"…\"/> in the world file)", setting);
+  return msg;
+}
 
 void install_mujoco_handlers() {
   static std::once_flag once;

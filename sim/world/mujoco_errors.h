@@ -13,6 +13,10 @@ struct MujocoError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// MuJoCo's message, with the world-file setting to raise when it is a buffer that ran full
+// ("Increase nconmax above 1": the <size nconmax="…"/> attribute of the world file).
+std::string naming_size_setting(const std::string& mujoco_message);
+
 // Install the raising handlers (idempotent, thread-safe). Every entry point that creates
 // MuJoCo objects calls this first.
 void install_mujoco_handlers();

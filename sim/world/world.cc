@@ -10,6 +10,8 @@
 #include "sim/world/extract_scene.h"
 #include "sim/world/mujoco_errors.h"
 #include "sim/world/reachability.h"
+#include "sim/world/task_checks.h"
+#include "sim/world/without_keyframes.h"
 
 namespace ropras3::sim::world {
 namespace {
@@ -82,26 +84,13 @@ RobotHandle read_robot(const mjModel* m, const std::string& path, const std::str
   return r;
 }
 
-}  // namespace
-
-World World::load(const std::string& path, const std::map<std::string, double>& overrides) {
-  install_mujoco_handlers();
-  if (!std::filesystem::is_regular_file(path)) refuse(path, "file", "cannot be read");
-  std::array<char, 1024> err{};
-  mjModel* raw = nullptr;
-  try {
-    raw = mj_loadXML(path.c_str(), nullptr, err.data(), int(err.size()));
-  } catch (const MujocoError& e) {
-    refuse(path, "MJCF", e.what());
-  }
-  if (!raw) refuse(path, "MJCF", err.data());
-
-  World w;
-  w.path_ = path;
-  w.model_ = std::shared_ptr<const mjModel>(
-      raw, [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
-  const mjModel* m = raw;
-
+// The robot, or the drone team and its target, as the contract asks (world.h).
+struct Robots {
+  std::vector<RobotHandle> robots;
+  int target_body = -1, target_mocap = -1;
+};
+Robots read_robots(const mjModel* m, const std::string& path) {
+  Robots out;
   const bool has_robot = mj_name2id(m, mjOBJ_BODY, "robot") >= 0;
   const bool has_drones = mj_name2id(m, mjOBJ_BODY, "drone0") >= 0;
   if (has_robot == has_drones)
@@ -109,19 +98,57 @@ World World::load(const std::string& path, const std::map<std::string, double>& 
            has_robot ? "a world has either a body 'robot' or the drones drone0…drone3, not both"
                      : "missing (a world needs a body 'robot' or the drones drone0…drone3)");
   if (has_robot) {
-    w.robots_.push_back(read_robot(m, path, "robot", false));
-  } else {
-    for (int k = 0; k < 4; ++k) {
-      const std::string name = fmt::format("drone{}", k);
-      if (mj_name2id(m, mjOBJ_BODY, name.c_str()) < 0)
-        refuse(path, fmt::format("body '{}'", name), "missing (drone worlds have drone0…drone3)");
-      w.robots_.push_back(read_robot(m, path, name, true));
-    }
-    w.target_body_ = mj_name2id(m, mjOBJ_BODY, "target");
-    if (w.target_body_ < 0) refuse(path, "body 'target'", "missing (drone worlds need a target)");
-    w.target_mocap_ = m->body_mocapid[w.target_body_];
-    if (w.target_mocap_ < 0) refuse(path, "body 'target'", "must be mocap=\"true\"");
+    out.robots.push_back(read_robot(m, path, "robot", false));
+    return out;
   }
+  for (int k = 0; k < 4; ++k) {
+    const std::string name = fmt::format("drone{}", k);
+    if (mj_name2id(m, mjOBJ_BODY, name.c_str()) < 0)
+      refuse(path, fmt::format("body '{}'", name), "missing (drone worlds have drone0…drone3)");
+    out.robots.push_back(read_robot(m, path, name, true));
+  }
+  out.target_body = mj_name2id(m, mjOBJ_BODY, "target");
+  if (out.target_body < 0) refuse(path, "body 'target'", "missing (drone worlds need a target)");
+  out.target_mocap = m->body_mocapid[out.target_body];
+  if (out.target_mocap < 0) refuse(path, "body 'target'", "must be mocap=\"true\"");
+  return out;
+}
+
+}  // namespace
+
+World World::load(const std::string& path, const std::map<std::string, double>& overrides) {
+  install_mujoco_handlers();
+  if (!std::filesystem::is_regular_file(path)) refuse(path, "file", "cannot be read");
+  std::array<char, 1024> err{};
+  mjModel* raw = nullptr;
+  std::string compile_error;
+  try {
+    raw = mj_loadXML(path.c_str(), nullptr, err.data(), int(err.size()));
+  } catch (const MujocoError& e) {
+    compile_error = e.what();
+  }
+  if (!raw) {
+    if (compile_error.empty()) compile_error = err.data();
+    // MuJoCo checks keyframe sizes first: a world that lost its robot fails there. Without
+    // the keyframes, the contract says which body is missing (and throws so); if nothing is,
+    // MuJoCo's own message stands.
+    if (compile_error.find("key ") != std::string::npos ||
+        compile_error.find("keyframe") != std::string::npos)
+      if (const auto bare = load_without_keyframes(path)) (void)read_robots(bare.get(), path);
+    refuse(path, "MJCF", compile_error);
+  }
+
+  World w;
+  w.path_ = path;
+  w.model_ = std::shared_ptr<const mjModel>(
+      raw, [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+  const mjModel* m = raw;
+
+  Robots robots = read_robots(m, path);
+  w.robots_ = std::move(robots.robots);
+  w.target_body_ = robots.target_body;
+  w.target_mocap_ = robots.target_mocap;
+  const bool has_drones = w.target_body_ >= 0;
 
   ExtractOptions opt;
   opt.path = path;
@@ -131,7 +158,11 @@ World World::load(const std::string& path, const std::map<std::string, double>& 
   opt.robot_count = int(w.robots_.size());
   opt.robot_dims = w.robots_.front().dims();
   opt.robot_fixed_z = w.robots_.front().home.z();
-  w.scene_ = extract_scene(m, opt, &w.region_sites_);
+  try {
+    w.scene_ = extract_scene(m, opt, &w.region_sites_);  // steps MuJoCo to the first state
+  } catch (const MujocoError& e) {
+    refuse(path, "MuJoCo, at the world's first state", naming_size_setting(e.what()));
+  }
   static const char* const kTaskFields[] = {
       "scenario",    "bounds",      "step_size",     "slip_prob", "obs_noise",
       "step_reward", "goal_reward", "danger_reward", "max_steps", "discount"};
@@ -163,6 +194,8 @@ World World::load(const std::string& path, const std::map<std::string, double>& 
       refuse(path, fmt::format("site '{}*'", planner::to_string(kind)),
              fmt::format("missing (a {} world needs at least one)", scenario));
 
+  check_step_size(path, w.scene_);  // before the reachability search walks the move lattice
+  check_drone_starts(path, w.scene_);
   check_goals_reachable(path, w.scene_);
 
   w.home_key_ = mj_name2id(m, mjOBJ_KEY, "home");
