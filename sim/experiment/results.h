@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ropras3::sim::experiment {
@@ -49,8 +50,25 @@ class ResultsFile {
   } lock_;
 };
 
-// Read every record of a results file; errors name the file and line.
-std::vector<nlohmann::json> read_results(const std::string& path);
+// Read every record of a results file; errors name the file and line. A half-written last
+// line (a run killed mid-write, which the run resuming the file cuts off) is skipped, and said
+// in `warnings` as FILE:LINE when given.
+std::vector<nlohmann::json> read_results(const std::string& path,
+                                         std::vector<std::string>* warnings = nullptr);
+
+// The one reading of a results file's text that `report` (read_results) and a resuming run
+// (ResultsFile) share, so they never disagree on a file: each non-blank line a record (a JSON
+// object with "episode" and the summary fields of their types); a last line without its
+// newline is a record when it parses, a half-written one when it starts with '{' (skipped),
+// else the file is refused. Throws std::runtime_error naming FILE:LINE (or the file, for a
+// trace or a pretty-printed document given as a results file).
+struct ParsedResults {
+  std::vector<std::pair<int, nlohmann::json>> records;  // line number, record
+  int half_line = 0;            // line number of a half-written last line; 0: none
+  bool unterminated = false;    // the last record has no newline after it
+  std::size_t whole_bytes = 0;  // the length of the file without its half-written line
+};
+ParsedResults parse_results(const std::string& path, const std::string& text);
 
 // The paper's table: one row per (world, planner, heuristic, budget).
 enum class ReportFormat { Markdown, Csv };

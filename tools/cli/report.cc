@@ -88,7 +88,12 @@ void add_report(CLI::App& app) {
                   "matplotlib)");
   cmd->callback([args] {
     std::vector<sim::experiment::ResultsOf> files;
-    for (const auto& f : args->files) files.push_back({f, sim::experiment::read_results(f)});
+    // A half-written last line (a run killed mid-write) is skipped, as the run resuming the
+    // file drops it, and said.
+    std::vector<std::string> skipped;
+    for (const auto& f : args->files)
+      files.push_back({f, sim::experiment::read_results(f, &skipped)});
+    for (const std::string& s : skipped) std::fprintf(stderr, "ropras3 report: %s\n", s.c_str());
     // An episode of a run counts once, however many files repeat it (run_identity.h).
     std::vector<std::string> dropped;
     std::vector<nlohmann::json> all = sim::experiment::unique_episodes(files, dropped);
