@@ -5,7 +5,7 @@
 #   2. build again with AddressSanitizer + UndefinedBehaviorSanitizer and run the unit and
 #      integration tests under them (the regression gates are skipped there: they measure
 #      success rates, not memory errors, and would take too long instrumented);
-#   3. build the libFuzzer targets with clang and run each for 20 s.
+#   3. build the libFuzzer targets with clang and run them for 85 s in all.
 # Any sanitizer report aborts the test that caused it, which fails the run.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -25,15 +25,18 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$here/tools/lsan.supp:print_suppressions=0"
 ctest --test-dir "$here/build-asan" -j "$jobs" --output-on-failure --timeout 900 -LE regression
 
-# 3. libFuzzer targets (fuzz/, built with clang), 20 s each under ASan/UBSan, from a copy of the
+# 3. libFuzzer targets (fuzz/, built with clang), under ASan/UBSan, from a copy of the
 #    committed seed corpus (fuzz/corpus/NAME), so what a run finds never lands in the repository;
 #    a crash leaves its input in build-fuzz/ (commit it to the corpus as a regression case).
 cmake -S "$here/fuzz" -B "$here/build-fuzz" -G Ninja -DCMAKE_CXX_COMPILER=clang++ >/dev/null
 cmake --build "$here/build-fuzz" -j "$jobs"
-for target in results_reader; do
+#    Seconds per target (85 s in all): the world loader compiles MJCF and searches a lattice
+#    per input, so it gets the most time.
+for run in results_reader:20 trace_reader:20 world_loader:45; do
+  target=${run%%:*}
   work=$(mktemp -d)
   cp -r "$here/fuzz/corpus/$target/." "$work/"
-  "$here/build-fuzz/${target}_fuzz" -max_total_time=20 -timeout=10 -rss_limit_mb=2048 \
+  "$here/build-fuzz/${target}_fuzz" -max_total_time="${run##*:}" -timeout=10 -rss_limit_mb=2048 \
     -artifact_prefix="$here/build-fuzz/${target}-" "$work"
   rm -rf "$work"
 done

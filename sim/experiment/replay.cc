@@ -16,62 +16,6 @@ namespace ropras3::sim::experiment {
 namespace {
 namespace fs = std::filesystem;
 
-// Finds the top-level "format" of the file's first JSON value without building it, stopping
-// there: a trace says "ropras3-trace-1" wherever an editor put the key and however it spaced
-// or ended its lines; a results file's first record has no "format".
-class FormatFinder final : public nlohmann::json_sax<nlohmann::json> {
- public:
-  std::string format;
-  bool null() override { return next(); }
-  bool boolean(bool) override { return next(); }
-  bool number_integer(number_integer_t) override { return next(); }
-  bool number_unsigned(number_unsigned_t) override { return next(); }
-  bool number_float(number_float_t, const string_t&) override { return next(); }
-  bool string(string_t& s) override {
-    if (depth_ == 1 && at_format_) {
-      format = s;
-      return false;  // found: stop reading
-    }
-    return next();
-  }
-  bool binary(binary_t&) override { return next(); }
-  bool start_object(std::size_t) override { return open(); }
-  bool end_object() override { return close(); }
-  bool start_array(std::size_t) override { return open(); }
-  bool end_array() override { return close(); }
-  bool key(string_t& k) override {
-    at_format_ = depth_ == 1 && k == "format";
-    return true;
-  }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
-    return false;
-  }
-
- private:
-  bool next() {
-    at_format_ = false;
-    return true;
-  }
-  bool open() {
-    at_format_ = false;
-    ++depth_;
-    return true;
-  }
-  bool close() {
-    --depth_;
-    return depth_ > 0;  // the first value has ended: a results file's first record
-  }
-  int depth_ = 0;
-  bool at_format_ = false;
-};
-
-bool is_trace_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  FormatFinder finder;
-  nlohmann::json::sax_parse(in, &finder, nlohmann::json::input_format_t::json, /*strict=*/false);
-  return finder.format == "ropras3-trace-1";
-}
-
 // The trace file episode K of a results file points at.
 std::string trace_of_episode(const std::string& results, int episode) {
   const auto records = read_results(results);
@@ -96,7 +40,7 @@ std::string trace_of_episode(const std::string& results, int episode) {
 }  // namespace
 
 std::string trace_to_replay(const std::string& input, int episode) {
-  return is_trace_file(input) ? input : trace_of_episode(input, episode);
+  return render::is_trace_file(input) ? input : trace_of_episode(input, episode);
 }
 
 namespace {

@@ -205,6 +205,66 @@ void save_trace(const EpisodeTrace& t, const std::string& path) {
   if (!out) throw std::runtime_error("cannot write trace '" + path + "'");
 }
 
+namespace {
+
+// Finds the top-level "format" of the file's first JSON value without building it, stopping
+// there: a trace says "ropras3-trace-1" wherever an editor put the key and however it spaced
+// or ended its lines; a results file's first record has no "format".
+class FormatFinder final : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  std::string format;
+  bool null() override { return next(); }
+  bool boolean(bool) override { return next(); }
+  bool number_integer(number_integer_t) override { return next(); }
+  bool number_unsigned(number_unsigned_t) override { return next(); }
+  bool number_float(number_float_t, const string_t&) override { return next(); }
+  bool string(string_t& s) override {
+    if (depth_ == 1 && at_format_) {
+      format = s;
+      return false;  // found: stop reading
+    }
+    return next();
+  }
+  bool binary(binary_t&) override { return next(); }
+  bool start_object(std::size_t) override { return open(); }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(); }
+  bool end_array() override { return close(); }
+  bool key(string_t& k) override {
+    at_format_ = depth_ == 1 && k == "format";
+    return true;
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    return false;
+  }
+
+ private:
+  bool next() {
+    at_format_ = false;
+    return true;
+  }
+  bool open() {
+    at_format_ = false;
+    ++depth_;
+    return true;
+  }
+  bool close() {
+    --depth_;
+    return depth_ > 0;  // the first value has ended: a results file's first record
+  }
+  int depth_ = 0;
+  bool at_format_ = false;
+};
+
+}  // namespace
+
+bool is_trace_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  FormatFinder finder;
+  nlohmann::json::sax_parse(in, &finder, nlohmann::json::input_format_t::json, /*strict=*/false);
+  return finder.format == "ropras3-trace-1";
+}
+
 EpisodeTrace load_trace(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read trace '" + path + "'");

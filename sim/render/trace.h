@@ -59,5 +59,9 @@ nlohmann::json to_json(const EpisodeTrace& trace);
 EpisodeTrace trace_from_json(const nlohmann::json& j);
 void save_trace(const EpisodeTrace& trace, const std::string& path);
 EpisodeTrace load_trace(const std::string& path);
+// Whether `path` holds a trace: its first JSON value has the top-level "format"
+// "ropras3-trace-1", wherever an editor put that key and however it spaced or ended the lines
+// (a results file's first record has no "format"). Reads no further than that value.
+bool is_trace_file(const std::string& path);
 
 }  // namespace ropras3::sim::render
