@@ -16,14 +16,6 @@ namespace ropras3::sim::experiment {
 namespace {
 namespace fs = std::filesystem;
 
-bool is_trace_file(const std::string& path) {
-  std::ifstream in(path);
-  std::string head(256, '\0');
-  in.read(head.data(), std::streamsize(head.size()));
-  head.resize(std::size_t(in.gcount()));
-  return head.find("\"format\":\"ropras3-trace-1\"") != std::string::npos;
-}
-
 // The trace file episode K of a results file points at.
 std::string trace_of_episode(const std::string& results, int episode) {
   const auto records = read_results(results);
@@ -48,7 +40,7 @@ std::string trace_of_episode(const std::string& results, int episode) {
 }  // namespace
 
 std::string trace_to_replay(const std::string& input, int episode) {
-  return is_trace_file(input) ? input : trace_of_episode(input, episode);
+  return render::is_trace_file(input) ? input : trace_of_episode(input, episode);
 }
 
 namespace {
