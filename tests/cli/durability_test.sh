@@ -51,7 +51,10 @@ ref_ms=$(($(now_ms) - start))
 start=$(now_ms)
 "$bin" "${run_args[@]}" --jobs 2 --out "$tmp/ref.jsonl" > /dev/null 2>&1
 start_ms=$(($(now_ms) - start))
-"$bin" report "$tmp/ref.jsonl" > "$tmp/ref.md"
+# The report without its one measured column (ms/plan, the 15th field of a table row), which
+# differs between any two runs of the same episodes.
+untimed_report() { "$bin" report "$1" | awk 'BEGIN { FS = OFS = "|" } NF == 18 { $15 = " " } { print }'; }
+untimed_report "$tmp/ref.jsonl" > "$tmp/ref.md"
 summarise "$tmp/ref.jsonl" > "$tmp/ref.sum"
 [ "$(wc -l < "$tmp/ref.sum")" = $episodes ] || fail "reference run: $(cat "$tmp/ref.sum")"
 
@@ -95,7 +98,7 @@ PY
     fi
   done
   "$bin" "${run_args[@]}" --jobs 2 --out "$out" > /dev/null 2>> "$tmp/killed.log"
-  "$bin" report "$out" > "$tmp/killed.md"
+  untimed_report "$out" > "$tmp/killed.md"
   cmp "$tmp/ref.md" "$tmp/killed.md" ||
     { diff "$tmp/ref.md" "$tmp/killed.md"; fail "round $rounds: report after $kills kills differs"; }
   summarise "$out" > "$tmp/killed.sum"
@@ -122,7 +125,7 @@ check_write_failure() {
     fail "$name: a kept record differs from the uninterrupted run's"
   "$bin" "${run_args[@]}" --jobs 2 --out "$file" > /dev/null 2> "$tmp/$name-resume.log" ||
     fail "$name: resume failed: $(cat "$tmp/$name-resume.log")"
-  "$bin" report "$file" > "$tmp/$name.md"
+  untimed_report "$file" > "$tmp/$name.md"
   cmp "$tmp/ref.md" "$tmp/$name.md" || fail "$name: resumed report differs"
   echo "durability: $name: stopped after $kept records, named the file, resumed to the same report"
 }

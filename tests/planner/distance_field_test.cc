@@ -60,7 +60,7 @@ TEST(DistanceField, UnreachableIsInfinite) {
 // Landmarks A at (0, 9) and B at (4, 0) in the open room of walled_room().
 Scene room_with_landmarks() {
   Scene s = walled_room();
-  for (const Eigen::Vector3d c : {Eigen::Vector3d(0, 9, 0.5), Eigen::Vector3d(4, 0, 0.5)}) {
+  for (const Eigen::Vector3d& c : {Eigen::Vector3d(0, 9, 0.5), Eigen::Vector3d(4, 0, 0.5)}) {
     Region l;
     l.kind = RegionKind::Landmark;
     l.center = c;
