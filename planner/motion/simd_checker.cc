@@ -363,6 +363,24 @@ bool SimdChecker::build_grid() {
   return true;
 }
 
+// The n found obstacles (kind << kKindShift | index, in the order found), count[k] of kind k,
+// listed in `out` kind by kind.
+void SimdChecker::group_by_kind(const std::array<std::uint32_t, Candidates::kCapacity>& found,
+                                const std::array<int, kKinds>& count, int n, Candidates& out) {
+  int at = 0;
+  std::array<int, kKinds> put;
+  for (int k = 0; k < kKinds; ++k) {
+    out.begin[k] = at;
+    put[std::size_t(k)] = at;
+    at += count[std::size_t(k)];
+  }
+  out.begin[kKinds] = at;
+  for (int i = 0; i < n; ++i) {
+    const std::uint32_t item = found[std::size_t(i)];
+    out.index[std::size_t(put[item >> kKindShift]++)] = item & ((1u << kKindShift) - 1);
+  }
+}
+
 template <class HitMask, class Keep>
 void SimdChecker::grid_collect(const Vector3d& lo, const Vector3d& hi, HitMask hit_mask, Keep keep,
                                Candidates& out, int first_kind) const {
@@ -411,18 +429,7 @@ void SimdChecker::grid_collect(const Vector3d& lo, const Vector3d& hi, HitMask h
           }
         }
       }
-  int at = 0;
-  std::array<int, kKinds> put;
-  for (int k = 0; k < kKinds; ++k) {
-    out.begin[k] = at;
-    put[std::size_t(k)] = at;
-    at += count[std::size_t(k)];
-  }
-  out.begin[kKinds] = at;
-  for (int i = 0; i < n; ++i) {
-    const std::uint32_t item = found[std::size_t(i)];
-    out.index[std::size_t(put[item >> kKindShift]++)] = item & ((1u << kKindShift) - 1);
-  }
+  group_by_kind(found, count, n, out);
 }
 
 template <class HitMask, class Keep>
@@ -478,18 +485,7 @@ void SimdChecker::traverse(HitMask hit_mask, Keep keep, Candidates& out, int fir
     for (int k = 0; k < kKinds; ++k) out.all[k] = kind_size(k) > 0;
     return;
   }
-  int at = 0;
-  std::array<int, kKinds> put;
-  for (int k = 0; k < kKinds; ++k) {
-    out.begin[k] = at;
-    put[std::size_t(k)] = at;
-    at += count[std::size_t(k)];
-  }
-  out.begin[kKinds] = at;
-  for (int i = 0; i < n; ++i) {
-    const std::uint32_t item = found[std::size_t(i)];
-    out.index[std::size_t(put[item >> kKindShift]++)] = item & ((1u << kKindShift) - 1);
-  }
+  group_by_kind(found, count, n, out);
 }
 
 namespace {

@@ -134,6 +134,8 @@ class SimdChecker {
   };
   void build_bvh();
   bool build_grid();
+  static void group_by_kind(const std::array<std::uint32_t, Candidates::kCapacity>& found,
+                            const std::array<int, kKinds>& count, int n, Candidates& out);
   // Every obstacle in the blocks of the cells covering [lo, hi] that hit_mask accepts, once.
   template <class HitMask, class Keep>
   void grid_collect(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, HitMask hit_mask,
