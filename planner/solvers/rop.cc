@@ -9,13 +9,6 @@
 namespace ropras3::planner::solvers {
 namespace {
 
-// Nodes with fewer particles than this take their parent's uncertainty: a handful of
-// particles says little about the spread of the belief they sample.
-constexpr std::size_t kEntropyParticles = 16;
-// A node's uncertainty is recomputed once its particles have grown by this factor since the
-// last computation (every visit adds one), which keeps the cost linear in the visits.
-constexpr double kEntropyRegrowth = 1.25;
-
 MacroAction random_primitive(const pomdp::Model& model, Rng& rng) {
   MacroAction a;
   a.robots = model.robots();
@@ -47,7 +40,7 @@ double RefSolver::node_entropy(int h) {
   if (h == 0) return root_entropy_;
   RefHistoryNode& n = tree_.history(h);
   const std::size_t k = n.particles.size();
-  if (k >= kEntropyParticles && double(k) >= kEntropyRegrowth * double(n.entropy_particles)) {
+  if (uncertainty_due(k, n.entropy_particles)) {
     n.entropy = context_.uncertainty(*context_.model, n.particles);
     n.entropy_particles = k;
   }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -91,6 +92,16 @@ struct SolverOptions {
 };
 
 // What a solver plans with: all shared, read-only, and outliving the solver.
+// When a tree node works out its own uncertainty from its particles (ROP-RaS3's rule, the
+// POMCPs' too): nodes with fewer than kUncertaintyParticles take their parent's (a handful of
+// particles says little about the spread of the belief they sample), and a node recomputes it
+// once its particles have grown by a quarter since the last time (every visit adds one), which
+// keeps the cost linear in the visits. `last`: the particles at the last computation, 0 if none.
+inline constexpr std::size_t kUncertaintyParticles = 16;
+inline bool uncertainty_due(std::size_t particles, std::size_t last) {
+  return particles >= kUncertaintyParticles && double(particles) >= 1.25 * double(last);
+}
+
 struct SolverContext {
   const pomdp::Model* model = nullptr;
   PlanFn sbmp;

@@ -49,7 +49,7 @@ void UctSolver::expand(int h, const pomdp::State& s) {
     return;
   }
   HistoryNode& hn = histories_[h];
-  if (context_.targets->uses_entropy() && h != 0 && hn.particles.size() >= 16)
+  if (context_.targets->uses_entropy() && h != 0 && hn.particles.size() >= kUncertaintyParticles)
     hn.entropy = context_.uncertainty(*context_.model, hn.particles);
   const double entropy = hn.entropy;
   for (int i = 0; i < options_.rpomcp_actions; ++i) {
@@ -65,7 +65,7 @@ void UctSolver::expand(int h, const pomdp::State& s) {
 double UctSolver::node_uncertainty(int h) {
   HistoryNode& hn = histories_[h];
   const std::size_t k = hn.particles.size();
-  if (h != 0 && k >= 16 && double(k) >= 1.25 * double(hn.entropy_particles)) {
+  if (h != 0 && uncertainty_due(k, hn.entropy_particles)) {
     hn.entropy = context_.uncertainty(*context_.model, hn.particles);
     hn.entropy_particles = k;
   }
