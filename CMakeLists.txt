@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(ropras3 VERSION 0.1.0 LANGUAGES C CXX)
+include(tools/cmake/compiler_cache.cmake)
 
 # ropras3: a MuJoCo testbed and the ROP-RaS3 online POMDP planner.
 # Dependencies point one way: tools -> sim -> planner. planner/ never sees MuJoCo or GL.

@@ -10,6 +10,7 @@
 # compiled here once as a library with the same flags).
 cmake_minimum_required(VERSION 3.25)
 project(ropras3_fuzz LANGUAGES CXX)
+include(../tools/cmake/compiler_cache.cmake)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

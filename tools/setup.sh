@@ -33,6 +33,7 @@ done
 # The project's Debian packages, one per line with why it is here.
 packages=(
   g++ cmake ninja-build pkg-config git      # toolchain (std::experimental::simd ships with g++)
+  ccache                                    # compiler cache: rebuilds reuse unchanged objects (tools/cmake/compiler_cache.cmake)
   libmujoco-dev                             # physics, MJCF, rendering (MuJoCo 2.2.2)
   libosmesa6-dev                            # off-screen OpenGL on the CPU
   libassimp-dev                             # mesh import for the scene extractor
