@@ -81,6 +81,14 @@ int RefSolver::select_action(int h, const pomdp::State& s) {
   return tree_.history(h).actions.back();
 }
 
+const pomdp::State& RefSolver::macro_start(int h, const pomdp::State& s) {
+  if (!options_.macro_from_history || reference_ != Reference::Sbmp) return s;
+  const pomdp::State& other =
+      h == 0 ? belief_->sample(rng_)
+             : tree_.history(h).particles[rng_.below(tree_.history(h).particles.size())];
+  return other.terminal ? s : other;
+}
+
 double RefSolver::simulate(int h) {
   const pomdp::Model& model = *context_.model;
   pomdp::State s;
@@ -103,7 +111,7 @@ double RefSolver::simulate(int h) {
     return tree_.record_leaf(h, v);
   }
 
-  const int a = select_action(h, s);
+  const int a = select_action(h, macro_start(h, s));
   const pomdp::MacroStep ms = model.step_macro(s, tree_.action(a).action, rng_);
   // A child too small for its own histogram inherits its parent's entropy, except after a
   // position reading: readings pin the position to about obs_noise (under a step), so such a

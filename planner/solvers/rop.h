@@ -34,6 +34,8 @@ class RefSolver final : public Solver {
  private:
   double simulate(int h);
   int select_action(int h, const pomdp::State& s);
+  // The state a new macro action is planned from (SolverOptions::macro_from_history).
+  const pomdp::State& macro_start(int h, const pomdp::State& s);
   double node_entropy(int h);
 
   SolverContext context_;

@@ -89,6 +89,12 @@ struct SolverOptions {
   // > 0 makes a look-ahead that ends localised worth more than one that ends lost, which the
   // state-only value cannot see (it scores every particle as if its position were known).
   double leaf_entropy_weight = 0;
+  // ROP-RaS3: where a new macro action is planned from. Algorithm 2 plans it from the
+  // simulation's own state s, so the first simulations through a node try actions fitted to
+  // their own hidden state: the tree credits a history with the hindsight of knowing it, and a
+  // split belief looks as good as a known one. True: from another draw of the history's
+  // particles (the belief at the root), so what the tree proposes depends on the history alone.
+  bool macro_from_history = false;
 };
 
 // What a solver plans with: all shared, read-only, and outliving the solver.

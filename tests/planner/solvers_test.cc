@@ -235,6 +235,71 @@ TEST(EverySearch, TellsTheLeafValueTheHistorysUncertainty) {
   }
 }
 
+// Keeps the position of every state a leaf is asked to value.
+class RecordingValue final : public heuristics::ValueHeuristic {
+ public:
+  RecordingValue(std::shared_ptr<const heuristics::ValueHeuristic> inner, const pomdp::Model& m,
+                 std::vector<Eigen::Vector3d>* seen)
+      : inner_(std::move(inner)), model_(m), seen_(seen) {}
+  double value(const pomdp::State& s, Rng& rng) const override {
+    seen_->push_back(model_.robot_position(s, 0));
+    return inner_->value(s, rng);
+  }
+
+ private:
+  std::shared_ptr<const heuristics::ValueHeuristic> inner_;
+  const pomdp::Model& model_;
+  std::vector<Eigen::Vector3d>* seen_;
+};
+
+TEST(Rop, MacroFromHistoryPlansFromAnotherParticleThanTheSimulations) {
+  // One macro level (depth 0), no slip, no widening: each simulation plans one macro action and
+  // values where the simulated state ends. Planned from that state (Algorithm 2), the lattice
+  // path always ends where it was planned to; planned from another particle of the belief
+  // split over two spawn points, it does so only when the two draws are the same spawn.
+  Scene scene = testing::small_maze();
+  scene.params.slip_prob = 0;
+  const pomdp::FreeSpace free = testing::box_free_space(scene, 0.2);
+  const PlanFn lattice = lattice_plan_fn(scene, free);
+  std::vector<Eigen::Vector3d> planned_end;
+  const PlanFn recorded = [&](const Eigen::Vector3d& s, const Eigen::Vector3d& g, Rng& r, int k) {
+    SbmpResult res = lattice(s, g, r, k);
+    Eigen::Vector3d end = s;
+    for (Move m : res.action.moves) end += move_delta(m, scene.params.step_size);
+    planned_end.push_back(end);
+    return res;
+  };
+  agent::KitOptions ko;
+  ko.heuristic = "uniform";
+  const agent::PlannerKit kit(scene, free, recorded, ko);
+  Rng rng(12);
+  const pomdp::ParticleBelief split = kit.initial_belief(300, rng);
+  for (const bool from_history : {false, true}) {
+    std::vector<Eigen::Vector3d> leaf_at;
+    planned_end.clear();
+    SolverContext c = kit.context();
+    c.value = std::make_shared<RecordingValue>(c.value, kit.model(), &leaf_at);
+    SolverOptions o = kit.default_options();
+    o.depth = 0;
+    o.widening = false;
+    o.macro_from_history = from_history;
+    make_solver("rop", c, o)->plan(split, Budget::sims(300), 3);
+    // Leaves come one per simulation that did not end in a terminal state; each follows the
+    // simulation's one SBMP query, so the two lists pair up while no simulation ended early.
+    ASSERT_EQ(leaf_at.size(), planned_end.size()) << "a simulation ended at the goal or danger";
+    int as_planned = 0;
+    for (std::size_t i = 0; i < leaf_at.size(); ++i)
+      as_planned += (leaf_at[i] - planned_end[i]).norm() < 1e-9;
+    const double share = double(as_planned) / double(leaf_at.size());
+    if (from_history) {
+      EXPECT_GT(share, 0.3);
+      EXPECT_LT(share, 0.7);
+    } else {
+      EXPECT_EQ(share, 1.0);
+    }
+  }
+}
+
 TEST(Rop, HeadsForTheGoalWhenItsPositionIsKnown) {
   // Known position three moves west of the goal in the open: east is the one move that brings
   // the robot closer (after north, south or west three moves remain), and the chosen macro
