@@ -24,9 +24,10 @@ solvers::PlanFn rrt_plan_fn(std::shared_ptr<const motion::MotionPlanner> planner
   if (!planner || planner->robots() != 1)
     throw std::invalid_argument("rrt_plan_fn: needs a single-robot MotionPlanner");
   return [planner](const Eigen::Vector3d& start, const Eigen::Vector3d& goal, Rng& rng,
-                   int max_steps) {
-    motion::PlanResult r = planner->plan_point(start, goal, rng, max_steps);
+                   int max_steps, const Deadline& deadline) {
+    motion::PlanResult r = planner->plan_point(start, goal, rng, max_steps, deadline);
     solvers::SbmpResult out;
+    out.stopped = r.status == motion::PlanStatus::Deadline;
     // A path of no moves that ends at the goal is a success (the particle is already at its
     // target); no moves short of the goal means the first move along the path was blocked.
     out.solved = r.solved && (r.macro.steps() > 0 || r.macro_reaches_goal);
@@ -47,9 +48,10 @@ solvers::PlanFn band_escape_plan_fn(std::shared_ptr<const motion::MotionPlanner>
   const bool planar = scene.robot.dims == 2;
   const int moves = 2 * scene.robot.dims;
   const double step = scene.params.step_size;
-  return [=](const Eigen::Vector3d& start, const Eigen::Vector3d& goal, Rng& rng, int max_steps) {
+  return [=](const Eigen::Vector3d& start, const Eigen::Vector3d& goal, Rng& rng, int max_steps,
+             const Deadline& deadline) {
     if (reference->valid(start) || !model_space->valid(start) || dangers.empty())
-      return plan(start, goal, rng, max_steps);
+      return plan(start, goal, rng, max_steps, deadline);
     auto in_danger = [&](const Eigen::Vector3d& p) {
       for (const Region& r : dangers)
         if (pomdp::rules::distance_to(r, p, planar) <= 0) return true;
@@ -78,7 +80,7 @@ solvers::PlanFn band_escape_plan_fn(std::shared_ptr<const motion::MotionPlanner>
         if (reference->valid(q)) found = int(nodes.size()) - 1;
       }
     }
-    if (found < 0) return plan(start, goal, rng, max_steps);  // counted as the failure it is
+    if (found < 0) return plan(start, goal, rng, max_steps, deadline);  // the failure it is
     std::vector<Move> escape;
     for (int k = found; nodes[k].parent >= 0; k = nodes[k].parent) escape.push_back(nodes[k].move);
     std::reverse(escape.begin(), escape.end());
@@ -91,8 +93,9 @@ solvers::PlanFn band_escape_plan_fn(std::shared_ptr<const motion::MotionPlanner>
       return out;
     }
     solvers::SbmpResult rest =
-        plan(nodes[found].p, goal, rng, std::max(0, max_steps - int(escape.size())));
+        plan(nodes[found].p, goal, rng, std::max(0, max_steps - int(escape.size())), deadline);
     out.solved = rest.solved;
+    out.stopped = rest.stopped;
     out.action.moves = std::move(escape);
     if (rest.solved)
       out.action.moves.insert(out.action.moves.end(), rest.action.moves.begin(),

@@ -21,7 +21,8 @@ namespace ropras3::planner::agent {
 // The planner must be a single-robot one (create_single, or create for one robot).
 pomdp::FreeSpace motion_free_space(std::shared_ptr<const motion::MotionPlanner> planner);
 // solved is false when RRT-Connect failed, or fashioned no move while short of the goal; a
-// start already at the goal is solved with no moves.
+// start already at the goal is solved with no moves. The PlanFn's deadline (the planning call's
+// budget) stops RRT-Connect (MotionPlanner::Workspace::budget): stopped, not solved.
 solvers::PlanFn rrt_plan_fn(std::shared_ptr<const motion::MotionPlanner> planner);
 
 // A PlanFn that also plans from starts inside the keep-out band: the reference planner plans

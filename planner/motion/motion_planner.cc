@@ -105,6 +105,7 @@ class PlannerImpl final : public MotionPlanner {
     if (!ws) throw std::invalid_argument("plan: the workspace was made by another planner");
     ws->rrt.clock = ws->clock;
     ws->rrt.deadline = ws->deadline;
+    ws->rrt.budget = ws->budget;
     Ends ends;
     ends.lattice = &lattice_;
     ends.fixed_z = exact_.robot().fixed_z;
@@ -248,8 +249,9 @@ PlanResult MotionPlanner::plan(std::span<const double> start, std::span<const do
 }
 
 PlanResult MotionPlanner::plan(std::span<const double> start, std::span<const double> goal,
-                               Rng& rng, int max_steps) const {
+                               Rng& rng, int max_steps, const Deadline& budget) const {
   std::unique_ptr<Workspace> ws = borrow();
+  ws->budget = budget;
   PlanResult out;
   try {
     plan(start, goal, rng, max_steps, *ws, out);
@@ -262,12 +264,12 @@ PlanResult MotionPlanner::plan(std::span<const double> start, std::span<const do
 }
 
 PlanResult MotionPlanner::plan_point(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                                     Rng& rng, int max_steps) const {
+                                     Rng& rng, int max_steps, const Deadline& budget) const {
   if (dims() > 3)
     throw std::invalid_argument(
         fmt::format("plan_point: the planner plans {}-D team configurations", dims()));
   return plan(std::span<const double>(start.data(), dims()),
-              std::span<const double>(goal.data(), dims()), rng, max_steps);
+              std::span<const double>(goal.data(), dims()), rng, max_steps, budget);
 }
 
 }  // namespace ropras3::planner::motion

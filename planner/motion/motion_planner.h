@@ -62,6 +62,10 @@ class MotionPlanner {
     // which RRT-Connect stops as TimeCap (read every 32 iterations; the lattice fallback, a
     // bounded search, still runs after it). 0: none, only the settings' caps.
     double deadline = 0;
+    // The planning call's deadline in the thread's CPU time (a solver's budget, cpu_clock.h),
+    // read with the same iterations: past it RRT-Connect stops as PlanStatus::Deadline and the
+    // lattice fallback is not tried (the budget is spent). None by default.
+    Deadline budget;
   };
 
   // The planner of the scene's robot(s): dims() = robot.dims for one robot, 3 * count for a
@@ -94,11 +98,12 @@ class MotionPlanner {
                     int max_steps, Workspace& ws, PlanResult& out) const = 0;
   PlanResult plan(std::span<const double> start, std::span<const double> goal, Rng& rng,
                   int max_steps, Workspace& ws) const;
+  // With a pooled workspace, stopping at `budget` (Workspace::budget).
   PlanResult plan(std::span<const double> start, std::span<const double> goal, Rng& rng,
-                  int max_steps) const;
+                  int max_steps, const Deadline& budget = {}) const;
   // One robot between two centres (the first dims() coordinates are used).
   PlanResult plan_point(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, Rng& rng,
-                        int max_steps) const;
+                        int max_steps, const Deadline& budget = {}) const;
 
  protected:
   virtual std::unique_ptr<Workspace> borrow() const = 0;

@@ -24,6 +24,8 @@ const char* to_string(PlanStatus s) {
       return "node cap";
     case PlanStatus::Unreachable:
       return "unreachable";
+    case PlanStatus::Deadline:
+      return "deadline";
   }
   return "?";
 }
@@ -239,13 +241,19 @@ typename RrtConnect<D>::Outcome RrtConnect<D>::plan(const double* start, const d
   int grow_from = 0;  // the tree extended towards the sample; the other connects to it
   double sample[D];
   for (out.iterations = 0; out.iterations < settings_.max_iterations; ++out.iterations) {
-    if ((settings_.max_seconds > 0 || ws.deadline > 0) && (out.iterations & 31) == 31 &&
-        ((settings_.max_seconds > 0 &&
-          std::chrono::duration<double>(Clock::now() - t0).count() > settings_.max_seconds) ||
-         (ws.deadline > 0 && now_seconds(PhaseClock::Wall) > ws.deadline))) {
-      out.status = PlanStatus::TimeCap;
-      stop_search();
-      return out;
+    if ((out.iterations & 31) == 31) {
+      if ((settings_.max_seconds > 0 &&
+           std::chrono::duration<double>(Clock::now() - t0).count() > settings_.max_seconds) ||
+          (ws.deadline > 0 && now_seconds(PhaseClock::Wall) > ws.deadline)) {
+        out.status = PlanStatus::TimeCap;
+        stop_search();
+        return out;
+      }
+      if (ws.budget.passed()) {
+        out.status = PlanStatus::Deadline;
+        stop_search();
+        return out;
+      }
     }
     Tree& ta = ws.trees[grow_from];
     Tree& tb = ws.trees[1 - grow_from];

@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "planner/cpu_clock.h"
 #include "planner/motion/config_space.h"
 #include "planner/motion/nearest.h"
 #include "planner/motion/rrt_settings.h"
@@ -26,7 +27,8 @@ enum class PlanStatus {
   IterationCap,
   TimeCap,
   NodeCap,
-  Unreachable
+  Unreachable,
+  Deadline  // stopped by the caller's CPU-time deadline (Workspace::budget)
 };
 const char* to_string(PlanStatus s);
 
@@ -86,6 +88,9 @@ class RrtConnect {
     // (now_seconds(PhaseClock::Wall)) after which the search stops as TimeCap; read with the
     // iteration check every 32 iterations. 0: none.
     double deadline = 0;
+    // The planning call's deadline in the thread's CPU time (a solver's budget), checked with
+    // the same iterations; past it the search stops as PlanStatus::Deadline. None by default.
+    Deadline budget;
   };
   struct Outcome {
     PlanStatus status = PlanStatus::IterationCap;

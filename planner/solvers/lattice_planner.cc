@@ -41,8 +41,9 @@ PlanFn lattice_plan_fn(const Scene& scene, pomdp::FreeSpace free, std::size_t ma
   const double step = scene.params.step_size;
   const int axes = scene.robot.dims;
   const Bounds bounds = scene.bounds;
-  return [=](const Eigen::Vector3d& start, const Eigen::Vector3d& goal, Rng& rng,
-             int max_steps) -> SbmpResult {
+  return [=](const Eigen::Vector3d& start, const Eigen::Vector3d& goal, Rng& rng, int max_steps,
+             const Deadline& deadline) -> SbmpResult {
+    Deadline stop = deadline;  // checked every 64 expansions, as RRT-Connect checks its own
     SbmpResult out;
     out.action.robots = 1;
     auto pos = [&](const Eigen::Vector3i& c) -> Eigen::Vector3d {
@@ -69,7 +70,11 @@ PlanFn lattice_plan_fn(const Scene& scene, pomdp::FreeSpace free, std::size_t ma
     open.push({h(origin), 0, rng(), origin});
     bool found = false;
     Eigen::Vector3i reached = origin;
-    while (!open.empty() && seen.size() <= cap) {
+    for (std::size_t expanded = 1; !open.empty() && seen.size() <= cap; ++expanded) {
+      if ((expanded & 63) == 0 && stop.passed()) {
+        out.stopped = true;
+        return out;
+      }
       const Entry e = open.top();
       open.pop();
       Visit& v = seen[e.cell];

@@ -13,7 +13,8 @@ namespace ropras3::planner::solvers {
 
 // A PlanFn for one robot of `scene` over `free`. Searches at most `max_nodes` lattice nodes
 // (0: the whole lattice in scene.bounds). The goal counts as reached at the first node within
-// half a step of it on every axis; unreachable goals give solved = false.
+// half a step of it on every axis; unreachable goals give solved = false. Past the call's
+// deadline (checked every 64 expansions) it stops: stopped, not solved.
 PlanFn lattice_plan_fn(const Scene& scene, pomdp::FreeSpace free, std::size_t max_nodes = 0);
 
 }  // namespace ropras3::planner::solvers

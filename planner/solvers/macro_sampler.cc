@@ -18,8 +18,8 @@ MacroAction MacroSampler::random_primitive(Rng& rng) const {
   return a;
 }
 
-MacroAction MacroSampler::sample(const pomdp::State& s, double entropy, Rng& rng,
-                                 PlanStats& stats) const {
+MacroAction MacroSampler::sample(const pomdp::State& s, double entropy, Rng& rng, PlanStats& stats,
+                                 const Deadline& deadline) const {
   const int n = model_.robots();
   std::vector<Eigen::Vector3d> goals;
   targets_.sample(s, entropy, rng, goals);
@@ -27,10 +27,11 @@ MacroAction MacroSampler::sample(const pomdp::State& s, double entropy, Rng& rng
   std::size_t longest = 0;
   for (int i = 0; i < n; ++i) {
     const double t0 = thread_cpu_seconds();
-    SbmpResult r = sbmp_(model_.robot_position(s, i), goals[i], rng, max_steps_);
+    SbmpResult r = sbmp_(model_.robot_position(s, i), goals[i], rng, max_steps_, deadline);
     stats.sbmp_seconds += thread_cpu_seconds() - t0;
     ++stats.sbmp_calls;
     if (!r.solved) ++stats.sbmp_failures;
+    if (r.stopped) ++stats.sbmp_stopped;
     auto& p = paths[i];
     if (r.solved) p = std::move(r.action.moves);
     if (int(p.size()) > max_steps_) p.resize(std::size_t(max_steps_));

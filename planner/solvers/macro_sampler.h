@@ -21,7 +21,10 @@ class MacroSampler {
  public:
   MacroSampler(const pomdp::Model& model, const heuristics::TargetSampler& targets, PlanFn sbmp,
                int max_steps);
-  MacroAction sample(const pomdp::State& s, double entropy, Rng& rng, PlanStats& stats) const;
+  // Every SBMP query is given `deadline` (the planning call's); one it stops counts as a failure
+  // and in stats.sbmp_stopped. The solvers decide whether to sample at all past it.
+  MacroAction sample(const pomdp::State& s, double entropy, Rng& rng, PlanStats& stats,
+                     const Deadline& deadline) const;
   // A joint action of one random primitive move per robot.
   MacroAction random_primitive(Rng& rng) const;
 

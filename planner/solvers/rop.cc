@@ -55,11 +55,18 @@ int RefSolver::select_action(int h, const pomdp::State& s) {
                                std::pow(double(std::max<std::int64_t>(n, 1)), options_.pw_alpha));
   // Ref-Basic's reference is a finite uniform distribution: sample it every time (an equal
   // proposal reuses its child, so the children are the distinct primitive actions drawn).
-  if (reference_ == Reference::UniformPrimitive || !options_.widening || double(children) < cap) {
+  const bool afresh =
+      reference_ == Reference::UniformPrimitive || !options_.widening || double(children) < cap;
+  // Past the plan's deadline no new SBMP query is started (one could take milliseconds): an
+  // existing macro action is drawn as at the widening cap, or, at a node with none, -1 (the
+  // caller values the node as a leaf). Only the last simulation of a plan meets this.
+  if (afresh && reference_ == Reference::Sbmp && deadline_.passed()) {
+    if (children == 0) return -1;
+  } else if (afresh) {
     MacroAction a;
     if (reference_ == Reference::Sbmp) {
       const double entropy = context_.targets->uses_entropy() ? node_entropy(h) : 0.0;
-      a = sampler_->sample(s, entropy, rng_, stats_);
+      a = sampler_->sample(s, entropy, rng_, stats_, deadline_);
     } else {
       a = random_primitive(model, rng_);
     }
@@ -81,6 +88,16 @@ int RefSolver::select_action(int h, const pomdp::State& s) {
   return tree_.history(h).actions.back();
 }
 
+double RefSolver::leaf(int h, const pomdp::State& s) {
+  const auto& particles = tree_.history(h).particles;
+  double v = context_.value->reads_uncertainty()
+                 ? context_.value->value(s, particles, node_entropy(h), rng_)
+                 : context_.value->value(s, particles, rng_);
+  if (options_.leaf_entropy_weight > 0)
+    v -= options_.leaf_entropy_weight * node_entropy(h) * std::abs(v);
+  return tree_.record_leaf(h, v);
+}
+
 double RefSolver::simulate(int h) {
   const pomdp::Model& model = *context_.model;
   pomdp::State s;
@@ -93,17 +110,9 @@ double RefSolver::simulate(int h) {
   const int depth = tree_.history(h).depth;
   stats_.depth_reached = std::max(stats_.depth_reached, depth);
   if (s.terminal) return tree_.record_leaf(h, 0.0);
-  if (depth > depth_) {
-    const auto& particles = tree_.history(h).particles;
-    double v = context_.value->reads_uncertainty()
-                   ? context_.value->value(s, particles, node_entropy(h), rng_)
-                   : context_.value->value(s, particles, rng_);
-    if (options_.leaf_entropy_weight > 0)
-      v -= options_.leaf_entropy_weight * node_entropy(h) * std::abs(v);
-    return tree_.record_leaf(h, v);
-  }
-
+  if (depth > depth_) return leaf(h, s);
   const int a = select_action(h, s);
+  if (a < 0) return leaf(h, s);  // past the deadline, at a node with no macro action yet
   const pomdp::MacroStep ms = model.step_macro(s, tree_.action(a).action, rng_);
   // A child too small for its own histogram inherits its parent's entropy, except after a
   // position reading: readings pin the position to about obs_noise (under a step), so such a
@@ -130,6 +139,7 @@ Plan RefSolver::plan(const pomdp::ParticleBelief& belief, const Budget& budget,
   rng_ = Rng(seed);
   stats_ = {};
   belief_ = &belief;
+  deadline_ = budget.deadline(clock);
   tree_.clear();
   const pomdp::Model& model = *context_.model;
   const bool entropy_needed = options_.leaf_entropy_weight > 0 ||
@@ -160,9 +170,10 @@ Plan RefSolver::plan(const pomdp::ParticleBelief& belief, const Budget& budget,
   if (best >= 0) {
     out.action = tree_.action(best).action;
   } else {
-    // No simulation finished inside the budget: act on the reference policy alone.
+    // No simulation finished inside the budget: act on the reference policy alone (its query
+    // stopped at the deadline, already passed, unless the straight line is free).
     out.action = reference_ == Reference::Sbmp
-                     ? sampler_->sample(belief.sample(rng_), root_entropy_, rng_, stats_)
+                     ? sampler_->sample(belief.sample(rng_), root_entropy_, rng_, stats_, deadline_)
                      : random_primitive(model, rng_);
   }
   stats_.tree_nodes = std::int64_t(tree_.history_count() + tree_.action_count());

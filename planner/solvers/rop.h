@@ -33,6 +33,7 @@ class RefSolver final : public Solver {
 
  private:
   double simulate(int h);
+  double leaf(int h, const pomdp::State& s);  // the value heuristic at history node h
   int select_action(int h, const pomdp::State& s);
   double node_entropy(int h);
 
@@ -46,6 +47,7 @@ class RefSolver final : public Solver {
   const pomdp::ParticleBelief* belief_ = nullptr;
   Rng rng_;
   PlanStats stats_;
+  Deadline deadline_;  // the budget's end (Budget::deadline)
   double root_entropy_ = 0;
 };
 

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/cpu_clock.h"
 #include "planner/heuristics/targets.h"
 #include "planner/heuristics/value.h"
 #include "planner/moves.h"
@@ -40,6 +41,15 @@ struct Budget {
   // Whether a call that has run `cpu` seconds is stopped by the cap (a time budget is its
   // own bound: the cap stops simulation budgets only).
   bool capped(double cpu) const { return seconds <= 0 && cap_seconds > 0 && cpu >= cap_seconds; }
+  // Where the work inside a call timed by `clock` must stop: the end of a time budget, else the
+  // cap of a simulation budget (none when neither is set). Every SBMP query of the call is
+  // given it (PlanFn), and past it a solver starts no new one (see the solvers), so a call
+  // ends within about one SBMP query's last 32 RRT-Connect iterations of its budget.
+  Deadline deadline(const PlanClock& clock) const {
+    if (seconds > 0) return clock.after(seconds);
+    if (cap_seconds > 0) return clock.after(cap_seconds);
+    return {};
+  }
 };
 
 struct PlanStats {
@@ -49,11 +59,12 @@ struct PlanStats {
   int root_actions = 0;         // distinct macro actions at the root
   std::int64_t sbmp_calls = 0;
   std::int64_t sbmp_failures = 0;
-  double sbmp_seconds = 0;   // CPU seconds inside SBMP calls
-  double total_seconds = 0;  // CPU seconds of the planning call (what the budget limits)
-  double wall_seconds = 0;   // wall time of the planning call
-  double root_value = 0;     // the solver's value estimate of the belief
-  bool capped = false;       // stopped by Budget::cap_seconds before its budget was spent
+  std::int64_t sbmp_stopped = 0;  // SBMP calls the plan's deadline stopped (also failures)
+  double sbmp_seconds = 0;        // CPU seconds inside SBMP calls
+  double total_seconds = 0;       // CPU seconds of the planning call (what the budget limits)
+  double wall_seconds = 0;        // wall time of the planning call
+  double root_value = 0;          // the solver's value estimate of the belief
+  bool capped = false;            // stopped by Budget::cap_seconds before its budget was spent
 };
 
 struct Plan {
@@ -62,13 +73,16 @@ struct Plan {
 };
 
 // One SBMP query for one robot: a path from start towards goal, fashioned into at most
-// max_steps cardinal moves. `solved` false when no path was found.
+// max_steps cardinal moves. `solved` false when no path was found; `stopped` when the search
+// was cut off by the deadline (the planning call's budget is spent: the query gives up at once,
+// without the fallbacks an unbounded one would try). A default Deadline is none.
 struct SbmpResult {
   bool solved = false;
+  bool stopped = false;
   MacroAction action;
 };
 using PlanFn = std::function<SbmpResult(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                                        Rng& rng, int max_steps)>;
+                                        Rng& rng, int max_steps, const Deadline& deadline)>;
 
 struct SolverOptions {
   double eta = 0.2;          // temperature (ROP-RaS3, Ref-Basic)

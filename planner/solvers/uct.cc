@@ -53,12 +53,16 @@ void UctSolver::expand(int h, const pomdp::State& s) {
     hn.entropy = context_.uncertainty(*context_.model, hn.particles);
   const double entropy = hn.entropy;
   for (int i = 0; i < options_.rpomcp_actions; ++i) {
+    // Past the plan's deadline no further SBMP query is started: the node keeps what it has
+    // (at least one macro action). Only the root can meet this (a new node below it is not
+    // expanded past the deadline, see simulate()).
+    if (i > 0 && deadline_.passed()) break;
     const auto& ps = histories_[h].particles;
     const pomdp::State from = i == 0       ? s
                               : h == 0     ? belief_->sample(rng_)
                               : ps.empty() ? s
                                            : ps[rng_.below(ps.size())];
-    add(sampler_->sample(from, entropy, rng_, stats_));
+    add(sampler_->sample(from, entropy, rng_, stats_, deadline_));
   }
 }
 
@@ -107,7 +111,9 @@ double UctSolver::simulate(int h, const pomdp::State& s) {
   if (s.terminal) return 0;
   if (depth > depth_) return leaf_value(h, s);
   if (!histories_[h].expanded) {
-    expand(h, s);
+    // R-POMCP past the plan's deadline: a new node is valued without its SBMP queries.
+    const bool skip = h != 0 && actions_ == Actions::SbmpMacro && deadline_.passed();
+    if (!skip) expand(h, s);
     if (h != 0) {
       // A new node: its value estimate stands in for the rollout.
       histories_[h].n += 1;
@@ -151,6 +157,7 @@ Plan UctSolver::plan(const pomdp::ParticleBelief& belief, const Budget& budget,
   histories_.assign(1, HistoryNode{});
   action_nodes_.clear();
   belief_ = &belief;
+  deadline_ = budget.deadline(clock);
   if ((actions_ == Actions::SbmpMacro && context_.targets->uses_entropy()) ||
       context_.value->reads_uncertainty())
     histories_[0].entropy =

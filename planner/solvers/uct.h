@@ -60,6 +60,7 @@ class UctSolver final : public Solver {
   std::vector<MacroAction> primitive_;
   Rng rng_;
   PlanStats stats_;
+  Deadline deadline_;                              // the budget's end (Budget::deadline)
   const pomdp::ParticleBelief* belief_ = nullptr;  // during plan()
 };
 

@@ -123,9 +123,9 @@ TEST(RefBasic, UniformPrimitiveReferenceAndItsBackup) {
     SolverContext c;
     c.model = &model;
     c.value = std::make_shared<BanditLeaf>(leaf);
-    c.sbmp = testing::recording(
-        [](const Eigen::Vector3d&, const Eigen::Vector3d&, Rng&, int) { return SbmpResult{}; },
-        queries);
+    c.sbmp = testing::recording([](const Eigen::Vector3d&, const Eigen::Vector3d&, Rng&, int,
+                                   const Deadline&) { return SbmpResult{}; },
+                                queries);
     SolverOptions o;
     o.primitive_depth = 0;
     o.depth = 7;  // ROP-RaS3's depth; Ref-Basic uses primitive_depth

@@ -120,7 +120,7 @@ TEST(PlannerFidelity, SbmpPlansFromTheKeepOutBand) {
   ASSERT_TRUE(w.free.valid(band));
   ASSERT_FALSE(w.reference->valid(band));
   Rng rng(4);
-  const solvers::SbmpResult r = w.sbmp(band, {18, 18, 0.5}, rng, 40);
+  const solvers::SbmpResult r = w.sbmp(band, {18, 18, 0.5}, rng, 40, {});
   ASSERT_TRUE(r.solved);
   ASSERT_GT(r.action.steps(), 0);
   EXPECT_EQ(r.action.at(0), Move(0)) << "the shortest way out of the band is one step east";
@@ -159,7 +159,7 @@ TEST(PlannerFidelity, StartAtTheTargetIsSolvedNotAFailure) {
   const Scene scene = testing::small_maze();
   const agent::MotionWiring w = agent::wire_motion(scene);
   Rng rng(6);
-  const solvers::SbmpResult r = w.sbmp({16, 16, 0.5}, {16, 16, 0.5}, rng, 10);
+  const solvers::SbmpResult r = w.sbmp({16, 16, 0.5}, {16, 16, 0.5}, rng, 10, {});
   EXPECT_TRUE(r.solved);
   EXPECT_EQ(r.action.steps(), 0);
   // Through the macro sampler: a target at the particle's own cell costs no failure.
@@ -168,11 +168,11 @@ TEST(PlannerFidelity, StartAtTheTargetIsSolvedNotAFailure) {
   solvers::PlanStats stats;
   const solvers::MacroSampler sampler(
       kit.model(), *kit.context().targets,
-      [&](const Eigen::Vector3d& s, const Eigen::Vector3d&, Rng& g, int k) {
-        return w.sbmp(s, s, g, k);
+      [&](const Eigen::Vector3d& s, const Eigen::Vector3d&, Rng& g, int k, const Deadline& d) {
+        return w.sbmp(s, s, g, k, d);
       },
       10);
-  const MacroAction a = sampler.sample(at(16, 16), 0.0, rng, stats);
+  const MacroAction a = sampler.sample(at(16, 16), 0.0, rng, stats, {});
   EXPECT_EQ(a.steps(), 1);  // one random move: there is no "stay"
   EXPECT_EQ(stats.sbmp_calls, 1);
   EXPECT_EQ(stats.sbmp_failures, 0);
@@ -240,10 +240,10 @@ TEST(PlannerFidelity, RpomcpRootUsesTheBeliefsParticlesAndUncertainty) {
   const solvers::PlanFn lattice = solvers::lattice_plan_fn(scene, free);
   std::vector<Eigen::Vector3d> starts, goals;
   const solvers::PlanFn recording = [&](const Eigen::Vector3d& s, const Eigen::Vector3d& g,
-                                        Rng& rng, int k) {
+                                        Rng& rng, int k, const Deadline& d) {
     starts.push_back(s);
     goals.push_back(g);
-    return lattice(s, g, rng, k);
+    return lattice(s, g, rng, k, d);
   };
   agent::KitOptions ko;
   ko.heuristic = "entropy";

@@ -87,12 +87,13 @@ const Reference kSkewed{{{0}, 0.55},       {{1}, 0.05},      {{0, 0}, 0.05},    
                         {{1, 0, 0}, 0.05}, {{0, 1, 0}, 0.05}};
 
 PlanFn reference_plan(const Reference& reference) {
-  return [reference](const Eigen::Vector3d&, const Eigen::Vector3d&, Rng& rng, int) {
-    double u = rng.uniform();
-    for (const auto& [moves, p] : reference)
-      if ((u -= p) <= 0) return SbmpResult{true, MacroAction{1, moves}};
-    return SbmpResult{true, MacroAction{1, reference.back().first}};
-  };
+  return
+      [reference](const Eigen::Vector3d&, const Eigen::Vector3d&, Rng& rng, int, const Deadline&) {
+        double u = rng.uniform();
+        for (const auto& [moves, p] : reference)
+          if ((u -= p) <= 0) return SbmpResult{true, MacroAction{1, moves}};
+        return SbmpResult{true, MacroAction{1, reference.back().first}};
+      };
 }
 
 double leaf(double x) {

@@ -106,12 +106,13 @@ TEST(Rop, TreeDeepensAndWideningBoundsRootActions) {
   const PlanFn lattice = lattice_plan_fn(scene, free);
   constexpr double kBurn = 20e-6;
   std::int64_t queries = 0;
-  const PlanFn slow = [&](const Eigen::Vector3d& s, const Eigen::Vector3d& g, Rng& r, int k) {
+  const PlanFn slow = [&](const Eigen::Vector3d& s, const Eigen::Vector3d& g, Rng& r, int k,
+                          const Deadline& d) {
     ++queries;
     const double t0 = thread_cpu_seconds();
     while (thread_cpu_seconds() - t0 < kBurn) {
     }
-    return lattice(s, g, r, k);
+    return lattice(s, g, r, k, d);
   };
   agent::KitOptions ko;
   ko.heuristic = "uniform";
@@ -281,12 +282,12 @@ TEST(LatticePlanner, FindsShortestPathAroundTheWall) {
   const auto free = testing::box_free_space(scene, 0.2);
   const PlanFn plan = lattice_plan_fn(scene, free);
   Rng rng(3);
-  const SbmpResult r = plan({9, 5, 0.5}, {11, 5, 0.5}, rng, 1000);
+  const SbmpResult r = plan({9, 5, 0.5}, {11, 5, 0.5}, rng, 1000, {});
   ASSERT_TRUE(r.solved);
   // Up to y = 14 (the gap), across and back down: 9 + 2 + 9 = 20 moves.
   EXPECT_EQ(r.action.steps(), 20);
-  EXPECT_EQ(plan({9, 5, 0.5}, {11, 5, 0.5}, rng, 5).action.steps(), 5);
-  EXPECT_FALSE(plan({9, 5, 0.5}, {10, 5, 0.5}, rng, 1000).solved);  // inside the wall
+  EXPECT_EQ(plan({9, 5, 0.5}, {11, 5, 0.5}, rng, 5, {}).action.steps(), 5);
+  EXPECT_FALSE(plan({9, 5, 0.5}, {10, 5, 0.5}, rng, 1000, {}).solved);  // inside the wall
 }
 
 }  // namespace
@@ -299,7 +300,7 @@ TEST(MotionWiring, RrtConnectMacroActionsAreValidAndRopPlansWithThem) {
   const Scene scene = testing::small_maze();
   const agent::MotionWiring w = agent::wire_motion(scene);
   Rng rng(21);
-  const SbmpResult r = w.sbmp({3, 3, 0.5}, {18, 18, 0.5}, rng, 200);
+  const SbmpResult r = w.sbmp({3, 3, 0.5}, {18, 18, 0.5}, rng, 200, {});
   ASSERT_TRUE(r.solved);
   // Replay the moves: each is a valid primitive move in the model's free space, and none
   // enters the danger zone the reference plans around.

@@ -96,8 +96,8 @@ struct SbmpQuery {
 };
 inline solvers::PlanFn recording(solvers::PlanFn inner, std::vector<SbmpQuery>& log) {
   return [inner = std::move(inner), &log](const Eigen::Vector3d& s, const Eigen::Vector3d& g,
-                                          Rng& rng, int k) {
-    solvers::SbmpResult r = inner(s, g, rng, k);
+                                          Rng& rng, int k, const Deadline& d) {
+    solvers::SbmpResult r = inner(s, g, rng, k, d);
     log.push_back({s, g, k, r});
     return r;
   };
