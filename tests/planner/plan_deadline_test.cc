@@ -132,7 +132,7 @@ TEST_P(SolverDeadline, OneQueryRunsToTheBudgetAndNoneStartsAfterIt) {
   Scene closed = scene;
   closed.boxes.push_back(testing::make_box({10, 16.75, 0.5}, {0.5, 3.4, 0.5}));
   Unbounded u;  // its settings: no cap but the deadline
-  auto reference = MotionPlanner::create_single(closed, u.settings);
+  std::shared_ptr<const MotionPlanner> reference = MotionPlanner::create_single(closed, u.settings);
   agent::KitOptions ko;
   ko.heuristic = "uniform";  // targets anywhere: half of them beyond the wall
   const agent::PlannerKit kit(scene, testing::box_free_space(scene), agent::rrt_plan_fn(reference),
@@ -140,16 +140,27 @@ TEST_P(SolverDeadline, OneQueryRunsToTheBudgetAndNoneStartsAfterIt) {
   Rng rng(5);
   const pomdp::ParticleBelief belief = kit.initial_belief(200, rng);
   auto solver = kit.make_solver(GetParam());
-  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+  // The tree solvers meet a query across the wall in every plan; B-VAMP's one query crosses
+  // it in some plans (its target beyond the wall) and is then the one stopped.
+  const bool tree = GetParam() != "bvamp";
+  std::int64_t stopped = 0;
+  std::uint64_t stopped_seed = 0;
+  for (std::uint64_t seed = 1; seed <= (tree ? 2 : 10); ++seed) {
     const solvers::Plan p = solver->plan(belief, solvers::Budget::time(0.02), seed);
     EXPECT_GT(p.action.steps(), 0);
-    EXPECT_EQ(p.stats.sbmp_stopped, 1) << GetParam() << " seed " << seed;
+    if (tree) {
+      EXPECT_EQ(p.stats.sbmp_stopped, 1) << GetParam() << " seed " << seed;
+    }
+    EXPECT_LE(p.stats.sbmp_stopped, 1) << GetParam() << " seed " << seed;
     EXPECT_GE(p.stats.sbmp_failures, p.stats.sbmp_stopped);
+    stopped += p.stats.sbmp_stopped;
+    if (p.stats.sbmp_stopped > 0) stopped_seed = seed;
   }
+  ASSERT_GE(stopped, 1) << GetParam();
   // A simulation budget's CPU cap is its deadline.
   solvers::Budget sims = solvers::Budget::sims(1'000'000);
   sims.cap_seconds = 0.02;
-  const solvers::Plan capped = solver->plan(belief, sims, 3);
+  const solvers::Plan capped = solver->plan(belief, sims, stopped_seed);
   EXPECT_EQ(capped.stats.sbmp_stopped, 1) << GetParam();
 }
 
