@@ -78,8 +78,8 @@ struct Plan {
 // without the fallbacks an unbounded one would try). A default Deadline is none.
 struct SbmpResult {
   bool solved = false;
-  bool stopped = false;
   MacroAction action;
+  bool stopped = false;
 };
 using PlanFn = std::function<SbmpResult(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                                         Rng& rng, int max_steps, const Deadline& deadline)>;
