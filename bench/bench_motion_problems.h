@@ -114,12 +114,13 @@ inline ProblemSet world_problem(const std::string& path, int hard, int easy, int
   std::map<std::vector<double>, int> seen;
   const planner::solvers::PlanFn real = planner::agent::rrt_plan_fn(reference);
   planner::solvers::PlanFn recording = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                           planner::Rng& rng, int max_steps) {
+                                           planner::Rng& rng, int max_steps,
+                                           const planner::Deadline& deadline) {
     Query q{0, vec(a, dims), vec(b, dims), false};
     std::vector<double> key = q.start;
     key.insert(key.end(), q.goal.begin(), q.goal.end());
     if (seen.emplace(key, 0).second) all.push_back(q);
-    return real(a, b, rng, max_steps);
+    return real(a, b, rng, max_steps, deadline);
   };
   auto model_space = pm::MotionPlanner::create_single(scene, pm::reference_settings(scene));
   const planner::agent::PlannerKit kit(
