@@ -33,6 +33,7 @@ class RefSolver final : public Solver {
 
  private:
   double simulate(int h);
+  double leaf(int h, const pomdp::State& s);  // the value heuristic at history node h
   int select_action(int h, const pomdp::State& s);
   // The state a new macro action is planned from (SolverOptions::macro_from_history).
   const pomdp::State& macro_start(int h, const pomdp::State& s);
@@ -48,6 +49,7 @@ class RefSolver final : public Solver {
   const pomdp::ParticleBelief* belief_ = nullptr;
   Rng rng_;
   PlanStats stats_;
+  Deadline deadline_;  // the budget's end (Budget::deadline)
   double root_entropy_ = 0;
 };
 
