@@ -382,7 +382,7 @@ void SimdChecker::group_by_kind(const std::array<std::uint32_t, Candidates::kCap
 }
 
 template <class HitMask, class Keep>
-void SimdChecker::grid_collect(const Vector3d& lo, const Vector3d& hi, HitMask hit_mask, Keep keep,
+bool SimdChecker::grid_collect(const Vector3d& lo, const Vector3d& hi, HitMask hit_mask, Keep keep,
                                Candidates& out, int first_kind) const {
   for (int k = 0; k <= kKinds; ++k) out.begin[k] = 0;
   out.all.fill(false);
@@ -419,10 +419,12 @@ void SimdChecker::grid_collect(const Vector3d& lo, const Vector3d& hi, HitMask h
               if (w >> (d % 64) & 1) continue;
               w |= std::uint64_t(1) << (d % 64);
             }
-            if (!keep(cull_[kind].lo[index], cull_[kind].hi[index])) continue;
+            const Take take = keep(kind, index);
+            if (take == Take::Stop) return true;
+            if (take == Take::Drop) continue;
             if (n == Candidates::kCapacity) {  // too many to list: every obstacle of every kind
               for (int j = 0; j < kKinds; ++j) out.all[j] = kind_size(j) > 0;
-              return;
+              return false;
             }
             found[std::size_t(n++)] = item;
             ++count[std::size_t(kind)];
@@ -430,17 +432,18 @@ void SimdChecker::grid_collect(const Vector3d& lo, const Vector3d& hi, HitMask h
         }
       }
   group_by_kind(found, count, n, out);
+  return false;
 }
 
 template <class HitMask, class Keep>
-void SimdChecker::traverse(HitMask hit_mask, Keep keep, Candidates& out, int first_kind) const {
+bool SimdChecker::traverse(HitMask hit_mask, Keep keep, Candidates& out, int first_kind) const {
   for (int k = 0; k <= kKinds; ++k) out.begin[k] = 0;
   out.all.fill(false);
   if (!broad_phase_) {
     for (int k = 0; k < kKinds; ++k) out.all[k] = kind_size(k) > 0;
-    return;
+    return false;
   }
-  if (bvh_.empty()) return;
+  if (bvh_.empty()) return false;
   // Found obstacles in traversal order, then grouped by kind (most scenes have one kind).
   std::array<std::uint32_t, Candidates::kCapacity> found;
   std::array<int, kKinds> count{};
@@ -472,7 +475,9 @@ void SimdChecker::traverse(HitMask hit_mask, Keep keep, Candidates& out, int fir
       const int kind = int(item >> kKindShift);
       const std::uint32_t index = item & ((1u << kKindShift) - 1);
       if (kind < first_kind) continue;  // tested elsewhere (valid's flat float scan)
-      if (!keep(cull_[kind].lo[index], cull_[kind].hi[index])) continue;
+      const Take take = keep(kind, index);
+      if (take == Take::Stop) return true;
+      if (take == Take::Drop) continue;
       if (n == Candidates::kCapacity) {
         overflow = true;
         break;
@@ -483,9 +488,10 @@ void SimdChecker::traverse(HitMask hit_mask, Keep keep, Candidates& out, int fir
   }
   if (overflow) {  // too many to list: every obstacle of every kind
     for (int k = 0; k < kKinds; ++k) out.all[k] = kind_size(k) > 0;
-    return;
+    return false;
   }
   group_by_kind(found, count, n, out);
+  return false;
 }
 
 namespace {
@@ -510,7 +516,9 @@ void SimdChecker::gather_box(const Vector3d& lo, const Vector3d& hi, Candidates&
           loadf(node.hi[std::size_t(a)].data()) >= flo[std::size_t(a)];
     return m;
   };
-  auto keep = [&](const Vector3d& l, const Vector3d& h) { return boxes_meet(l, h, lo, hi); };
+  auto keep = [&](int kind, std::uint32_t i) {
+    return boxes_meet(cull_[kind].lo[i], cull_[kind].hi[i], lo, hi) ? Take::Keep : Take::Drop;
+  };
   if (mode_ == BroadPhase::Grid)
     grid_collect(lo, hi, hit_mask, keep, out, first_kind);
   else
@@ -518,6 +526,15 @@ void SimdChecker::gather_box(const Vector3d& lo, const Vector3d& hi, Candidates&
 }
 
 void SimdChecker::gather_segment(const Vector3d& a, const Vector3d& b, Candidates& out) const {
+  collect_segment(a, b, -1, out, nullptr);
+}
+
+// The candidates of the segment a-b; with n >= 0 (motion_valid's n segments), each obstacle
+// whose grown box the segment crosses is probed as it is found (probe_one), and a hit ends the
+// gathering at once: true, the motion is invalid (`out` is then incomplete). Most blocked motions
+// stop at their first or second candidate, before the rest of the grid or tree is read.
+bool SimdChecker::collect_segment(const Vector3d& a, const Vector3d& b, int n, Candidates& out,
+                                  std::uint64_t* states) const {
   const Segment seg(a, b);
   // The segment in floats: its start, its box, and the inverse direction (flat axes by box).
   std::array<float, 3> fa, finv, flo, fhi;
@@ -548,12 +565,16 @@ void SimdChecker::gather_segment(const Vector3d& a, const Vector3d& b, Candidate
     }
     return FMask(m && t0 <= t1);
   };
-  auto keep = [&](const Vector3d& l, const Vector3d& h) { return seg.meets(l, h); };
+  auto keep = [&](int kind, std::uint32_t i) {
+    double t0, t1;
+    if (!seg.meets(cull_[kind].lo[i], cull_[kind].hi[i], t0, t1)) return Take::Drop;
+    if (n >= 0 && probe_one(a, b, n, kind, i, t0, t1, states)) return Take::Stop;
+    return Take::Keep;
+  };
   // The cells of the segment's box, grown by more than a sample point's rounding can leave it.
   if (mode_ == BroadPhase::Grid)
-    grid_collect(seg.lo - slack(seg.lo), seg.hi + slack(seg.hi), hit_mask, keep, out, 0);
-  else
-    traverse(hit_mask, keep, out, 0);
+    return grid_collect(seg.lo - slack(seg.lo), seg.hi + slack(seg.hi), hit_mask, keep, out, 0);
+  return traverse(hit_mask, keep, out, 0);
 }
 
 // NaN-safe: "in" is written as the comparisons that hold, so a NaN coordinate is out.
@@ -781,36 +802,61 @@ bool SimdChecker::free_without_samples(const Vector3d& a, const Vector3d& b,
 }
 
 // Most candidates a segment crosses are hit: the sample nearest the middle of the segment's
-// stretch inside each axis-aligned box's grown box is tested first, exactly as the lanes test
-// it (same sample point, same comparisons), so a hit found here is the scalar checker's too.
-bool SimdChecker::probe_hit(const Vector3d& a, const Vector3d& b, int n, const Candidates& cand,
-                            std::uint64_t* states) const {
-  if (cand.all[kAabb]) return false;
-  const Segment seg(a, b);
-  const double rr = robot_.radius * robot_.radius;
-  for (int j = cand.begin[kAabb]; j < cand.begin[kAabb + 1]; ++j) {
-    const std::uint32_t i = cand.index[j];
-    double t0, t1;
-    if (!seg.meets(cull_[kAabb].lo[i], cull_[kAabb].hi[i], t0, t1)) continue;
-    const double mid = 0.5 * (std::max(t0, 0.0) + std::min(t1, 1.0));
-    const int k = std::clamp(int(std::lround(mid * n)), 0, n);
-    Vector3d p = b;
-    if (k < n) {
-      const double t = n > 0 ? double(k) / double(n) : 0.0;
-      p = {kernel::lerp(a.x(), b.x(), t), kernel::lerp(a.y(), b.y(), t),
-           kernel::lerp(a.z(), b.z(), t)};
-    }
-    if (states) ++*states;
-    const AabbObs& o = aabbs_[i];
-    const bool hit = robot_.shape == RobotShape::Box
-                         ? kernel::vabs(p.x() - o.center.x()) <= o.limit.x() &&
-                               kernel::vabs(p.y() - o.center.y()) <= o.limit.y() &&
-                               kernel::vabs(p.z() - o.center.z()) <= o.limit.z()
-                         : kernel::sq_excess(p.x() - o.center.x(), p.y() - o.center.y(),
-                                             p.z() - o.center.z(), o.limit) <= rr;
-    if (hit) return true;
+// stretch inside each candidate's grown box is tested first, exactly as the lanes test it (same
+// sample point, the same kernel in double: kernels.h), so a hit found here is the scalar
+// checker's too.
+bool SimdChecker::probe_one(const Vector3d& a, const Vector3d& b, int n, int kind, std::uint32_t i,
+                            double t0, double t1, std::uint64_t* states) const {
+  const double mid = 0.5 * (std::max(t0, 0.0) + std::min(t1, 1.0));
+  const int k = std::clamp(int(mid * n + 0.5), 0, n);  // any sample would do: the nearest
+  kernel::P3<double> p{b.x(), b.y(), b.z()};
+  if (k < n) {
+    const double t = n > 0 ? double(k) / double(n) : 0.0;
+    p = {kernel::lerp(a.x(), b.x(), t), kernel::lerp(a.y(), b.y(), t),
+         kernel::lerp(a.z(), b.z(), t)};
   }
-  return false;
+  if (states) ++*states;
+  const bool box = robot_.shape == RobotShape::Box;
+  const double rr = robot_.radius * robot_.radius;
+  switch (kind) {
+    case kAabb: {
+      const AabbObs& o = aabbs_[i];
+      return box ? kernel::vabs(p.x - o.center.x()) <= o.limit.x() &&
+                       kernel::vabs(p.y - o.center.y()) <= o.limit.y() &&
+                       kernel::vabs(p.z - o.center.z()) <= o.limit.z()
+                 : kernel::sq_excess(p.x - o.center.x(), p.y - o.center.y(), p.z - o.center.z(),
+                                     o.limit) <= rr;
+    }
+    case kObb:
+      return box ? bool(kernel::aabb_obb_overlap(p, obb_axes_[i]))
+                 : kernel::sq_dist_point_obb(p, obbs_[i].center, obbs_[i].rot, obbs_[i].half) <= rr;
+    case kSphere: {
+      const Sphere& sp = spheres_[i];
+      if (box)
+        return kernel::sq_excess(sp.center.x() - p.x, sp.center.y() - p.y, sp.center.z() - p.z,
+                                 robot_.half) <= sp.radius * sp.radius;
+      const double r = robot_.radius + sp.radius;
+      const double dx = p.x - sp.center.x(), dy = p.y - sp.center.y(), dz = p.z - sp.center.z();
+      return dx * dx + dy * dy + dz * dz <= r * r;
+    }
+    case kCapsule: {
+      const Capsule& c = capsules_[i];
+      if (box)
+        return kernel::sq_dist_segment_aabb(c.p0, c.p1, p, robot_.half) <= c.radius * c.radius;
+      const double r = robot_.radius + c.radius;
+      return kernel::sq_dist_point_segment(p, c.p0, c.p1) <= r * r;
+    }
+    default: {
+      const Cylinder& c = cylinders_[i].cyl;
+      if (!box)
+        return kernel::sq_dist_point_cylinder(p, c.center, c.axis, c.half_length, c.radius) <= rr;
+      const int axis = cylinders_[i].aligned_axis;
+      if (axis >= 0)
+        return kernel::aabb_aligned_cylinder_overlap(p, robot_.half, c.center, axis, c.half_length,
+                                                     c.radius);
+      return aabb_overlaps_cylinder_gjk(Vector3d(p.x, p.y, p.z), robot_.half, c);
+    }
+  }
 }
 
 bool SimdChecker::motion_valid(const Vector3d& a, const Vector3d& b, double resolution,
@@ -821,9 +867,8 @@ bool SimdChecker::motion_valid(const Vector3d& a, const Vector3d& b, double reso
   if (!finite3(a) || !finite3(b) || !in_bounds(a) || !in_bounds(b)) return false;
   const int n = motion_segments((b - a).norm(), resolution, "motion_valid");
   Candidates cand;
-  gather_segment(a, b, cand);
+  if (collect_segment(a, b, n, cand, states)) return false;  // a probe hit
   if (free_without_samples(a, b, cand)) return true;
-  if (probe_hit(a, b, n, cand, states)) return false;
   return samples_valid(a, b, n, cand, states);
 }
 
@@ -940,9 +985,9 @@ bool SimdChecker::team_motion_valid(std::span<const double> a, std::span<const d
   Candidates cand;
   for (int r = 0; r < robot_.count; ++r) {
     const Vector3d ar = robot_of(a, r), br = robot_of(b, r);
-    gather_segment(ar, br, cand);
+    if (collect_segment(ar, br, n, cand, states)) return false;  // a probe hit
     if (free_without_samples(ar, br, cand)) continue;
-    if (probe_hit(ar, br, n, cand, states) || !samples_valid(ar, br, n, cand, states)) return false;
+    if (!samples_valid(ar, br, n, cand, states)) return false;
   }
   return team_apart(a, b, n, states);
 }

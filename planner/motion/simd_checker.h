@@ -137,8 +137,12 @@ class SimdChecker {
   static void group_by_kind(const std::array<std::uint32_t, Candidates::kCapacity>& found,
                             const std::array<int, kKinds>& count, int n, Candidates& out);
   // Every obstacle in the blocks of the cells covering [lo, hi] that hit_mask accepts, once.
+  // What a broad phase's keep(kind, index) says of an obstacle it reached: leave it out, list
+  // it, or stop (the query is decided: a probe hit).
+  enum class Take { Drop, Keep, Stop };
+  // Both return true when keep stopped them (`out` is then incomplete).
   template <class HitMask, class Keep>
-  void grid_collect(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, HitMask hit_mask,
+  bool grid_collect(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, HitMask hit_mask,
                     Keep keep, Candidates& out, int first_kind) const;
   int build_node(std::vector<std::uint32_t>& items, int lo, int hi);
   void set_slot(std::vector<BvhNode>& nodes, int id, int k, std::int32_t child, int a, int b,
@@ -148,7 +152,7 @@ class SimdChecker {
   // Every obstacle whose grown box hit_mask accepts (kFanout child boxes at once), by kind;
   // keep(kind, index) refines the leaves (exact double tests).
   template <class HitMask, class Keep>
-  void traverse(HitMask hit_mask, Keep keep, Candidates& out, int first_kind) const;
+  bool traverse(HitMask hit_mask, Keep keep, Candidates& out, int first_kind) const;
   void gather_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Candidates& out,
                   int first_kind) const;
   bool flat_aabb_hit(const Eigen::Vector3d& c) const;
@@ -168,9 +172,12 @@ class SimdChecker {
                      const Candidates& cand, std::uint64_t* states) const;
   int first_invalid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int n, int limit,
                     const Candidates& cand, std::uint64_t* states) const;
-  // Whether one well-chosen sample of a -> b hits an axis-aligned candidate (see the .cc).
-  bool probe_hit(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int n, const Candidates& cand,
-                 std::uint64_t* states) const;
+  bool collect_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int n, Candidates& out,
+                       std::uint64_t* states) const;
+  // Whether one well-chosen sample of a -> b (n segments) hits obstacle i of a kind, whose
+  // grown box the segment crosses over parameters [t0, t1] (see the .cc).
+  bool probe_one(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int n, int kind,
+                 std::uint32_t i, double t0, double t1, std::uint64_t* states) const;
   // No candidate and both ends inside the bounds by more than rounding: every sample is free.
   bool free_without_samples(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                             const Candidates& cand) const;
