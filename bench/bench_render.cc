@@ -75,6 +75,10 @@ void frame(benchmark::State& state, const std::string& path, bool overlays,
   style.scale = overlay_scale(l.m, l.d.get());
   if (translucent) style.particle_alpha = 0.55f;
   Image img;
+  // Warm up: llvmpipe compiles a shader variant the first time each GL state is drawn (tens
+  // of milliseconds each); a recording pays that once per episode, not per frame.
+  for (int i = 0; i < 3; ++i)
+    render_frame(r, l.m, l.d.get(), cam, overlays ? &o : nullptr, style, img);
   for (auto _ : state) {
     render_frame(r, l.m, l.d.get(), cam, overlays ? &o : nullptr, style, img);
     benchmark::DoNotOptimize(img.rgb.data());
@@ -110,6 +114,7 @@ void record_second(benchmark::State& state, const std::string& path, bool record
       if (record) rec.on_substep(l.m, l.d.get(), o);
     }
   }
+  rec.finish();  // frames are drawn on the recorder's thread: wait for the last
   state.counters["frames/s_sim"] = double(rec.frames()) / double(state.iterations());
 }
 
@@ -127,18 +132,18 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("frame/" + name + "/overlays").c_str(),
                                  [w](benchmark::State& s) { ropras3::bench::frame(s, w, true); })
         ->Unit(benchmark::kMillisecond)
-        ->MinTime(0.5)
+        ->MinTime(2.0)
         ->UseRealTime();
     benchmark::RegisterBenchmark(
         ("frame/" + name + "/overlays_translucent").c_str(),
         [w](benchmark::State& s) { ropras3::bench::frame(s, w, true, true); })
         ->Unit(benchmark::kMillisecond)
-        ->MinTime(0.5)
+        ->MinTime(2.0)
         ->UseRealTime();
     benchmark::RegisterBenchmark(("frame/" + name + "/bare").c_str(),
                                  [w](benchmark::State& s) { ropras3::bench::frame(s, w, false); })
         ->Unit(benchmark::kMillisecond)
-        ->MinTime(0.5)
+        ->MinTime(2.0)
         ->UseRealTime();
     benchmark::RegisterBenchmark(
         ("sim_second/" + name + "/recorded").c_str(),

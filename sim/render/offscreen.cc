@@ -5,6 +5,7 @@
 #include <GL/osmesa.h>
 #include <png.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -74,6 +75,7 @@ OffscreenRenderer::~OffscreenRenderer() {
 }
 
 void OffscreenRenderer::update_scene(const mjModel* model, mjData* data, mjvCamera& camera) {
+  markers_.clear();
   mjv_updateScene(model, data, &option_, nullptr, &camera, mjCAT_ALL, &scene_);
   if (!quality_.fine_geometry) {
     // A plane is drawn as a grid with the geom's third size as spacing (0.1 m gives a
@@ -106,7 +108,10 @@ void OffscreenRenderer::draw(Image& out, const std::string& overlay_text, bool s
   const mjrRect viewport{0, 0, width_, height_};
   const int bar = status_bar ? status_bar_height() : 0;
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-  mjr_render({0, 0, width_, height_ - bar}, &scene_, &context_);
+  const mjrRect world{0, 0, width_, height_ - bar};
+  mjr_render(world, &scene_, &context_);
+  if (!quality_.skybox) draw_sky(world);
+  if (!markers_.empty()) draw_markers(world);
   if (bar > 0) {
     const mjrRect band{0, height_ - bar, width_, bar};
     mjr_rectangle(band, 0.08f, 0.08f, 0.1f, 1.0f);
@@ -123,6 +128,124 @@ void OffscreenRenderer::draw(Image& out, const std::string& overlay_text, bool s
   const std::size_t row = std::size_t(width_) * 3;
   for (int y = 0; y < height_; ++y)
     std::memcpy(&out.rgb[std::size_t(y) * row], &flipped_[std::size_t(height_ - 1 - y) * row], row);
+}
+
+void OffscreenRenderer::draw_sky(const mjrRect& viewport) {
+  // Only where nothing was drawn: every fragment gets the depth the buffer was cleared to,
+  // and passes only where the stored depth still equals it.
+  GLfloat clear_depth = 1;
+  glGetFloatv(GL_DEPTH_CLEAR_VALUE, &clear_depth);
+  glViewport(viewport.left, viewport.bottom, viewport.width, viewport.height);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glDisable(GL_LIGHTING);
+  glDisable(GL_BLEND);
+  glDisable(GL_FOG);
+  glDisable(GL_CULL_FACE);
+  glActiveTexture(GL_TEXTURE1);
+  glDisable(GL_TEXTURE_2D);
+  glActiveTexture(GL_TEXTURE0);
+  glDisable(GL_TEXTURE_2D);
+  glDisable(GL_TEXTURE_CUBE_MAP);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_EQUAL);
+  glDepthMask(GL_FALSE);
+  glDepthRange(clear_depth, clear_depth);
+  glBegin(GL_QUADS);
+  glColor3fv(quality_.sky_bottom);
+  glVertex3f(-1, -1, 0.5f);
+  glVertex3f(1, -1, 0.5f);
+  glColor3fv(quality_.sky_top);
+  glVertex3f(1, 1, 0.5f);
+  glVertex3f(-1, 1, 0.5f);
+  glEnd();
+  glDepthRange(0, 1);
+  glDepthMask(GL_TRUE);
+}
+
+void OffscreenRenderer::draw_markers(const mjrRect& viewport) {
+  // The camera mjr_render just used (see camera.cc's project(), which mirrors it).
+  const mjvGLCamera c = mjv_averageCamera(&scene_.camera[0], &scene_.camera[1]);
+  const double half_h = 0.5 * (c.frustum_top - c.frustum_bottom);
+  const double half_w = half_h * double(viewport.width) / double(std::max(viewport.height, 1));
+  glViewport(viewport.left, viewport.bottom, viewport.width, viewport.height);
+  // mjr_render leaves its depth convention in place: with reversed Z (depth test GEQUAL,
+  // cleared to 0) the projection maps near to 1 and far to 0, as MuJoCo's own does.
+  GLint depth_func = GL_LEQUAL, clip_depth = 0;
+  glGetIntegerv(GL_DEPTH_FUNC, &depth_func);
+  glGetIntegerv(GL_CLIP_DEPTH_MODE, &clip_depth);
+  glGetError();  // GL_CLIP_DEPTH_MODE is unknown without ARB_clip_control: then 0
+  const bool reversed = depth_func == GL_GEQUAL || depth_func == GL_GREATER;
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  if (reversed && clip_depth == GL_ZERO_TO_ONE) {
+    glTranslatef(0.0f, 0.0f, 0.5f);
+    glScalef(1.0f, 1.0f, -0.5f);
+  } else if (reversed) {
+    glScalef(1.0f, 1.0f, -1.0f);
+  }
+  glFrustum(c.frustum_center - half_w, c.frustum_center + half_w, c.frustum_bottom, c.frustum_top,
+            c.frustum_near, c.frustum_far);
+  const Eigen::Vector3f f = Eigen::Vector3f(c.forward[0], c.forward[1], c.forward[2]).normalized();
+  const Eigen::Vector3f u0(c.up[0], c.up[1], c.up[2]);
+  const Eigen::Vector3f r = f.cross(u0).normalized();
+  const Eigen::Vector3f u = r.cross(f);
+  const Eigen::Vector3f eye(c.pos[0], c.pos[1], c.pos[2]);
+  // Column-major look-at: rows right, up, -forward; then move the eye to the origin.
+  const float view[16] = {r.x(), u.x(), -f.x(), 0, r.y(),       u.y(),       -f.y(),     0,
+                          r.z(), u.z(), -f.z(), 0, -r.dot(eye), -u.dot(eye), f.dot(eye), 1};
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixf(view);
+
+  // Flat faces shaded by their direction as a light from above would (top brightest): reads
+  // as the lit boxes they replace without per-vertex lighting.
+  static constexpr float kCorner[6][4][3] = {
+      {{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}},       // +z
+      {{-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}, {1, -1, -1}},   // -z
+      {{1, -1, -1}, {1, 1, -1}, {1, 1, 1}, {1, -1, 1}},       // +x
+      {{-1, -1, -1}, {-1, -1, 1}, {-1, 1, 1}, {-1, 1, -1}},   // -x
+      {{-1, 1, -1}, {-1, 1, 1}, {1, 1, 1}, {1, 1, -1}},       // +y
+      {{-1, -1, -1}, {1, -1, -1}, {1, -1, 1}, {-1, -1, 1}}};  // -y
+  static constexpr float kShade[6] = {1.0f, 0.45f, 0.8f, 0.7f, 0.75f, 0.65f};
+  marker_xyz_.resize(markers_.size() * 6 * 4 * 3);
+  marker_rgb_.resize(markers_.size() * 6 * 4 * 3);
+  float* v = marker_xyz_.data();
+  float* col = marker_rgb_.data();
+  for (const BoxMarker& b : markers_) {
+    for (int face = 0; face < 6; ++face) {
+      for (int k = 0; k < 4; ++k) {
+        for (int a = 0; a < 3; ++a) {
+          *v++ = b.pos[a] + b.half * kCorner[face][k][a];
+          *col++ = std::min(1.0f, b.rgba[a] * kShade[face]);
+        }
+      }
+    }
+  }
+  glDisable(GL_LIGHTING);
+  glDisable(GL_BLEND);
+  glDisable(GL_FOG);
+  glDisable(GL_CULL_FACE);
+  glActiveTexture(GL_TEXTURE1);
+  glDisable(GL_TEXTURE_2D);
+  glActiveTexture(GL_TEXTURE0);
+  glDisable(GL_TEXTURE_2D);
+  glDisable(GL_TEXTURE_CUBE_MAP);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(reversed ? GL_GEQUAL : GL_LEQUAL);
+  glDepthMask(GL_TRUE);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, marker_xyz_.data());
+  glColorPointer(3, GL_FLOAT, 0, marker_rgb_.data());
+  glDrawArrays(GL_QUADS, 0, GLsizei(markers_.size() * 24));
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+void OffscreenRenderer::release() {
+  OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
 }
 
 Image OffscreenRenderer::render(const mjModel* model, mjData* data, mjvCamera& camera) {

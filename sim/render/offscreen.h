@@ -21,11 +21,22 @@ struct Image {
   const std::uint8_t* at(int x, int y) const { return &rgb[3 * (std::size_t(y) * width + x)]; }
 };
 
+// An opaque, axis-aligned cube drawn over the scene in one batch (belief particles): as
+// mjvGeoms a thousand of them cost llvmpipe a draw call, a matrix and a material each, more
+// than the whole world; as one vertex array they cost about a millisecond.
+struct BoxMarker {
+  float pos[3];
+  float half;     // half the cube's side, metres
+  float rgba[4];  // alpha is ignored: markers are opaque
+};
+
 // Quality knobs that matter for software rendering speed.
 struct RenderQuality {
   bool shadows = false;
   bool reflections = false;
-  bool skybox = false;
+  bool skybox = false;  // the model's skybox texture; without it, a flat gradient (below)
+  float sky_top[3] = {0.52f, 0.64f, 0.80f};
+  float sky_bottom[3] = {0.80f, 0.85f, 0.90f};
   int multisamples = 0;        // 0 = off
   bool fine_geometry = false;  // the model's box subdivision (else one quad per face: faster)
 };
@@ -46,6 +57,9 @@ class OffscreenRenderer {
   // after update_scene() and before draw().
   mjvScene& scene() { return scene_; }
   mjvOption& options() { return option_; }
+  // Cubes the next draw() adds over the scene, depth-tested against it; update_scene()
+  // empties the list.
+  std::vector<BoxMarker>& markers() { return markers_; }
 
   // Rebuild the scene from the model and data as seen by `camera`.
   void update_scene(const mjModel* model, mjData* data, mjvCamera& camera);
@@ -58,6 +72,10 @@ class OffscreenRenderer {
   // Where a world point lands in the image last drawn (nullopt: behind the camera), counting
   // the status band when it was drawn with one.
   std::optional<Eigen::Vector2d> pixel(const Eigen::Vector3d& point, bool status_bar) const;
+
+  // Releases the GL context from the calling thread, so another thread's draw() can take it
+  // (each draw() makes it current on its own thread).
+  void release();
 
   // update_scene + draw.
   Image render(const mjModel* model, mjData* data, mjvCamera& camera);
@@ -72,6 +90,11 @@ class OffscreenRenderer {
   mjvOption option_;
   mjrContext context_;
   std::vector<std::uint8_t> flipped_;
+  std::vector<BoxMarker> markers_;
+  std::vector<float> marker_xyz_, marker_rgb_;  // vertex arrays, kept to reuse their memory
+
+  void draw_markers(const mjrRect& viewport);
+  void draw_sky(const mjrRect& viewport);
 };
 
 // Write an image as PNG; throws std::runtime_error naming the file on failure.

@@ -84,8 +84,11 @@ std::string status_line(const OverlayData& o) {
   return s;
 }
 
-int add_overlay(mjvScene& scene, const OverlayData& o, const OverlayStyle& style) {
+int add_overlay(mjvScene& scene, const OverlayData& o, const OverlayStyle& style,
+                std::vector<BoxMarker>* batch) {
   const int before = scene.ngeom;
+  const bool batched = batch != nullptr && style.particle_alpha >= 1.0f;
+  int in_batch = 0;
   const double k = style.scale;
 
   // Particles are boxes: a sphere costs ~6x more to rasterise in software, and at a few
@@ -97,26 +100,33 @@ int add_overlay(mjvScene& scene, const OverlayData& o, const OverlayStyle& style
     float rgba[4];
     weight_color(weighted && max_w > 0 ? o.weights[i] / max_w : 1.0, rgba);
     rgba[3] = style.particle_alpha;
-    if (!marker(scene, mjGEOM_BOX, o.particles[i], style.particle_radius * k, rgba))
-      return scene.ngeom - before;
+    if (batched) {
+      const Eigen::Vector3d& p = o.particles[i];
+      batch->push_back({{float(p.x()), float(p.y()), float(p.z())},
+                        float(style.particle_radius * k),
+                        {rgba[0], rgba[1], rgba[2], 1.0f}});
+      ++in_batch;
+    } else if (!marker(scene, mjGEOM_BOX, o.particles[i], style.particle_radius * k, rgba)) {
+      return in_batch + scene.ngeom - before;
+    }
   }
 
   const float plan_rgba[4] = {0.0f, 0.85f, 0.95f, 1.0f};
   for (const std::vector<Eigen::Vector3d>& plan : o.plans) {
     for (std::size_t i = 1; i < plan.size(); ++i)
       if (!connect(scene, plan[i - 1], plan[i], style.plan_width * k, plan_rgba))
-        return scene.ngeom - before;
+        return in_batch + scene.ngeom - before;
     if (plan.size() > 1 &&
         !marker(scene, mjGEOM_SPHERE, plan.back(), 2.0 * style.plan_width * k, plan_rgba))
-      return scene.ngeom - before;
+      return in_batch + scene.ngeom - before;
   }
 
   const float reading_rgba[4] = {1.0f, 0.95f, 0.1f, 1.0f};
   for (const Reading& r : o.readings) {
     if (!marker(scene, mjGEOM_BOX, r.value, style.reading_radius * k, reading_rgba))
-      return scene.ngeom - before;
+      return in_batch + scene.ngeom - before;
     if (r.sensor && !connect(scene, *r.sensor, r.value, 0.4 * style.plan_width * k, reading_rgba))
-      return scene.ngeom - before;
+      return in_batch + scene.ngeom - before;
   }
 
   if (o.target_belief) {
@@ -130,11 +140,12 @@ int add_overlay(mjvScene& scene, const OverlayData& o, const OverlayStyle& style
                               std::max(o.target_spread.y(), floor),
                               std::max(o.target_spread.z(), floor)};
       const mjtNum pos[3] = {o.target_belief->x(), o.target_belief->y(), o.target_belief->z()};
-      if (!push(scene, mjGEOM_ELLIPSOID, size, pos, spread_rgba)) return scene.ngeom - before;
+      if (!push(scene, mjGEOM_ELLIPSOID, size, pos, spread_rgba))
+        return in_batch + scene.ngeom - before;
     }
     marker(scene, mjGEOM_SPHERE, *o.target_belief, 2.0 * style.reading_radius * k, centre_rgba);
   }
-  return scene.ngeom - before;
+  return in_batch + scene.ngeom - before;
 }
 
 }  // namespace ropras3::sim::render

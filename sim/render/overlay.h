@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/render/offscreen.h"
+
 namespace ropras3::sim::render {
 
 // One position reading: the measured position, and (when known) where the sensor was, so
@@ -62,8 +64,11 @@ struct OverlayStyle {
 };
 
 // Appends the overlay's geoms to `scene` (after mjv_updateScene, before mjr_render); stops
-// quietly when the scene's geom buffer is full. Returns the number of geoms added.
-int add_overlay(mjvScene& scene, const OverlayData& overlay, const OverlayStyle& style = {});
+// quietly when the scene's geom buffer is full. Returns the number of geoms added. With
+// `batch`, opaque particles go there instead, as cubes the renderer draws in one call
+// (OffscreenRenderer::markers), and count in the return value too.
+int add_overlay(mjvScene& scene, const OverlayData& overlay, const OverlayStyle& style = {},
+                std::vector<BoxMarker>* batch = nullptr);
 
 // The status line as drawn: "step 12   reward -1.2   rop   running".
 std::string status_line(const OverlayData& overlay);

@@ -59,13 +59,14 @@ void render_frame(OffscreenRenderer& renderer, const mjModel* model, mjData* dat
                   mjvCamera& camera, const OverlayData* overlay, const OverlayStyle& style,
                   Image& out) {
   renderer.update_scene(model, data, camera);
-  if (overlay) add_overlay(renderer.scene(), *overlay, style);
+  if (overlay) add_overlay(renderer.scene(), *overlay, style, &renderer.markers());
   renderer.draw(out, overlay ? status_line(*overlay) : std::string(), overlay != nullptr);
 }
 
 Recorder::Recorder(const mjModel* model, const mjData* data, const RecordOptions& options,
                    std::unique_ptr<FrameSink> sink, double start_time)
     : options_(options),
+      model_(model),
       renderer_(model, options.width, options.height, options.quality),
       clock_(options.fps, start_time),
       sink_(std::move(sink)) {
@@ -79,10 +80,17 @@ Recorder::Recorder(const mjModel* model, const mjData* data, const RecordOptions
   const Framing f = frame_world(model, trace_.initial, options_, renderer_);
   camera_ = f.camera;
   options_.style = f.style;
+  // The GL context moves to the drawing thread: an OSMesa context is current on one thread.
+  renderer_.release();
+  drawer_ = std::thread([this] { draw_frames(); });
 }
 
 Recorder::Recorder(const mjModel* model, const mjData* data, const RecordOptions& options)
     : Recorder(model, data, options, make_sink(options), data->time) {}
+
+Recorder::~Recorder() {
+  stop_drawing();
+}
 
 bool Recorder::on_substep(const mjModel* model, mjData* data, const OverlayData& overlay) {
   if (!clock_.due(data->time)) return false;
@@ -91,18 +99,12 @@ bool Recorder::on_substep(const mjModel* model, mjData* data, const OverlayData&
 }
 
 void Recorder::capture(const mjModel* model, mjData* data, const OverlayData& overlay) {
-  // After mj_step the positions MuJoCo derived are those of the previous qpos; bring them up
-  // to date so the frame shows the state at data->time (the next step recomputes them
-  // anyway, and none of them feeds the solver's warm start).
-  mj_kinematics(model, data);
-  mj_comPos(model, data);
-  mj_camlight(model, data);
   trace_.add_frame(model, data, options_.overlays ? &overlay : nullptr);
   // Draw the overlay as stored, so a replay of the trace matches this frame exactly.
-  const int k = trace_.frames.back().overlay;
-  render_frame(renderer_, model, data, camera_, k >= 0 ? &trace_.overlays[k] : nullptr,
-               options_.style, frame_);
-  sink_->write(frame_);
+  const TraceFrame& f = trace_.frames.back();
+  Job job{f, std::nullopt, false};
+  if (f.overlay >= 0) job.overlay = trace_.overlays[f.overlay];
+  enqueue(std::move(job));
 }
 
 void Recorder::hold() {
@@ -110,12 +112,83 @@ void Recorder::hold() {
   const long n = std::lround(options_.hold_seconds * options_.fps);
   for (long i = 0; i < n; ++i) {
     trace_.frames.push_back(trace_.frames.back());
-    sink_->write(frame_);
+    enqueue(Job{{}, std::nullopt, true});
   }
 }
 
+void Recorder::enqueue(Job job) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock,
+                [this] { return queue_.size() < kQueueDepth || failure_ || !drawer_.joinable(); });
+  if (failure_) {
+    lock.unlock();
+    rethrow_failure();
+  }
+  queue_.push_back(std::move(job));
+  changed_.notify_all();
+}
+
+void Recorder::draw_frames() {
+  DataPtr data(mj_makeData(model_), mj_deleteData);
+  Image frame;
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [this] { return !queue_.empty() || closing_; });
+      if (queue_.empty()) break;
+      job = std::move(queue_.front());
+      queue_.pop_front();
+      changed_.notify_all();
+    }
+    try {
+      if (!job.repeat) {
+        restore_state(model_, data.get(), job.state);
+        render_frame(renderer_, model_, data.get(), camera_, job.overlay ? &*job.overlay : nullptr,
+                     options_.style, frame);
+      }
+      if (frame.rgb.empty()) continue;  // a repeat before any frame: nothing to repeat
+      sink_->write(frame);
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++written_;
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      failure_ = std::current_exception();
+      queue_.clear();
+      changed_.notify_all();
+      break;
+    }
+  }
+  renderer_.release();
+}
+
+void Recorder::stop_drawing() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+    changed_.notify_all();
+  }
+  if (drawer_.joinable()) drawer_.join();
+}
+
+void Recorder::rethrow_failure() {
+  std::exception_ptr e;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    e = failure_;
+  }
+  if (e) std::rethrow_exception(e);
+}
+
+int Recorder::frames() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return written_;
+}
+
 void Recorder::finish() {
+  stop_drawing();
   if (!options_.trace.empty()) save_trace(trace_, options_.trace);
+  rethrow_failure();
   sink_->finish();
 }
 

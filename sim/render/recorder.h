@@ -5,10 +5,15 @@
 
 #include <mujoco/mujoco.h>
 
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "sim/render/camera.h"
@@ -53,13 +58,21 @@ void render_frame(OffscreenRenderer& renderer, const mjModel* model, mjData* dat
                   mjvCamera& camera, const OverlayData* overlay, const OverlayStyle& style,
                   Image& out);
 
+// Frames are drawn and sent to the sink on a thread of the recorder's own, from copies of the
+// captured states (as a replay draws them), so the episode runs on while a frame renders and
+// ffmpeg encodes in its own process. The episode waits only when `kQueueDepth` frames are
+// waiting to be drawn. The model must not change until finish() (or destruction) returns.
 class Recorder {
  public:
+  static constexpr std::size_t kQueueDepth = 8;
   // `data` frames the camera (the world's extent, the robot's start). start_time is the
   // simulated time of the first sub-step (frames follow from it at options.fps).
   Recorder(const mjModel* model, const mjData* data, const RecordOptions& options,
            std::unique_ptr<FrameSink> sink, double start_time = 0.0);
   Recorder(const mjModel* model, const mjData* data, const RecordOptions& options);
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
 
   // After each physics sub-step: captures a frame when one is due at data->time.
   bool on_substep(const mjModel* model, mjData* data, const OverlayData& overlay);
@@ -68,25 +81,44 @@ class Recorder {
   // Repeats the last captured frame for options.hold_seconds (in the video and the trace), so
   // the outcome it shows can be read.
   void hold();
-  // Saves the trace (when options.trace is set), then flushes the sink; throws what the sink
-  // throws (an ffmpeg failure with its stderr), after the trace is safely written.
+  // Waits for every captured frame to be drawn, saves the trace (when options.trace is set),
+  // then flushes the sink; throws what drawing or the sink threw (an ffmpeg failure with its
+  // stderr), after the trace is safely written.
   void finish();
 
-  int frames() const { return sink_->frames(); }
-  const Image& last_frame() const { return frame_; }
+  // Frames written to the sink so far (all captured ones once finish() has returned).
+  int frames() const;
   std::string describe() const { return sink_->describe(); }
-  mjvCamera& camera() { return camera_; }
-  OffscreenRenderer& renderer() { return renderer_; }
   const EpisodeTrace& trace() const { return trace_; }
 
  private:
+  // One frame to draw: a state and its overlay (copies: the trace grows meanwhile), or
+  // `repeat` to write the previous frame again.
+  struct Job {
+    TraceFrame state;
+    std::optional<OverlayData> overlay;
+    bool repeat = false;
+  };
+  void enqueue(Job job);
+  void draw_frames();      // the drawing thread's loop
+  void stop_drawing();     // drain the queue and join the thread
+  void rethrow_failure();  // a failure of the drawing thread, in the caller's thread
+
   RecordOptions options_;
+  const mjModel* model_;
   OffscreenRenderer renderer_;
   mjvCamera camera_;
   FrameClock clock_;
   std::unique_ptr<FrameSink> sink_;
-  Image frame_;
   EpisodeTrace trace_;  // kept always: a few hundred bytes per frame
+
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Job> queue_;
+  bool closing_ = false;
+  std::exception_ptr failure_;
+  int written_ = 0;
+  std::thread drawer_;
 };
 
 // Renders every frame of a trace into `sink` with `options`' size, camera and overlays:

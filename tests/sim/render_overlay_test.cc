@@ -183,6 +183,51 @@ TEST(Overlay, TargetGlyphIsSizedByTheBeliefAndNeverHidesTheMap) {
   mjv_freeScene(&scn);
 }
 
+// Opaque particles go to the renderer's one-call batch, translucent ones stay scene geoms.
+TEST(Overlay, OpaqueParticlesAreBatchedTranslucentOnesAreGeoms) {
+  auto m = load_inline(kWorld);
+  mjvScene scn;
+  mjv_defaultScene(&scn);
+  mjv_makeScene(m.get(), &scn, 100);
+  OverlayData o;
+  for (int i = 0; i < 5; ++i) o.particles.emplace_back(i, 1, 0.5);
+  std::vector<BoxMarker> batch;
+  OverlayStyle style;
+  EXPECT_EQ(add_overlay(scn, o, style, &batch), 5);
+  EXPECT_EQ(scn.ngeom, 0);
+  ASSERT_EQ(batch.size(), 5u);
+  EXPECT_FLOAT_EQ(batch[3].pos[0], 3);
+  EXPECT_FLOAT_EQ(batch[3].half, float(style.particle_radius));
+  batch.clear();
+  style.particle_alpha = 0.5f;
+  EXPECT_EQ(add_overlay(scn, o, style, &batch), 5);
+  EXPECT_EQ(scn.ngeom, 5);
+  EXPECT_TRUE(batch.empty());
+  mjv_freeScene(&scn);
+}
+
+// `fast` draws no skybox: where nothing is, the frame shows the sky gradient, not black.
+TEST_F(OverlayFrame, FastQualityShowsASkyWhereNothingIsDrawn) {
+  mjvCamera up = cam;
+  up.elevation = 30;  // looking up, away from the floor
+  Image img;
+  render_frame(r, m.get(), d.get(), up, nullptr, style, img);
+  const std::uint8_t* px = img.at(w / 2, h / 4);
+  EXPECT_GT(px[2], 150);
+  EXPECT_GT(px[2], px[0]);  // bluish
+}
+
+// Batched particles are depth-tested against the world: one under the floor is hidden.
+TEST_F(OverlayFrame, BatchedParticlesBelowTheFloorAreHidden) {
+  OverlayData empty;
+  const Image plain = frame(&empty);
+  OverlayData o;
+  o.particles.emplace_back(2, 2, -1.0);
+  const Image with = frame(&o);
+  const Eigen::Vector2d p = px({2, 2, -1.0});
+  EXPECT_EQ(window_diff(plain, with, int(p.x()), int(p.y()), 2), 0);
+}
+
 TEST(Overlay, WeightColourRunsFromBlueToRed) {
   float lo[4], hi[4];
   weight_color(0, lo);
