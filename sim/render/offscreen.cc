@@ -15,6 +15,23 @@
 #include "sim/world/mujoco_errors.h"
 
 namespace ropras3::sim::render {
+namespace {
+
+// What MuJoCo's renderer leaves on that our own drawing (sky, particle batch) must not inherit:
+// lighting, blending, fog, culling and textures off, so vertices keep their own colours.
+void flat_colour_state() {
+  glDisable(GL_LIGHTING);
+  glDisable(GL_BLEND);
+  glDisable(GL_FOG);
+  glDisable(GL_CULL_FACE);
+  glActiveTexture(GL_TEXTURE1);
+  glDisable(GL_TEXTURE_2D);
+  glActiveTexture(GL_TEXTURE0);
+  glDisable(GL_TEXTURE_2D);
+  glDisable(GL_TEXTURE_CUBE_MAP);
+}
+
+}  // namespace
 
 struct OffscreenRenderer::GlContext {
   OSMesaContext ctx = nullptr;
@@ -140,15 +157,7 @@ void OffscreenRenderer::draw_sky(const mjrRect& viewport) {
   glLoadIdentity();
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
-  glDisable(GL_LIGHTING);
-  glDisable(GL_BLEND);
-  glDisable(GL_FOG);
-  glDisable(GL_CULL_FACE);
-  glActiveTexture(GL_TEXTURE1);
-  glDisable(GL_TEXTURE_2D);
-  glActiveTexture(GL_TEXTURE0);
-  glDisable(GL_TEXTURE_2D);
-  glDisable(GL_TEXTURE_CUBE_MAP);
+  flat_colour_state();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_EQUAL);
   glDepthMask(GL_FALSE);
@@ -223,15 +232,7 @@ void OffscreenRenderer::draw_markers(const mjrRect& viewport) {
       }
     }
   }
-  glDisable(GL_LIGHTING);
-  glDisable(GL_BLEND);
-  glDisable(GL_FOG);
-  glDisable(GL_CULL_FACE);
-  glActiveTexture(GL_TEXTURE1);
-  glDisable(GL_TEXTURE_2D);
-  glActiveTexture(GL_TEXTURE0);
-  glDisable(GL_TEXTURE_2D);
-  glDisable(GL_TEXTURE_CUBE_MAP);
+  flat_colour_state();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(reversed ? GL_GEQUAL : GL_LEQUAL);
   glDepthMask(GL_TRUE);

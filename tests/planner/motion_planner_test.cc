@@ -75,20 +75,6 @@ void expect_macro_valid(const PlanResult& r, const Scene& scene, const std::vect
   }
 }
 
-// Walls in the maze problem's goal cell (the cell around (47.5, 47.5)): no path reaches it.
-void wall_in_goal_cell(Scene& scene) {
-  Box cage;
-  cage.center = {47.5, 47.5, 0.5};
-  for (int side = 0; side < 4; ++side) {
-    Box w = cage;
-    const int axis = side / 2;
-    w.center[axis] += (side % 2 ? -1 : 1) * 2;
-    w.half = {2.5, 2.5, 0.5};
-    w.half[axis] = 0.2;
-    scene.boxes.push_back(w);
-  }
-}
-
 TEST(MotionPlanner, MazePathsAndMacroActionsAreValid) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     const Problem p = maze_problem(seed);
@@ -272,7 +258,7 @@ TEST(MotionPlanner, TheLatticeFailsCutOffGoalsAtOnceAndSolvesWhatRrtGivesUpOn) {
   EXPECT_NEAR(double(r.macro.steps()), r.cost, 2.0) << "moves of 1 m, and the ends joined";
 
   // Wall the goal cell in: unreachable, found without a single iteration.
-  wall_in_goal_cell(p.scene);
+  testing::wall_in_goal_cell(p.scene);
   settings.max_iterations = 100000;
   auto caged = MotionPlanner::create(p.scene, settings);
   const PlanResult u = caged->plan(p.start, p.goal, rng, 100);
@@ -286,7 +272,7 @@ TEST(MotionPlanner, TheLatticeFailsCutOffGoalsAtOnceAndSolvesWhatRrtGivesUpOn) {
 // clock cap, a goal walled in (the search could never end by itself).
 TEST(MotionPlanner, AWorkspaceDeadlineBoundsOneCall) {
   Problem p = maze_problem(7);
-  wall_in_goal_cell(p.scene);
+  testing::wall_in_goal_cell(p.scene);
   RrtSettings settings;
   settings.max_seconds = 0;
   settings.max_iterations = 100'000'000;

@@ -88,6 +88,19 @@ Problem maze_problem(std::uint64_t seed) {
   return p;
 }
 
+void wall_in_goal_cell(Scene& scene) {
+  Box cage;
+  cage.center = {47.5, 47.5, 0.5};
+  for (int side = 0; side < 4; ++side) {
+    Box w = cage;
+    const int axis = side / 2;
+    w.center[axis] += (side % 2 ? -1 : 1) * 2;
+    w.half = {2.5, 2.5, 0.5};
+    w.half[axis] = 0.2;
+    scene.boxes.push_back(w);
+  }
+}
+
 Problem random3d_problem(int boxes, std::uint64_t seed) {
   Problem p;
   Scene& s = p.scene;

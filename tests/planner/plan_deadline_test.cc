@@ -43,20 +43,11 @@ TEST(Deadline, CountsTheThreadsCpuTimeNotWallTime) {
   EXPECT_TRUE(soon.passed()) << "once passed, stays passed";
 }
 
-// The corridor maze's goal walled in, RRT-Connect alone with no cap of its own that would end
+// The maze problem's goal walled in, RRT-Connect alone with no cap of its own that would end
 // the search soon: only a deadline stops it.
 struct Unbounded {
   Unbounded() : p(testing::maze_problem(7)) {
-    Box cage;
-    cage.center = {47.5, 47.5, 0.5};
-    for (int side = 0; side < 4; ++side) {
-      Box w = cage;
-      const int axis = side / 2;
-      w.center[axis] += (side % 2 ? -1 : 1) * 2;
-      w.half = {2.5, 2.5, 0.5};
-      w.half[axis] = 0.2;
-      p.scene.boxes.push_back(w);
-    }
+    testing::wall_in_goal_cell(p.scene);
     settings.max_seconds = 0;
     settings.max_iterations = 100'000'000;
     settings.max_nodes = 100'000;

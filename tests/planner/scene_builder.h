@@ -61,6 +61,8 @@ struct Problem {
 // A perfect maze of 10 x 10 cells of 5 m (walls 0.4 m thick, 1 m high) over [0, 50]^2; box
 // robot of half-extents 0.25 at z = 0.5; from the cell at (2.5, 2.5) to the one at (47.5, 47.5).
 Problem maze_problem(std::uint64_t seed);
+// Walls in maze_problem's goal cell (the cell around (47.5, 47.5)): no path reaches it.
+void wall_in_goal_cell(Scene& scene);
 // [0, 50]^2 x [0, 6] with `boxes` random axis-aligned boxes (half-extents 0.3 to 1.5 m);
 // a 3-D box robot of half-extents 0.25 from the centre (25, 25, 3) to a valid goal at least
 // 20 m away. Solvable in practice, but not by construction.
