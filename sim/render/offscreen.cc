@@ -132,7 +132,12 @@ void OffscreenRenderer::draw(Image& out, const std::string& overlay_text, bool s
   if (bar > 0) {
     const mjrRect band{0, height_ - bar, width_, bar};
     mjr_rectangle(band, 0.08f, 0.08f, 0.1f, 1.0f);
+    // mjr_overlay's translucent box round the text reaches a few pixels past the band; clipped
+    // to it, the text leaves the world's pixels (a lit sky shows the overreach) as they were.
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(band.left, band.bottom, band.width, band.height);
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, band, overlay_text.c_str(), nullptr, &context_);
+    glDisable(GL_SCISSOR_TEST);
   } else if (!overlay_text.empty()) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay_text.c_str(), nullptr, &context_);
   }
@@ -170,8 +175,10 @@ void OffscreenRenderer::draw_sky(const mjrRect& viewport) {
   glVertex3f(1, 1, 0.5f);
   glVertex3f(-1, 1, 0.5f);
   glEnd();
+  // MuJoCo's renderer takes the depth test as it finds it: leave it as MuJoCo set it up.
   glDepthRange(0, 1);
   glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LEQUAL);
 }
 
 void OffscreenRenderer::draw_markers(const mjrRect& viewport) {
