@@ -12,7 +12,9 @@ endforeach()
 # bench_motion's synthetic problems are the motion tests' seeded scenes: the one place scenes
 # are built in code (tests/planner/scene_builder.h) serves the benchmark too.
 target_sources(bench_motion PRIVATE ${CMAKE_SOURCE_DIR}/tests/planner/motion_problems.cc)
-# nanoflann 1.4's dynamic index trips GCC 12's -Wmaybe-uninitialized inside its own header
-# (root_bbox of a sub-index not yet built); the warning is not ours to fix.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/bench_motion_nn.cc PROPERTIES
-  COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# GCC 12 reports false -Wmaybe-uninitialized inside other projects' headers, not ours to fix:
+# nanoflann 1.4's dynamic index (root_bbox of a sub-index not yet built), and Eigen's AVX-512
+# reductions as FCL instantiates them (_mm256_undefined_pd in avx512fintrin.h; only where
+# -march=native selects AVX-512).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/bench_motion_nn.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench_motion.cc PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
