@@ -5,24 +5,48 @@
 
 namespace ropras3::planner::solvers {
 
+// What a reused node keeps: buffers this small (in elements) are kept, larger ones returned.
+// Most nodes of a deep tree hold one particle, one action and one child; the few near the root
+// that hold thousands give theirs back.
+constexpr std::size_t kKeepParticles = 8, kKeepEdges = 16, kKeepMoves = 64;
+
+void RefActionNode::reset() {
+  action.robots = 1;
+  empty_keeping_small(action.moves, kKeepMoves);
+  discount_k = 1;
+  n = 0;
+  R = D = 0;
+  ref_weight = 0;
+  empty_keeping_small(children, kKeepEdges);
+}
+
+void RefHistoryNode::reset() {
+  depth = 0;
+  n = 0;
+  log_w = -std::numeric_limits<double>::infinity();
+  V = 0;
+  empty_keeping_small(actions, kKeepEdges);
+  empty_keeping_small(particles, kKeepParticles);
+  entropy = 0;
+  entropy_particles = 0;
+}
+
 void RefTree::clear() {
   histories_.clear();
   actions_.clear();
 }
 
 int RefTree::add_history(int depth, double entropy) {
-  RefHistoryNode h;
+  RefHistoryNode& h = histories_.push();
   h.depth = depth;
   h.entropy = entropy;
-  histories_.push_back(std::move(h));
   return int(histories_.size()) - 1;
 }
 
 int RefTree::add_action(int h, MacroAction a, double discount_k) {
-  RefActionNode n;
+  RefActionNode& n = actions_.push();
   n.action = std::move(a);
   n.discount_k = discount_k;
-  actions_.push_back(std::move(n));
   const int id = int(actions_.size()) - 1;
   history(h).actions.push_back(id);
   return id;

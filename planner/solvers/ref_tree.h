@@ -22,6 +22,7 @@
 
 #include "planner/moves.h"
 #include "planner/pomdp/state.h"
+#include "planner/solvers/node_store.h"
 
 namespace ropras3::planner::solvers {
 
@@ -32,6 +33,8 @@ struct RefActionNode {
   double R = 0, D = 0;
   double ref_weight = 0;
   std::vector<std::pair<pomdp::ObsKey, int>> children;  // observation key -> history node
+  // As default-constructed, keeping small buffers (NodeStore reuses nodes across plans).
+  void reset();
 };
 
 struct RefHistoryNode {
@@ -44,6 +47,8 @@ struct RefHistoryNode {
   double entropy = 0;  // uncertainty, inherited from the parent until the node has particles
                        // of its own
   std::size_t entropy_particles = 0;  // particles when `entropy` was last computed from them
+  // As default-constructed, keeping small buffers (NodeStore reuses nodes across plans).
+  void reset();
 };
 
 class RefTree {
@@ -87,8 +92,8 @@ class RefTree {
 
  private:
   double eta_;
-  std::vector<RefHistoryNode> histories_;
-  std::vector<RefActionNode> actions_;
+  NodeStore<RefHistoryNode> histories_;
+  NodeStore<RefActionNode> actions_;
 };
 
 }  // namespace ropras3::planner::solvers
