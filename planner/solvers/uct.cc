@@ -34,14 +34,34 @@ UctSolver::UctSolver(const SolverContext& context, const SolverOptions& options,
   c_ = options_.ucb_c > 0 ? options_.ucb_c : std::abs(model.params().goal_reward) / 4;
 }
 
+// What a reused node keeps (as in ref_tree.cc): small buffers, in elements.
+constexpr std::size_t kKeepParticles = 8, kKeepEdges = 16, kKeepMoves = 64;
+
+void UctSolver::ActionNode::reset() {
+  action.robots = 1;
+  empty_keeping_small(action.moves, kKeepMoves);
+  n = 0;
+  q = 0;
+  empty_keeping_small(children, kKeepEdges);
+}
+
+void UctSolver::HistoryNode::reset() {
+  depth = 0;
+  n = 0;
+  expanded = false;
+  first_untried = 0;
+  empty_keeping_small(actions, kKeepEdges);
+  empty_keeping_small(particles, kKeepParticles);
+  entropy = 0;
+  entropy_particles = 0;
+}
+
 void UctSolver::expand(int h, const pomdp::State& s) {
   histories_[h].expanded = true;
   auto add = [&](MacroAction a) {
     for (int id : histories_[h].actions)
       if (action_nodes_[id].action == a) return;
-    ActionNode an;
-    an.action = std::move(a);
-    action_nodes_.push_back(std::move(an));
+    action_nodes_.push().action = std::move(a);
     histories_[h].actions.push_back(int(action_nodes_.size()) - 1);
   };
   if (actions_ == Actions::Primitive) {
@@ -85,9 +105,8 @@ double UctSolver::leaf_value(int h, const pomdp::State& s) {
 int UctSolver::ucb(int h) {
   if (actions_ == Actions::Primitive && histories_[h].actions.size() < primitive_.size()) {
     HistoryNode& hn = histories_[h];
-    ActionNode an;
-    an.action = primitive_[(hn.first_untried + hn.actions.size()) % primitive_.size()];
-    action_nodes_.push_back(std::move(an));
+    action_nodes_.push().action =
+        primitive_[(hn.first_untried + hn.actions.size()) % primitive_.size()];
     hn.actions.push_back(int(action_nodes_.size()) - 1);
     return hn.actions.back();
   }
@@ -126,14 +145,14 @@ double UctSolver::simulate(int h, const pomdp::State& s) {
   for (const auto& [k, id] : action_nodes_[a].children)
     if (k == ms.key) child = id;
   if (child < 0) {
-    HistoryNode hn;
-    hn.depth = depth + 1;
     // A leaf value that reads the uncertainty gets the parent's as it now is, and takes a
     // reading as localising (as ROP-RaS3 does).
-    hn.entropy = !context_.value->reads_uncertainty() ? histories_[h].entropy
-                 : ms.last_reading.reading            ? 0.0
-                                                      : node_uncertainty(h);
-    histories_.push_back(std::move(hn));
+    const double entropy = !context_.value->reads_uncertainty() ? histories_[h].entropy
+                           : ms.last_reading.reading            ? 0.0
+                                                                : node_uncertainty(h);
+    HistoryNode& hn = histories_.push();
+    hn.depth = depth + 1;
+    hn.entropy = entropy;
     child = int(histories_.size()) - 1;
     action_nodes_[a].children.emplace_back(ms.key, child);
   }
@@ -154,7 +173,8 @@ Plan UctSolver::plan(const pomdp::ParticleBelief& belief, const Budget& budget,
     throw std::invalid_argument("solver: the budget needs seconds > 0 or simulations > 0");
   rng_ = Rng(seed);
   stats_ = {};
-  histories_.assign(1, HistoryNode{});
+  histories_.clear();
+  histories_.push();
   action_nodes_.clear();
   belief_ = &belief;
   deadline_ = budget.deadline(clock);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "planner/solvers/macro_sampler.h"
+#include "planner/solvers/node_store.h"
 #include "planner/solvers/solver.h"
 
 namespace ropras3::planner::solvers {
@@ -29,6 +30,7 @@ class UctSolver final : public Solver {
     std::int64_t n = 0;
     double q = 0;
     std::vector<std::pair<pomdp::ObsKey, int>> children;
+    void reset();  // as default-constructed, keeping small buffers (NodeStore)
   };
   struct HistoryNode {
     int depth = 0;
@@ -39,6 +41,7 @@ class UctSolver final : public Solver {
     std::vector<pomdp::State> particles;
     double entropy = 0;                 // uncertainty, the parent's until the node has 16 particles
     std::size_t entropy_particles = 0;  // particles when a leaf value last worked it out
+    void reset();                       // as default-constructed, keeping small buffers (NodeStore)
   };
   // The value heuristic at a leaf (the depth limit, or a new node): told the node's uncertainty
   // when it reads one (ROP-RaS3's rule: from the node's particles once it has 16, re-worked
@@ -55,8 +58,8 @@ class UctSolver final : public Solver {
   std::optional<MacroSampler> sampler_;
   int depth_;
   double c_;
-  std::vector<HistoryNode> histories_;
-  std::vector<ActionNode> action_nodes_;
+  NodeStore<HistoryNode> histories_;  // nodes that never move, kept from plan to plan
+  NodeStore<ActionNode> action_nodes_;
   std::vector<MacroAction> primitive_;
   Rng rng_;
   PlanStats stats_;
