@@ -27,6 +27,7 @@ void RefHistoryNode::reset() {
   V = 0;
   empty_keeping_small(actions, kKeepEdges);
   empty_keeping_small(particles, kKeepParticles);
+  particles_reached = 0;
   entropy = 0;
   entropy_particles = 0;
 }

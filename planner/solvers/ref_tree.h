@@ -43,10 +43,11 @@ struct RefHistoryNode {
   double log_w = -std::numeric_limits<double>::infinity();
   double V = 0;
   std::vector<int> actions;
-  std::vector<pomdp::State> particles;
+  std::vector<pomdp::State> particles;  // kept as node_particles.h says (at most kNodeParticles)
+  std::uint64_t particles_reached = 0;  // states that reached the node (>= particles.size())
   double entropy = 0;  // uncertainty, inherited from the parent until the node has particles
                        // of its own
-  std::size_t entropy_particles = 0;  // particles when `entropy` was last computed from them
+  std::size_t entropy_particles = 0;  // particles_reached when `entropy` was last computed
   // As default-constructed, keeping small buffers (NodeStore reuses nodes across plans).
   void reset();
 };

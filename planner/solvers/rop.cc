@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "planner/cpu_clock.h"
+#include "planner/solvers/node_particles.h"
 
 namespace ropras3::planner::solvers {
 namespace {
@@ -39,7 +40,7 @@ RefSolver::RefSolver(const SolverContext& context, const SolverOptions& options,
 double RefSolver::node_entropy(int h) {
   if (h == 0) return root_entropy_;
   RefHistoryNode& n = tree_.history(h);
-  const std::size_t k = n.particles.size();
+  const std::size_t k = n.particles_reached;
   if (uncertainty_due(k, n.entropy_particles)) {
     n.entropy = context_.uncertainty(*context_.model, n.particles);
     n.entropy_particles = k;
@@ -132,7 +133,8 @@ double RefSolver::simulate(int h) {
                            : context_.value->reads_uncertainty() ? node_entropy(h)
                                                                  : tree_.history(h).entropy;
   const int hao = tree_.child(a, ms.key, depth + 1, inherited);
-  tree_.history(hao).particles.push_back(ms.next);
+  RefHistoryNode& child = tree_.history(hao);
+  keep_particle(child.particles, child.particles_reached, ms.next, rng_);
   const RefTree::Pending pending = tree_.begin_update(a, hao, ms.reward);
   const double v = simulate(hao);
   return tree_.finish_update(h, a, hao, pending, v);

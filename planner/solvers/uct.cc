@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "planner/cpu_clock.h"
+#include "planner/solvers/node_particles.h"
 
 namespace ropras3::planner::solvers {
 
@@ -52,6 +53,7 @@ void UctSolver::HistoryNode::reset() {
   first_untried = 0;
   empty_keeping_small(actions, kKeepEdges);
   empty_keeping_small(particles, kKeepParticles);
+  particles_reached = 0;
   entropy = 0;
   entropy_particles = 0;
 }
@@ -88,7 +90,7 @@ void UctSolver::expand(int h, const pomdp::State& s) {
 
 double UctSolver::node_uncertainty(int h) {
   HistoryNode& hn = histories_[h];
-  const std::size_t k = hn.particles.size();
+  const std::size_t k = hn.particles_reached;
   if (h != 0 && uncertainty_due(k, hn.entropy_particles)) {
     hn.entropy = context_.uncertainty(*context_.model, hn.particles);
     hn.entropy_particles = k;
@@ -156,7 +158,8 @@ double UctSolver::simulate(int h, const pomdp::State& s) {
     child = int(histories_.size()) - 1;
     action_nodes_[a].children.emplace_back(ms.key, child);
   }
-  histories_[child].particles.push_back(ms.next);
+  HistoryNode& node = histories_[child];
+  keep_particle(node.particles, node.particles_reached, ms.next, rng_);
   const double g = std::pow(model.discount(), double(ms.steps));
   const double ret = ms.reward + g * simulate(child, ms.next);
   histories_[h].n += 1;

@@ -38,9 +38,10 @@ class UctSolver final : public Solver {
     bool expanded = false;
     std::uint64_t first_untried = 0;  // POMCP: primitive actions are added from here, in turn
     std::vector<int> actions;
-    std::vector<pomdp::State> particles;
+    std::vector<pomdp::State> particles;  // kept as node_particles.h says (at most kNodeParticles)
+    std::uint64_t particles_reached = 0;  // states that reached the node (>= particles.size())
     double entropy = 0;                 // uncertainty, the parent's until the node has 16 particles
-    std::size_t entropy_particles = 0;  // particles when a leaf value last worked it out
+    std::size_t entropy_particles = 0;  // particles_reached when a leaf value last worked it out
     void reset();                       // as default-constructed, keeping small buffers (NodeStore)
   };
   // The value heuristic at a leaf (the depth limit, or a new node): told the node's uncertainty

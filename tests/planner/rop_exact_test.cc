@@ -316,7 +316,11 @@ TEST(RopExact, AtTheWideningCapChildrenAreDrawnByReferenceWeight) {
     // sd of a share below sqrt(0.25 / 20000) = 0.0035; the tolerance is four of them.
     EXPECT_NEAR(double(t.action(a).n) / double(kSims), share, 0.014) << moves.size() << " moves";
     const double q = exact_q(kTwoCells, moves, 0, 0, kSkewed);
-    EXPECT_NEAR(t.q(a), q, 0.1) << moves.size() << " moves";
+    // The rarest actions get about 1 000 of the 20 000 visits: over seeds 1-30 the worst
+    // |Q(ha) - exact| of a plan was 0.02-0.18 (median 0.07) with every particle kept in the
+    // nodes and 0.02-0.27 (median 0.07) with node_particles.h's bound, which changes the random
+    // stream once a child holds 4 096; 0.3 is above both.
+    EXPECT_NEAR(t.q(a), q, 0.3) << moves.size() << " moves";
     w_exact += share * std::exp(kEta * q);
   }
   EXPECT_NEAR(t.history(0).V, std::log(w_exact) / kEta, 0.05);
