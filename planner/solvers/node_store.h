@@ -44,6 +44,11 @@ class NodeStore {
   std::size_t size_ = 0;
 };
 
+// What a reused node of the tree solvers keeps, in elements: buffers this small are kept,
+// larger ones returned. Most nodes of a deep tree hold one particle, one action and one child;
+// the few near the root that hold thousands give theirs back.
+inline constexpr std::size_t kKeepParticles = 8, kKeepEdges = 16, kKeepMoves = 64;
+
 // Empties v, keeping its buffer if it holds at most `keep` elements and freeing it otherwise.
 template <class V>
 void empty_keeping_small(V& v, std::size_t keep) {

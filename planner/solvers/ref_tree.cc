@@ -5,11 +5,6 @@
 
 namespace ropras3::planner::solvers {
 
-// What a reused node keeps: buffers this small (in elements) are kept, larger ones returned.
-// Most nodes of a deep tree hold one particle, one action and one child; the few near the root
-// that hold thousands give theirs back.
-constexpr std::size_t kKeepParticles = 8, kKeepEdges = 16, kKeepMoves = 64;
-
 void RefActionNode::reset() {
   action.robots = 1;
   empty_keeping_small(action.moves, kKeepMoves);

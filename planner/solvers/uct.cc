@@ -35,9 +35,6 @@ UctSolver::UctSolver(const SolverContext& context, const SolverOptions& options,
   c_ = options_.ucb_c > 0 ? options_.ucb_c : std::abs(model.params().goal_reward) / 4;
 }
 
-// What a reused node keeps (as in ref_tree.cc): small buffers, in elements.
-constexpr std::size_t kKeepParticles = 8, kKeepEdges = 16, kKeepMoves = 64;
-
 void UctSolver::ActionNode::reset() {
   action.robots = 1;
   empty_keeping_small(action.moves, kKeepMoves);
