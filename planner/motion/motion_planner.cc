@@ -77,6 +77,11 @@ class PlannerImpl final : public MotionPlanner {
           fmt::format("scene.params.step_size = {}: must be > 0", step_size_));
     if (D <= 3 && settings_.lattice_fallback)
       lattice_ = MoveLattice(edges_, scene, settings_.resolution);
+    // One workspace made now, outside every plan's budget: its buffers (both trees at
+    // max_nodes) are the largest allocation a query makes, and made inside the first query of
+    // the first plan they ran past that plan's deadline (35 ms for 100 000 nodes under ASan on
+    // a loaded machine: SolverDeadline.OneQueryRunsToTheBudgetAndNoneStartsAfterIt).
+    pool_.push_back(make_workspace());
   }
 
   int dims() const override { return D; }
