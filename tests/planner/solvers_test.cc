@@ -85,31 +85,18 @@ TEST_P(EverySolverEveryScenario, PlansAValidMacroActionDeterministically) {
     EXPECT_EQ(a.stats.sbmp_calls, kit.model().robots());
     EXPECT_EQ(a.stats.root_value, 0.0);
   }
-  // A fresh solver instance agrees too (no state carried between calls).
+  // A fresh solver instance agrees too (no state carried between calls), and so does this one
+  // after a larger plan: solvers keep their tree's storage from plan to plan (NodeStore), and
+  // nothing a larger tree left behind may show, in any figure.
   EXPECT_EQ(kit.make_solver(name, o)->plan(belief, Budget::sims(60), 5).action, a.action);
-}
-
-// Solvers keep their tree's storage from one plan to the next (ref_tree.h's NodeStore): what a
-// larger earlier tree left behind must not show in the next plan, which equals a fresh
-// solver's in every figure.
-TEST_P(EverySolverEveryScenario, APlanAfterALargerOneEqualsAFreshSolversPlan) {
-  const auto& [c, name] = GetParam();
-  const Scene scene = c.scene();
-  const agent::PlannerKit kit = make_kit(scene);
-  Rng rng(11);
-  const pomdp::ParticleBelief belief = kit.initial_belief(200, rng);
-  SolverOptions o = kit.default_options();
-  o.primitive_depth = 10;
-  auto reused = kit.make_solver(name, o);
-  reused->plan(belief, Budget::sims(150), 9);
-  const Plan after = reused->plan(belief, Budget::sims(40), 5);
-  const Plan fresh = kit.make_solver(name, o)->plan(belief, Budget::sims(40), 5);
-  EXPECT_EQ(after.action, fresh.action);
-  EXPECT_EQ(after.stats.root_value, fresh.stats.root_value);
-  EXPECT_EQ(after.stats.tree_nodes, fresh.stats.tree_nodes);
-  EXPECT_EQ(after.stats.root_actions, fresh.stats.root_actions);
-  EXPECT_EQ(after.stats.depth_reached, fresh.stats.depth_reached);
-  EXPECT_EQ(after.stats.sbmp_calls, fresh.stats.sbmp_calls);
+  solver->plan(belief, Budget::sims(150), 9);
+  const Plan after = solver->plan(belief, Budget::sims(60), 5);
+  EXPECT_EQ(after.action, a.action);
+  EXPECT_EQ(after.stats.root_value, a.stats.root_value);
+  EXPECT_EQ(after.stats.tree_nodes, a.stats.tree_nodes);
+  EXPECT_EQ(after.stats.root_actions, a.stats.root_actions);
+  EXPECT_EQ(after.stats.depth_reached, a.stats.depth_reached);
+  EXPECT_EQ(after.stats.sbmp_calls, a.stats.sbmp_calls);
 }
 
 INSTANTIATE_TEST_SUITE_P(
