@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace ropras3::sim::render {
 namespace {
@@ -40,23 +41,36 @@ int tracked_body(const mjModel* m) {
   return -1;
 }
 
-// An (azimuth, elevation) from which a ray from the body's centre to a camera at `distance`
-// meets no geom but the body's own; nullopt when every candidate is blocked.
+// The follow camera's candidate views, (azimuth, elevation) in degrees: steep first (to see down
+// between Random3D's blocks), eight directions round the robot at each elevation.
+std::vector<std::pair<double, double>> follow_views() {
+  std::vector<std::pair<double, double>> v;
+  for (double elevation : {-65.0, -80.0, -50.0})
+    for (int k = 0; k < 8; ++k) v.emplace_back(60.0 + 45.0 * k, elevation);
+  return v;
+}
+
+// Whether a ray from the body's centre to a camera at (azimuth, elevation, distance) meets no
+// geom but the body's own.
+bool view_clear(const mjModel* m, const mjData* d, int body, double azimuth, double elevation,
+                double distance) {
+  const mjtNum at[3] = {d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]};
+  const double a = azimuth * M_PI / 180, e = elevation * M_PI / 180;
+  // The camera sits opposite its viewing direction from the body.
+  const mjtNum to_camera[3] = {-std::cos(e) * std::cos(a), -std::cos(e) * std::sin(a),
+                               -std::sin(e)};
+  int geom = -1;
+  const mjtNum hit = mj_ray(m, d, at, to_camera, nullptr, 1, body, &geom);
+  return hit < 0 || hit > distance;
+}
+
+// The first candidate view from which nothing stands between the camera and the body; nullopt
+// when every candidate is blocked.
 std::optional<std::pair<double, double>> unoccluded_view(const mjModel* m, const mjData* d,
                                                          int body, double distance) {
-  const Eigen::Vector3d at(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
-  for (double elevation : {-65.0, -80.0, -50.0}) {
-    for (int k = 0; k < 8; ++k) {
-      const double azimuth = 60.0 + 45.0 * k;
-      const double a = azimuth * M_PI / 180, e = elevation * M_PI / 180;
-      // The camera sits opposite its viewing direction from the body.
-      const mjtNum to_camera[3] = {-std::cos(e) * std::cos(a), -std::cos(e) * std::sin(a),
-                                   -std::sin(e)};
-      int geom = -1;
-      const mjtNum hit = mj_ray(m, d, at.data(), to_camera, nullptr, 1, body, &geom);
-      if (hit < 0 || hit > distance) return std::make_pair(azimuth, elevation);
-    }
-  }
+  for (const auto& [azimuth, elevation] : follow_views())
+    if (view_clear(m, d, body, azimuth, elevation, distance))
+      return std::make_pair(azimuth, elevation);
   return std::nullopt;
 }
 
@@ -196,6 +210,34 @@ mjvCamera make_camera(const mjModel* m, const mjData* d, CameraPreset preset, do
       break;
   }
   return cam;
+}
+
+bool FollowView::update(const mjModel* m, const mjData* d, mjvCamera& cam) {
+  if (cam.type != mjCAMERA_TRACKING || cam.trackbodyid < 0 || cam.trackbodyid >= m->nbody)
+    return false;
+  const int body = cam.trackbodyid;
+  if (view_clear(m, d, body, cam.azimuth, cam.elevation, cam.distance)) {
+    blocked_frames_ = 0;
+    return false;
+  }
+  if (++blocked_frames_ < kBlockedFrames) return false;
+  // Of the clear candidates, the one nearest the current view, so the picture turns as little
+  // as it can.
+  auto turn = [&](double azimuth, double elevation) {
+    const double da = std::remainder(azimuth - cam.azimuth, 360.0);
+    return std::hypot(da, elevation - cam.elevation);
+  };
+  std::optional<std::pair<double, double>> best;
+  for (const auto& [azimuth, elevation] : follow_views()) {
+    if (!view_clear(m, d, body, azimuth, elevation, cam.distance)) continue;
+    if (!best || turn(azimuth, elevation) < turn(best->first, best->second))
+      best = std::make_pair(azimuth, elevation);
+  }
+  if (!best) return false;  // blocked from everywhere: keep the view rather than spin
+  cam.azimuth = best->first;
+  cam.elevation = best->second;
+  blocked_frames_ = 0;
+  return true;
 }
 
 std::optional<Eigen::Vector2d> project(const mjvScene& scene, int width, int height,

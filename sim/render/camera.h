@@ -1,8 +1,8 @@
 // Camera presets for rendering a world, and projecting world points to pixels.
 //
 // A preset is chosen by a flag, or for `auto` by the world's scenario (sim/scenarios/:
-// top-down over Maze2D and Light-Dark, an angled view following the robot in Random3D, a wide
-// view over the Drone Tag arena).
+// top-down over Light-Dark, an angled view following the robot in Maze2D and Random3D, which
+// turns when a block hides the robot, a wide view over the Drone Tag arena).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -36,6 +36,23 @@ Extent world_extent(const mjModel* model, const mjData* data);
 // the box episodes are drawn in, not the 24 m floor around it).
 mjvCamera make_camera(const mjModel* model, const mjData* data, CameraPreset preset, double aspect,
                       const std::optional<Extent>& focus = std::nullopt);
+
+// Keeps a follow camera's robot in sight as it moves. The view chosen at the start can be cut
+// off later by a block between camera and robot (Random3D's dense fields); update(), called
+// once per frame before drawing, turns the camera to the clear candidate view nearest its
+// current one after the robot has been hidden for kBlockedFrames frames in a row, and
+// otherwise leaves it alone, so a thin obstacle passing by does not make the picture jump.
+// Cameras other than a tracking one are left as they are. Replay and live recording call it on
+// the same frames, so both draw the same pictures.
+class FollowView {
+ public:
+  static constexpr int kBlockedFrames = 6;  // 0.2 s at 30 fps
+  // Returns true when it turned the camera.
+  bool update(const mjModel* model, const mjData* data, mjvCamera& camera);
+
+ private:
+  int blocked_frames_ = 0;
+};
 
 // Where a world point lands in the last frame drawn from `scene` (after update_scene), in
 // pixels with (0, 0) at the top left; nullopt when it is behind the camera.

@@ -121,6 +121,18 @@ int add_overlay(mjvScene& scene, const OverlayData& o, const OverlayStyle& style
       return in_batch + scene.ngeom - before;
   }
 
+  if (style.robot_halo > 0) {
+    // Orange, the robots' own colour, opaque: a marker, not a glyph of uncertainty.
+    const float halo_rgba[4] = {1.0f, 0.5f, 0.05f, 1.0f};
+    for (const std::vector<Eigen::Vector3d>& plan : o.plans) {
+      if (plan.empty()) continue;
+      const Eigen::Vector3d& at = plan.front();
+      if (!marker(scene, mjGEOM_SPHERE, at, style.robot_halo * k, halo_rgba) ||
+          !connect(scene, at, {at.x(), at.y(), 0.0}, 0.4 * style.plan_width * k, halo_rgba))
+        return in_batch + scene.ngeom - before;
+    }
+  }
+
   const float reading_rgba[4] = {1.0f, 0.95f, 0.1f, 1.0f};
   for (const Reading& r : o.readings) {
     if (!marker(scene, mjGEOM_BOX, r.value, style.reading_radius * k, reading_rgba))

@@ -58,6 +58,11 @@ struct OverlayStyle {
   // for per pixel, and a thousand overlapping translucent boxes read as a smear anyway.
   float particle_alpha = 1.0f;
   int max_particles = 2000;  // beyond this the heaviest are drawn (uniform: an even subsample)
+  // > 0: a marker of this radius (times `scale`) at each robot's true position (the first point
+  // of its plan), with a line down to the floor (z = 0) that shows its height, for robots too
+  // small to see in the frame (Drone Tag's drones in the wide view). 0: none. The recorder
+  // chooses it (robot_halo()).
+  double robot_halo = 0;
   // The target-belief ellipsoid is drawn only while every half-axis is at most this (metres,
   // not scaled); the recorder sets it to an eighth of the map's width.
   double max_glyph = 1e9;

@@ -25,6 +25,7 @@ Framing frame_world(const mjModel* model, const TraceFrame& state, const RecordO
   Framing f{make_camera(model, data.get(), o.camera, double(o.width) / scene_height, o.focus),
             o.style};
   if (!(f.style.scale > 0)) f.style.scale = overlay_scale(model, data.get());
+  if (!(f.style.robot_halo > 0)) f.style.robot_halo = robot_halo(model, data.get(), f.camera);
   const Extent e = world_extent(model, data.get());
   f.style.max_glyph =
       std::min(f.style.max_glyph, std::max(e.hi.x() - e.lo.x(), e.hi.y() - e.lo.y()) / 8.0);
@@ -53,6 +54,23 @@ double overlay_scale(const mjModel* model, const mjData* data) {
   const Extent e = world_extent(model, data);
   const double across = std::max(e.hi.x() - e.lo.x(), e.hi.y() - e.lo.y());
   return std::clamp(std::max(step / 0.5, across / 16.0), 0.25, 20.0);
+}
+
+double robot_halo(const mjModel* model, const mjData* data, const mjvCamera& camera) {
+  if (camera.type == mjCAMERA_TRACKING) return 0;
+  int body = -1;
+  for (const char* name : {"robot", "drone0"})
+    if (body < 0) body = mj_name2id(model, mjOBJ_BODY, name);
+  if (body < 0) return 0;
+  double size = 0;
+  for (int g = 0; g < model->ngeom; ++g)
+    if (model->geom_bodyid[g] == body) size = std::max(size, double(model->geom_rbound[g]));
+  const Extent e = world_extent(model, data);
+  const double across = std::max(e.hi.x() - e.lo.x(), e.hi.y() - e.lo.y());
+  if (size >= across / 60.0) return 0;
+  // Straight down a robot is a dot at its true scale; an oblique far view (Drone Tag's) shrinks
+  // the far half of the map, so its markers are larger.
+  return camera.elevation <= -89 ? 0.2 : 0.4;
 }
 
 void render_frame(OffscreenRenderer& renderer, const mjModel* model, mjData* data,
@@ -144,6 +162,7 @@ void Recorder::draw_frames() {
     try {
       if (!job.repeat) {
         restore_state(model_, data.get(), job.state);
+        follow_.update(model_, data.get(), camera_);
         render_frame(renderer_, model_, data.get(), camera_, job.overlay ? &*job.overlay : nullptr,
                      options_.style, frame);
       }
@@ -199,10 +218,12 @@ int replay(const mjModel* model, const EpisodeTrace& trace, const RecordOptions&
   OffscreenRenderer renderer(model, options.width, options.height, options.quality);
   Framing framing = frame_world(model, trace.initial, options, renderer);
   const OverlayStyle& style = framing.style;
+  FollowView follow;  // as the live recording's, frame by frame
   Image frame;
   for (std::size_t i = 0; i < trace.frames.size(); ++i) {
     const TraceFrame& f = trace.frames[i];
     restore_state(model, data.get(), f);
+    follow.update(model, data.get(), framing.camera);
     if (only && !(i < only->size() && (*only)[i])) {
       renderer.update_scene(model, data.get(), framing.camera);  // the camera moves on
       continue;

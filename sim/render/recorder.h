@@ -52,6 +52,12 @@ std::unique_ptr<FrameSink> make_sink(const RecordOptions& options);
 // the map's width / 16.
 double overlay_scale(const mjModel* model, const mjData* data);
 
+// The robot marker's radius at scale 1 (OverlayStyle::robot_halo) that suits `camera`, when the
+// robot body ("robot", else "drone0") is smaller than a sixtieth of the map's width and the
+// camera does not follow it: 0.2 from straight above (a maze from the top), 0.4 from an oblique
+// view (Drone Tag's wide one); else 0.
+double robot_halo(const mjModel* model, const mjData* data, const mjvCamera& camera);
+
 // Renders one frame: the world as `camera` sees it, the overlay, and the status line (in a
 // band above the world, so it covers none of it).
 void render_frame(OffscreenRenderer& renderer, const mjModel* model, mjData* data,
@@ -108,6 +114,7 @@ class Recorder {
   const mjModel* model_;
   OffscreenRenderer renderer_;
   mjvCamera camera_;
+  FollowView follow_;  // turns camera_ when the robot is hidden (drawing thread only)
   FrameClock clock_;
   std::unique_ptr<FrameSink> sink_;
   EpisodeTrace trace_;  // kept always: a few hundred bytes per frame

@@ -2,6 +2,9 @@
 // land at the pixels their world positions project to, under every preset.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+
 #include "render_test_util.h"
 #include "sim/render/camera.h"
 
@@ -116,6 +119,79 @@ TEST(TopDown, WholeFloorFitsInTheFrame) {
   EXPECT_LT(lo->y(), h);
   EXPECT_GT(hi->y(), 0);
   EXPECT_GT(lo->y(), hi->y());
+}
+
+// The follow camera turns when a block comes between it and the robot, to the clear view
+// nearest the one it had, only after kBlockedFrames hidden frames in a row, and never while
+// the robot is in sight.
+TEST(FollowView, TurnsOnlyWhenTheRobotStaysHidden) {
+  // A block hangs where the first view's line of sight from (6, 3) runs, out of the way of the
+  // robot's start at (1, 4).
+  const double a = 60 * M_PI / 180, e = -65 * M_PI / 180;
+  const Eigen::Vector3d to_camera(-std::cos(e) * std::cos(a), -std::cos(e) * std::sin(a),
+                                  -std::sin(e));
+  const Eigen::Vector3d block = Eigen::Vector3d(6, 3, 0.3) + 2.0 * to_camera;
+  std::string xml = scene("navigation", false);
+  const std::string geom = "<geom type=\"box\" pos=\"" + std::to_string(block.x()) + " " +
+                           std::to_string(block.y()) + " " + std::to_string(block.z()) +
+                           "\" size=\"0.5 0.5 0.5\" rgba=\"1 1 1 1\"/>\n    <body name=\"robot\"";
+  xml.replace(xml.find("<body name=\"robot\""), std::string("<body name=\"robot\"").size(), geom);
+  auto m = load_inline(xml);
+  DataPtr d(mj_makeData(m.get()));
+  auto place = [&](double x, double y) {
+    d->qpos[0] = x;
+    d->qpos[1] = y;
+    mj_kinematics(m.get(), d.get());
+  };
+  auto hidden = [&](const mjvCamera& cam) {
+    const int body = mj_name2id(m.get(), mjOBJ_BODY, "robot");
+    const double ca = cam.azimuth * M_PI / 180, ce = cam.elevation * M_PI / 180;
+    const mjtNum dir[3] = {-std::cos(ce) * std::cos(ca), -std::cos(ce) * std::sin(ca),
+                           -std::sin(ce)};
+    int g = -1;
+    const mjtNum hit = mj_ray(m.get(), d.get(), d->xpos + 3 * body, dir, nullptr, 1, body, &g);
+    return hit >= 0 && hit <= cam.distance;
+  };
+  place(1, 4);
+  mjvCamera cam = make_camera(m.get(), d.get(), CameraPreset::Follow, 4.0 / 3.0);
+  ASSERT_EQ(cam.type, mjCAMERA_TRACKING);
+  ASSERT_DOUBLE_EQ(cam.azimuth, 60);
+  ASSERT_DOUBLE_EQ(cam.elevation, -65);
+  FollowView follow;
+  EXPECT_FALSE(follow.update(m.get(), d.get(), cam));  // in sight: left alone
+
+  place(6, 3);
+  ASSERT_TRUE(hidden(cam)) << "the block should hide the robot from the first view";
+  // Hidden for fewer frames than the threshold, then seen again: no turn, and the count restarts.
+  for (int i = 0; i + 1 < FollowView::kBlockedFrames; ++i)
+    EXPECT_FALSE(follow.update(m.get(), d.get(), cam));
+  place(1, 4);
+  EXPECT_FALSE(follow.update(m.get(), d.get(), cam));
+  place(6, 3);
+  for (int i = 0; i + 1 < FollowView::kBlockedFrames; ++i)
+    EXPECT_FALSE(follow.update(m.get(), d.get(), cam));
+  EXPECT_DOUBLE_EQ(cam.azimuth, 60);
+  EXPECT_DOUBLE_EQ(cam.elevation, -65);
+
+  // The threshold's frame turns it to a clear view one candidate step away (45° round or a
+  // change of elevation), which it then keeps.
+  EXPECT_TRUE(follow.update(m.get(), d.get(), cam));
+  EXPECT_FALSE(hidden(cam)) << cam.azimuth << ", " << cam.elevation;
+  const double turn = std::hypot(std::remainder(cam.azimuth - 60, 360.0), cam.elevation + 65);
+  EXPECT_GT(turn, 0);
+  EXPECT_LE(turn, 45.0 + 1e-9);
+  const double az = cam.azimuth, el = cam.elevation;
+  for (int i = 0; i < 2 * FollowView::kBlockedFrames; ++i)
+    EXPECT_FALSE(follow.update(m.get(), d.get(), cam));
+  EXPECT_DOUBLE_EQ(cam.azimuth, az);
+  EXPECT_DOUBLE_EQ(cam.elevation, el);
+
+  // A camera that tracks nothing is never turned.
+  mjvCamera top = make_camera(m.get(), d.get(), CameraPreset::TopDown, 4.0 / 3.0);
+  const mjvCamera before = top;
+  for (int i = 0; i < 2 * FollowView::kBlockedFrames; ++i)
+    EXPECT_FALSE(follow.update(m.get(), d.get(), top));
+  EXPECT_EQ(top.azimuth, before.azimuth);
 }
 
 }  // namespace

@@ -29,6 +29,19 @@ constexpr char kWorld[] = R"(
   </worldbody>
 </mujoco>)";
 
+// An empty scene of the test world with room for `max_geoms` decor geoms, freed on scope exit.
+struct DecorScene {
+  testing::ModelPtr m = load_inline(kWorld);
+  mjvScene scn;
+  explicit DecorScene(int max_geoms) {
+    mjv_defaultScene(&scn);
+    mjv_makeScene(m.get(), &scn, max_geoms);
+  }
+  ~DecorScene() { mjv_freeScene(&scn); }
+  DecorScene(const DecorScene&) = delete;
+  DecorScene& operator=(const DecorScene&) = delete;
+};
+
 struct OverlayFrame : ::testing::Test {
   testing::ModelPtr m = load_inline(kWorld);
   DataPtr d{mj_makeData(m.get())};
@@ -130,22 +143,17 @@ TEST_F(OverlayFrame, StatusLineIsDrawnAtTheTopLeft) {
 }
 
 TEST(Overlay, StopsWhenTheSceneIsFull) {
-  auto m = load_inline(kWorld);
-  mjvScene scn;
-  mjv_defaultScene(&scn);
-  mjv_makeScene(m.get(), &scn, 10);
+  DecorScene decor(10);
+  mjvScene& scn = decor.scn;
   OverlayData o;
   o.particles.assign(50, Eigen::Vector3d::Zero());
   EXPECT_EQ(add_overlay(scn, o), 10);
   EXPECT_EQ(scn.ngeom, 10);
-  mjv_freeScene(&scn);
 }
 
 TEST(Overlay, DrawsTheHeaviestParticlesWhenCapped) {
-  auto m = load_inline(kWorld);
-  mjvScene scn;
-  mjv_defaultScene(&scn);
-  mjv_makeScene(m.get(), &scn, 100);
+  DecorScene decor(100);
+  mjvScene& scn = decor.scn;
   OverlayData o;
   for (int i = 0; i < 10; ++i) {
     o.particles.emplace_back(i, 0, 0);
@@ -156,16 +164,13 @@ TEST(Overlay, DrawsTheHeaviestParticlesWhenCapped) {
   ASSERT_EQ(add_overlay(scn, o, style), 2);
   EXPECT_FLOAT_EQ(scn.geoms[0].pos[0], 3);
   EXPECT_FLOAT_EQ(scn.geoms[1].pos[0], 8);
-  mjv_freeScene(&scn);
 }
 
 // The target belief's glyph is an ellipsoid with the spread as half-axes, and is left out (the
 // particles show the belief) when it would cover more than style.max_glyph.
 TEST(Overlay, TargetGlyphIsSizedByTheBeliefAndNeverHidesTheMap) {
-  auto m = load_inline(kWorld);
-  mjvScene scn;
-  mjv_defaultScene(&scn);
-  mjv_makeScene(m.get(), &scn, 100);
+  DecorScene decor(100);
+  mjvScene& scn = decor.scn;
   OverlayData o;
   o.target_belief = Eigen::Vector3d(5, 3, 1);
   o.target_spread = Eigen::Vector3d(0.6, 0.9, 0.3);
@@ -180,15 +185,41 @@ TEST(Overlay, TargetGlyphIsSizedByTheBeliefAndNeverHidesTheMap) {
   o.target_spread = Eigen::Vector3d(13, 12, 3);  // spread over the whole arena
   ASSERT_EQ(add_overlay(scn, o, style), 1);      // the centre alone
   EXPECT_LT(scn.geoms[0].size[0], 0.5f);
-  mjv_freeScene(&scn);
+}
+
+// With robot_halo set, each robot (the first point of its plan) gets a sphere of that radius
+// times the scale and a line down to the floor; without it, neither.
+TEST(Overlay, RobotHaloMarksEachRobotWithALineToTheFloor) {
+  DecorScene decor(100);
+  mjvScene& scn = decor.scn;
+  OverlayData o;
+  o.plans = {{{1, 1, 2}}, {{5, 6, 3}}};  // two robots at their places, no moves left
+  OverlayStyle style;
+  style.scale = 2;
+  EXPECT_EQ(add_overlay(scn, o, style), 0);
+  scn.ngeom = 0;
+  style.robot_halo = 0.25;
+  ASSERT_EQ(add_overlay(scn, o, style), 4);
+  for (int r = 0; r < 2; ++r) {
+    const mjvGeom& sphere = scn.geoms[2 * r];
+    const mjvGeom& line = scn.geoms[2 * r + 1];
+    EXPECT_EQ(sphere.type, mjGEOM_SPHERE);
+    EXPECT_FLOAT_EQ(sphere.size[0], 0.5f);
+    EXPECT_FLOAT_EQ(sphere.pos[0], float(o.plans[r][0].x()));
+    EXPECT_FLOAT_EQ(sphere.pos[1], float(o.plans[r][0].y()));
+    EXPECT_FLOAT_EQ(sphere.pos[2], float(o.plans[r][0].z()));
+    EXPECT_EQ(line.type, mjGEOM_CAPSULE);
+    // A vertical connector centred halfway down, half as long as the robot is high.
+    EXPECT_FLOAT_EQ(line.pos[0], float(o.plans[r][0].x()));
+    EXPECT_FLOAT_EQ(line.pos[2], float(o.plans[r][0].z() / 2));
+    EXPECT_FLOAT_EQ(line.size[2], float(o.plans[r][0].z() / 2));
+  }
 }
 
 // Opaque particles go to the renderer's one-call batch, translucent ones stay scene geoms.
 TEST(Overlay, OpaqueParticlesAreBatchedTranslucentOnesAreGeoms) {
-  auto m = load_inline(kWorld);
-  mjvScene scn;
-  mjv_defaultScene(&scn);
-  mjv_makeScene(m.get(), &scn, 100);
+  DecorScene decor(100);
+  mjvScene& scn = decor.scn;
   OverlayData o;
   for (int i = 0; i < 5; ++i) o.particles.emplace_back(i, 1, 0.5);
   std::vector<BoxMarker> batch;
@@ -203,7 +234,6 @@ TEST(Overlay, OpaqueParticlesAreBatchedTranslucentOnesAreGeoms) {
   EXPECT_EQ(add_overlay(scn, o, style, &batch), 5);
   EXPECT_EQ(scn.ngeom, 5);
   EXPECT_TRUE(batch.empty());
-  mjv_freeScene(&scn);
 }
 
 // `fast` draws no skybox: where nothing is, the frame shows the sky gradient, not black.

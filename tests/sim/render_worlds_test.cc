@@ -9,6 +9,7 @@
 #include "render_test_util.h"
 #include "sim/render/camera.h"
 #include "sim/render/offscreen.h"
+#include "sim/render/recorder.h"
 #include "sim/scenarios/scenario.h"
 #include "sim/world/world.h"
 
@@ -143,6 +144,27 @@ TEST_P(RenderedWorld, RobotAndGoalShowTheirColoursWhereTheyProject) {
       EXPECT_TRUE(goal_seen) << "goal off-frame";
     }
   }
+}
+
+// Robots get a marker where the frame would show them as specks (Drone Tag's drones in the
+// wide view, the maze's robot from the top), and none where they read well.
+TEST(RobotHalo, MarksRobotsOnlyWhereTheyAreTooSmallToSee) {
+  auto halo = [](const std::string& world, CameraPreset preset) {
+    const std::string path = std::string(ROPRAS3_SOURCE_DIR) + "/worlds/" + world + ".xml";
+    auto m = testing::load_file(path);
+    DataPtr d(mj_makeData(m.get()));
+    if (m->nkey > 0) mj_resetDataKeyframe(m.get(), d.get(), 0);
+    mj_forward(m.get(), d.get());
+    if (preset == CameraPreset::Auto)
+      preset = scenarios::camera_for(world::World::load(path).scene(), CameraPreset::Auto);
+    return robot_halo(m.get(), d.get(), make_camera(m.get(), d.get(), preset, 4.0 / 3.0));
+  };
+  EXPECT_GT(halo("maze2d", CameraPreset::TopDown), 0);
+  // The wide view's far half is small: larger markers there than from straight above.
+  EXPECT_GT(halo("dronetag", CameraPreset::Auto), halo("maze2d", CameraPreset::TopDown));
+  EXPECT_EQ(halo("maze2d", CameraPreset::Follow), 0);
+  EXPECT_EQ(halo("random3d_1", CameraPreset::Auto), 0);  // follows the robot
+  EXPECT_EQ(halo("lightdark", CameraPreset::Auto), 0);   // an 8 m box: the robot reads well
 }
 
 INSTANTIATE_TEST_SUITE_P(Render, RenderedWorld, ::testing::ValuesIn(committed_worlds()),

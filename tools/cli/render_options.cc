@@ -19,8 +19,8 @@ void add_record_flags(CLI::App& cmd, RecordFlags& f, bool with_fps) {
         ->capture_default_str()
         ->check(number_in(1, 240));
   cmd.add_option("--camera", f.camera,
-                 "auto (by world: top for Maze2D/Light-Dark, follow for Random3D, wide for "
-                 "Drone Tag), top, follow, wide or free")
+                 "auto (by world: top for Light-Dark, follow for Maze2D and Random3D, wide "
+                 "for Drone Tag), top, follow, wide or free")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "top", "follow", "wide", "free"}));
   cmd.add_option("--quality", f.quality,
