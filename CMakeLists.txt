@@ -58,7 +58,8 @@ if(ROPRAS3_SANITIZE)
   target_link_options(ropras3_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# Where the committed worlds and models live, so tests and the CLI find them from any folder.
+# Where the committed worlds and models live, so tests and the CLI find them from any folder
+# (sim::world::source_tree()).
 set(ROPRAS3_SOURCE_DIR ${CMAKE_SOURCE_DIR})
 
 add_subdirectory(planner)

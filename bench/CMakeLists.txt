@@ -7,7 +7,6 @@ foreach(src ${bench_sources})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE ropras3_sim benchmark::benchmark ${OMPL_LIBRARIES} fcl ropras3_options)
   target_include_directories(${name} PRIVATE ${OMPL_INCLUDE_DIRS})
-  target_compile_definitions(${name} PRIVATE ROPRAS3_SOURCE_DIR="${ROPRAS3_SOURCE_DIR}")
 endforeach()
 # bench_motion's synthetic problems are the motion tests' seeded scenes: the one place scenes
 # are built in code (tests/planner/scene_builder.h) serves the benchmark too.

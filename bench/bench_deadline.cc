@@ -25,6 +25,7 @@
 #include "sim/experiment/world_planning.h"
 #include "sim/scenarios/scenario.h"
 #include "sim/world/world.h"
+#include "sim/world/world_files.h"
 
 namespace {
 namespace ex = ropras3::sim::experiment;
@@ -87,7 +88,7 @@ int main(int argc, char** argv) {
       "median | p95 | p99 | max | SBMP stopped | worst call: sims, SBMP calls |\n");
   fmt::print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
   for (const std::string& name : worlds) {
-    const auto world = ropras3::sim::world::World::load(std::string(ROPRAS3_SOURCE_DIR) +
+    const auto world = ropras3::sim::world::World::load(ropras3::sim::world::source_tree() +
                                                         "/worlds/" + name + ".xml");
     const ex::WorldPlanning planning(world);
     const double b = budget > 0 ? budget : ropras3::sim::scenarios::plan_seconds(world);

@@ -32,6 +32,7 @@
 #include "bench/bench_motion_problems.h"
 #include "planner/cpu_clock.h"
 #include "planner/motion/scalar_checker.h"
+#include "sim/world/world_files.h"
 
 namespace bench {
 namespace {
@@ -321,7 +322,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> filters;
   std::set<std::string> pairings(kPairings.begin(), kPairings.end());
   bool checks = true;
-  std::string world_dir = std::string(ROPRAS3_SOURCE_DIR) + "/worlds";
+  std::string world_dir = ropras3::sim::world::source_tree() + "/worlds";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--worlds" && i + 1 < argc) {

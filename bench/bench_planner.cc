@@ -17,6 +17,7 @@
 #include "sim/physics/environment.h"
 #include "sim/scenarios/scenario.h"
 #include "sim/world/world.h"
+#include "sim/world/world_files.h"
 
 namespace ropras3::bench {
 namespace {
@@ -28,8 +29,8 @@ namespace sim = ropras3::sim;
 // (drawn by its scenario: Light-Dark's layout is drawn per episode).
 struct Setup {
   explicit Setup(const std::string& name)
-      : world(
-            sim::world::World::load(std::string(ROPRAS3_SOURCE_DIR) + "/worlds/" + name + ".xml")),
+      : world(sim::world::World::load(ropras3::sim::world::source_tree() + "/worlds/" + name +
+                                      ".xml")),
         planning(world),
         scene(draw(world)),
         seconds(sim::scenarios::plan_seconds(world)) {}

@@ -13,6 +13,7 @@
 #include "sim/render/recorder.h"
 #include "sim/scenarios/scenario.h"
 #include "sim/world/world.h"
+#include "sim/world/world_files.h"
 
 namespace ropras3::bench {
 namespace {
@@ -124,7 +125,8 @@ void record_second(benchmark::State& state, const std::string& path, bool record
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;
   std::vector<std::string> worlds;
-  for (const auto& e : fs::directory_iterator(fs::path(ROPRAS3_SOURCE_DIR) / "worlds"))
+  for (const auto& e :
+       fs::directory_iterator(fs::path(ropras3::sim::world::source_tree()) / "worlds"))
     if (e.path().extension() == ".xml") worlds.push_back(e.path().string());
   std::sort(worlds.begin(), worlds.end());
   for (const std::string& w : worlds) {

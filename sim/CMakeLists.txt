@@ -7,4 +7,7 @@ target_include_directories(ropras3_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(ropras3_sim
   PUBLIC ropras3_planner mujoco::mujoco nlohmann_json::nlohmann_json
   PRIVATE Boost::headers PkgConfig::OSMESA assimp::assimp tinyxml2::tinyxml2 PNG::PNG TBB::tbb Threads::Threads)
-target_compile_definitions(ropras3_sim PUBLIC ROPRAS3_SOURCE_DIR="${ROPRAS3_SOURCE_DIR}")
+# The source tree's folder goes into one object alone (world::source_tree()): a definition on
+# every object would make each clone's objects differ and defeat the compiler cache.
+set_source_files_properties(world/world_files.cc PROPERTIES
+  COMPILE_DEFINITIONS "ROPRAS3_SOURCE_DIR=\"${ROPRAS3_SOURCE_DIR}\"")

@@ -11,7 +11,6 @@ function(ropras3_test_program name folder libs label cost)
   add_executable(${name} ${srcs})
   target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gmock ropras3_options)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE ROPRAS3_SOURCE_DIR="${ROPRAS3_SOURCE_DIR}")
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} COST ${cost} DISCOVERY_TIMEOUT 60)
 endfunction()
 

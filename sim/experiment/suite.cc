@@ -21,7 +21,7 @@ using nlohmann::json;
 namespace {
 
 fs::path suites_dir() {
-  return fs::path(ROPRAS3_SOURCE_DIR) / "bench" / "suites";
+  return fs::path(ropras3::sim::world::source_tree()) / "bench" / "suites";
 }
 
 // Errors a suite file can cause: "FILE: FIELD: what".

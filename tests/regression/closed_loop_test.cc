@@ -11,6 +11,7 @@
 #include <string>
 
 #include "sim/experiment/batch.h"
+#include "sim/world/world_files.h"
 
 namespace ropras3::sim::experiment {
 namespace {
@@ -30,7 +31,7 @@ struct Gate {
 // that runs them, only on their seeds.
 void run_gate(const Gate& g) {
   BatchSettings b;
-  b.world = std::string(ROPRAS3_SOURCE_DIR) + "/worlds/" + g.world + ".xml";
+  b.world = ropras3::sim::world::source_tree() + "/worlds/" + g.world + ".xml";
   b.episode.planner = "rop";
   b.episode.budget = planner::solvers::Budget::sims(g.sims);
   b.episode.particles = g.particles;

@@ -14,6 +14,7 @@
 #include "planner/scenarios/dronetag_rules.h"
 #include "sim/experiment/episode.h"
 #include "sim/scenarios/scenario.h"
+#include "sim/world/world_files.h"
 
 namespace ropras3::sim::physics {
 namespace {
@@ -24,7 +25,7 @@ namespace pomdp = planner::pomdp;
 constexpr double kTolerance = 0.05;
 
 std::string world_path(const std::string& name) {
-  return std::string(ROPRAS3_SOURCE_DIR) + "/worlds/" + name + ".xml";
+  return ropras3::sim::world::source_tree() + "/worlds/" + name + ".xml";
 }
 
 // Membership by MuJoCo's own site geometry (site_xpos, site_xmat, site_size from mjData).

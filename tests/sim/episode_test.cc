@@ -10,6 +10,7 @@
 
 #include "sim/experiment/batch.h"
 #include "sim/experiment/results.h"
+#include "sim/world/world_files.h"
 #include "world_test_util.h"
 
 namespace ropras3::sim::experiment {
@@ -18,7 +19,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 std::string world_path(const std::string& name) {
-  return std::string(ROPRAS3_SOURCE_DIR) + "/worlds/" + name + ".xml";
+  return ropras3::sim::world::source_tree() + "/worlds/" + name + ".xml";
 }
 
 EpisodeSettings small(int sims) {

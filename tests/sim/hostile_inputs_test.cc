@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/world/world_files.h"
 #include "world_test_util.h"
 
 namespace ropras3 {
@@ -111,9 +112,9 @@ const std::string kNoRobotWithKeyframe = R"(<mujoco>
 // The committed Drone Tag world, its includes made absolute so it loads from the case's
 // folder, with `spawns` (sites) added.
 std::string drone_world(const std::string& spawns) {
-  std::ifstream in(std::string(ROPRAS3_SOURCE_DIR) + "/worlds/dronetag.xml");
+  std::ifstream in(ropras3::sim::world::source_tree() + "/worlds/dronetag.xml");
   std::string xml(std::istreambuf_iterator<char>(in), {});
-  const std::string models = std::string(ROPRAS3_SOURCE_DIR) + "/models";
+  const std::string models = ropras3::sim::world::source_tree() + "/models";
   for (std::size_t at; (at = xml.find("../models")) != std::string::npos;)
     xml.replace(at, 9, models);
   const std::size_t floor = xml.find(R"(<geom name="floor")");

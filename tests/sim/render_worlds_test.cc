@@ -12,6 +12,7 @@
 #include "sim/render/recorder.h"
 #include "sim/scenarios/scenario.h"
 #include "sim/world/world.h"
+#include "sim/world/world_files.h"
 
 namespace ropras3::sim::render {
 namespace {
@@ -23,7 +24,8 @@ using testing::DataPtr;
 
 std::vector<std::string> committed_worlds() {
   std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(fs::path(ROPRAS3_SOURCE_DIR) / "worlds"))
+  for (const auto& e :
+       fs::directory_iterator(fs::path(ropras3::sim::world::source_tree()) / "worlds"))
     if (e.path().extension() == ".xml") out.push_back(e.path().string());
   std::sort(out.begin(), out.end());
   return out;
@@ -150,7 +152,7 @@ TEST_P(RenderedWorld, RobotAndGoalShowTheirColoursWhereTheyProject) {
 // wide view, the maze's robot from the top), and none where they read well.
 TEST(RobotHalo, MarksRobotsOnlyWhereTheyAreTooSmallToSee) {
   auto halo = [](const std::string& world, CameraPreset preset) {
-    const std::string path = std::string(ROPRAS3_SOURCE_DIR) + "/worlds/" + world + ".xml";
+    const std::string path = ropras3::sim::world::source_tree() + "/worlds/" + world + ".xml";
     auto m = testing::load_file(path);
     DataPtr d(mj_makeData(m.get()));
     if (m->nkey > 0) mj_resetDataKeyframe(m.get(), d.get(), 0);

@@ -8,10 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "sim/world/world_files.h"
+
 namespace ropras3::sim::testing {
 
 inline std::string world_path(const std::string& name) {
-  return std::string(ROPRAS3_SOURCE_DIR) + "/worlds/" + name + ".xml";
+  return ropras3::sim::world::source_tree() + "/worlds/" + name + ".xml";
 }
 
 inline const std::vector<std::string>& committed_worlds() {

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "sim/world/world.h"
+#include "sim/world/world_files.h"
 
 namespace ropras3::sim::worldgen {
 namespace {
@@ -32,8 +33,8 @@ TEST(Random3dGenerator, WrittenWorldLoadsWithTheRequestedCounts) {
   spec.seed = 3;
   // Written beside the repository's models so the relative include resolves.
   const auto file = std::filesystem::temp_directory_path() / "ropras3_random3d_gen_test.xml";
-  const auto rel = std::filesystem::relative(std::filesystem::path(ROPRAS3_SOURCE_DIR) / "models",
-                                             file.parent_path());
+  const auto rel = std::filesystem::relative(
+      std::filesystem::path(ropras3::sim::world::source_tree()) / "models", file.parent_path());
   std::ofstream(file) << generate_random3d(spec, rel.string());
   const world::World w = world::World::load(file.string());
   EXPECT_EQ(w.scene().obstacle_count(), 125u);  // + floor and four walls

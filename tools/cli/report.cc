@@ -19,6 +19,7 @@
 #include "sim/experiment/paired.h"
 #include "sim/experiment/results.h"
 #include "sim/experiment/run_identity.h"
+#include "sim/world/world_files.h"
 #include "tools/cli/commands.h"
 
 extern char** environ;
@@ -43,7 +44,8 @@ void plot(const std::vector<nlohmann::json>& records, const std::vector<std::str
     if (!out) throw std::runtime_error(fmt::format("--plot {}: cannot write {}", dir, csv));
   }
   const std::string script =
-      (fs::path(ROPRAS3_SOURCE_DIR) / "tools" / "plot" / "report_plots.py").string();
+      (fs::path(ropras3::sim::world::source_tree()) / "tools" / "plot" / "report_plots.py")
+          .string();
   // Debian's python3 (the one python3-matplotlib is for), ahead of any other on PATH (pyenv).
   std::error_code exists_ec;
   const std::string python =

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "sim/world/world_files.h"
 #include "sim/worldgen/worldgen.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/validators.h"
@@ -27,7 +28,7 @@ void ensure_parent(const fs::path& out) {
 void run_random3d(const GenArgs& a) {
   const fs::path out = fs::absolute(a.out);
   ensure_parent(out);
-  const fs::path models = fs::path(ROPRAS3_SOURCE_DIR) / "models";
+  const fs::path models = fs::path(ropras3::sim::world::source_tree()) / "models";
   // A relative include keeps committed worlds relocatable with the repository.
   const fs::path rel = fs::relative(models, out.parent_path());
   sim::worldgen::Random3dSpec spec = a.spec;

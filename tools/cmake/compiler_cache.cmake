@@ -4,7 +4,9 @@
 # sources are unchanged between two runs; with ccache (a Debian package, in tools/setup.sh) an
 # unchanged object is taken from the cache instead of compiled again. Paths are made relative
 # to the repository root and the build folder is left out of the hash, so a clone anywhere on
-# the machine reuses what another clone compiled. Debug information may then name the other
+# the machine reuses what another clone compiled (the source folder's name is compiled into one
+# object alone, sim/world/world_files.cc: a clone's second build took 115 of 118 objects from
+# the cache). Debug information may then name the other
 # clone's folder; pass -DROPRAS3_CCACHE=OFF for a build whose debug paths must be exact.
 # A launcher set by the user (CMAKE_CXX_COMPILER_LAUNCHER, also from the environment) wins.
 option(ROPRAS3_CCACHE "Compile through ccache when it is installed" ON)
