@@ -67,10 +67,14 @@ void render_frame(OffscreenRenderer& renderer, const mjModel* model, mjData* dat
 // Frames are drawn and sent to the sink on a thread of the recorder's own, from copies of the
 // captured states (as a replay draws them), so the episode runs on while a frame renders and
 // ffmpeg encodes in its own process. The episode waits only when `kQueueDepth` frames are
-// waiting to be drawn. The model must not change until finish() (or destruction) returns.
+// waiting to be drawn: deep enough for a whole macro action's frames (a Maze2D macro action at
+// the paper's 1 s is about 120), so they are drawn while the next plan is made rather than
+// holding the planner up (the first five plans of a Maze2D episode with --video took 12.1 s of
+// wall time with 8, 9.2 s with 512, against 5.2 s without video), at most a few tens of MB of
+// queued overlays. The model must not change until finish() (or destruction) returns.
 class Recorder {
  public:
-  static constexpr std::size_t kQueueDepth = 8;
+  static constexpr std::size_t kQueueDepth = 512;
   // `data` frames the camera (the world's extent, the robot's start). start_time is the
   // simulated time of the first sub-step (frames follow from it at options.fps).
   Recorder(const mjModel* model, const mjData* data, const RecordOptions& options,
