@@ -33,21 +33,17 @@ struct Grow {
   }
 };
 
-int tracked_body(const mjModel* m) {
-  for (const char* name : {"robot", "drone0"}) {
-    const int id = mj_name2id(m, mjOBJ_BODY, name);
-    if (id >= 0) return id;
-  }
-  return -1;
-}
-
 // The follow camera's candidate views, (azimuth, elevation) in degrees: steep first (to see down
 // between Random3D's blocks), eight directions round the robot at each elevation.
-std::vector<std::pair<double, double>> follow_views() {
-  std::vector<std::pair<double, double>> v;
-  for (double elevation : {-65.0, -80.0, -50.0})
-    for (int k = 0; k < 8; ++k) v.emplace_back(60.0 + 45.0 * k, elevation);
-  return v;
+// Made once: FollowView::update walks them on frames where the robot is hidden.
+const std::vector<std::pair<double, double>>& follow_views() {
+  static const std::vector<std::pair<double, double>> views = [] {
+    std::vector<std::pair<double, double>> v;
+    for (double elevation : {-65.0, -80.0, -50.0})
+      for (int k = 0; k < 8; ++k) v.emplace_back(60.0 + 45.0 * k, elevation);
+    return v;
+  }();
+  return views;
 }
 
 // Whether a ray from the body's centre to a camera at (azimuth, elevation, distance) meets no
@@ -79,6 +75,14 @@ double fovy_rad(const mjModel* m) {
 }
 
 }  // namespace
+
+int tracked_body(const mjModel* m) {
+  for (const char* name : {"robot", "drone0"}) {
+    const int id = mj_name2id(m, mjOBJ_BODY, name);
+    if (id >= 0) return id;
+  }
+  return -1;
+}
 
 CameraPreset parse_camera_preset(const std::string& name) {
   if (name == "auto") return CameraPreset::Auto;

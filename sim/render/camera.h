@@ -28,6 +28,10 @@ struct Extent {
 };
 Extent world_extent(const mjModel* model, const mjData* data);
 
+// The body the follow camera tracks and robot markers measure: "robot", else "drone0"; -1 when
+// the world has neither.
+int tracked_body(const mjModel* model);
+
 // An mjvCamera set up for one preset. `aspect` is width / height of the image, so the
 // top-down view can fit the whole map. Follow tracks the body `robot` (or `drone0`); a
 // world without one falls back to Wide. Auto is resolved by the caller, who knows the world's

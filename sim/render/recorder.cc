@@ -58,9 +58,7 @@ double overlay_scale(const mjModel* model, const mjData* data) {
 
 double robot_halo(const mjModel* model, const mjData* data, const mjvCamera& camera) {
   if (camera.type == mjCAMERA_TRACKING) return 0;
-  int body = -1;
-  for (const char* name : {"robot", "drone0"})
-    if (body < 0) body = mj_name2id(model, mjOBJ_BODY, name);
+  const int body = tracked_body(model);
   if (body < 0) return 0;
   double size = 0;
   for (int g = 0; g < model->ngeom; ++g)
