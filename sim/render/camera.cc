@@ -74,6 +74,46 @@ double fovy_rad(const mjModel* m) {
   return m->vis.global.fovy * M_PI / 180.0;
 }
 
+// Where the corners of a box land in the picture of a free camera at `azimuth`, `elevation`
+// (degrees, the camera's axes as mjv_updateCamera sets them) looking at `lookat` from
+// `distance`: the bounds of their horizontal and vertical image-plane coordinates over depth (so
+// a corner is in the frame when |x| <= tan_half * aspect and |y| <= tan_half); nullopt when a
+// corner is behind the camera.
+struct CornerSpread {
+  double x_lo, x_hi, y_lo, y_hi;
+};
+std::optional<CornerSpread> corner_spread(const Eigen::Vector3d& lookat, double azimuth,
+                                          double elevation, double distance, const Extent& box) {
+  const double az = azimuth * M_PI / 180.0, el = elevation * M_PI / 180.0;
+  const Eigen::Vector3d forward(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                                std::sin(el));
+  const Eigen::Vector3d up(-std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az),
+                           std::cos(el));
+  const Eigen::Vector3d right = forward.cross(up);
+  const Eigen::Vector3d eye = lookat - distance * forward;
+  CornerSpread s{1e300, -1e300, 1e300, -1e300};
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d corner((k & 1 ? box.hi : box.lo).x(), (k & 2 ? box.hi : box.lo).y(),
+                                 (k & 4 ? box.hi : box.lo).z());
+    const Eigen::Vector3d v = corner - eye;
+    const double depth = v.dot(forward);
+    if (depth <= 1e-6) return std::nullopt;
+    const double x = v.dot(right) / depth, y = v.dot(up) / depth;
+    s = {std::min(s.x_lo, x), std::max(s.x_hi, x), std::min(s.y_lo, y), std::max(s.y_hi, y)};
+  }
+  return s;
+}
+
+// Bisection for the smallest x in [lo, hi] with pred(x) true, pred false below it and true above.
+template <class Pred>
+double smallest_true(double lo, double hi, Pred pred) {
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (pred(mid) ? hi : lo) = mid;
+  }
+  return hi;
+}
+
 }  // namespace
 
 int tracked_body(const mjModel* m) {
@@ -200,14 +240,36 @@ mjvCamera make_camera(const mjModel* m, const mjData* d, CameraPreset preset, do
       break;
     }
     case CameraPreset::Wide: {
+      // From the south at 60 degrees down, as near as the whole world allows: the world's
+      // centre moved along the ground so that as much of the picture is left above the world as
+      // below it (its near edge looks larger than its far one), then the nearest distance at
+      // which every corner of its extent is in the frame; twice, as each step moves the other.
       cam.type = mjCAMERA_FREE;
-      cam.lookat[0] = e.center().x();
-      cam.lookat[1] = e.center().y();
-      cam.lookat[2] = e.lo.z();
       cam.azimuth = 90;
       cam.elevation = -60;
-      const double radius = std::hypot(half.x(), half.y());
-      cam.distance = 0.8 * radius / tan_half;
+      constexpr double kFill = 0.96;
+      const double az = cam.azimuth * M_PI / 180.0;
+      const Eigen::Vector3d along(std::cos(az), std::sin(az), 0.0);
+      const Eigen::Vector3d centre(e.center().x(), e.center().y(), e.lo.z());
+      const double size = std::max((e.hi - e.lo).norm(), 1e-3);
+      const auto spread = [&](double shift, double distance) {
+        return corner_spread(centre + shift * along, cam.azimuth, cam.elevation, distance, e);
+      };
+      double shift = 0, distance = 2 * size / tan_half;
+      for (int pass = 0; pass < 3; ++pass) {
+        // Moving the point looked at further away moves the world down the picture.
+        shift = smallest_true(-size, size, [&](double s) {
+          const auto c = spread(s, distance);
+          return !c || c->y_hi + c->y_lo <= 0;
+        });
+        distance = smallest_true(0, 100 * size / tan_half, [&](double dist) {
+          const auto c = spread(shift, dist);
+          return c && std::max(-c->x_lo, c->x_hi) <= kFill * tan_half * aspect &&
+                 std::max(-c->y_lo, c->y_hi) <= kFill * tan_half;
+        });
+      }
+      for (int k = 0; k < 3; ++k) cam.lookat[k] = (centre + shift * along)[k];
+      cam.distance = distance;
       break;
     }
     default:

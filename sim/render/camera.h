@@ -2,7 +2,8 @@
 //
 // A preset is chosen by a flag, or for `auto` by the world's scenario (sim/scenarios/:
 // top-down over Light-Dark, an angled view following the robot in Maze2D and Random3D, which
-// turns when a block hides the robot, a wide view over the Drone Tag arena).
+// turns when a block hides the robot, a wide view over the Drone Tag arena, framed as tightly
+// as the whole arena allows and centred).
 #pragma once
 
 #include <mujoco/mujoco.h>

@@ -67,6 +67,14 @@ std::vector<std::size_t> chosen_particles(const OverlayData& o, int max_count) {
 
 }  // namespace
 
+int add_halo(mjvScene& scene, const Eigen::Vector3d& at, const OverlayStyle& style,
+             const float rgba[4]) {
+  const double k = style.scale;
+  if (!marker(scene, mjGEOM_SPHERE, at, style.robot_halo * k, rgba)) return 0;
+  if (!connect(scene, at, {at.x(), at.y(), 0.0}, 0.4 * style.plan_width * k, rgba)) return 1;
+  return at.z() * at.z() < 1e-12 ? 1 : 2;
+}
+
 void weight_color(double relative, float rgba[4]) {
   const float t = float(std::clamp(relative, 0.0, 1.0));
   // Blue → magenta → red: stays distinct from the floor, the green goal and the orange robot.
@@ -126,9 +134,8 @@ int add_overlay(mjvScene& scene, const OverlayData& o, const OverlayStyle& style
     const float halo_rgba[4] = {1.0f, 0.5f, 0.05f, 1.0f};
     for (const std::vector<Eigen::Vector3d>& plan : o.plans) {
       if (plan.empty()) continue;
-      const Eigen::Vector3d& at = plan.front();
-      if (!marker(scene, mjGEOM_SPHERE, at, style.robot_halo * k, halo_rgba) ||
-          !connect(scene, at, {at.x(), at.y(), 0.0}, 0.4 * style.plan_width * k, halo_rgba))
+      const int wanted = plan.front().z() * plan.front().z() < 1e-12 ? 1 : 2;  // no line at z = 0
+      if (add_halo(scene, plan.front(), style, halo_rgba) < wanted)
         return in_batch + scene.ngeom - before;
     }
   }

@@ -75,6 +75,12 @@ struct OverlayStyle {
 int add_overlay(mjvScene& scene, const OverlayData& overlay, const OverlayStyle& style = {},
                 std::vector<BoxMarker>* batch = nullptr);
 
+// A halo of radius style.robot_halo × style.scale at `at`, in `rgba`, with a line down to the
+// floor (z = 0) that shows its height: what add_overlay gives each robot, for anything else as
+// small in the frame (Drone Tag's target). Returns the geoms added (fewer when the scene fills).
+int add_halo(mjvScene& scene, const Eigen::Vector3d& at, const OverlayStyle& style,
+             const float rgba[4]);
+
 // The status line as drawn: "step 12   reward -1.2   rop   running".
 std::string status_line(const OverlayData& overlay);
 

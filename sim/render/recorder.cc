@@ -15,9 +15,10 @@ using DataPtr = std::unique_ptr<mjData, void (*)(mjData*)>;
 struct Framing {
   mjvCamera camera;
   OverlayStyle style;
+  std::optional<InsetMap> inset;
 };
 Framing frame_world(const mjModel* model, const TraceFrame& state, const RecordOptions& o,
-                    const OffscreenRenderer& renderer) {
+                    OffscreenRenderer& renderer) {
   DataPtr data(mj_makeData(model), mj_deleteData);
   restore_state(model, data.get(), state);
   // With overlays the status band takes the top of the frame: frame the world below it.
@@ -29,7 +30,30 @@ Framing frame_world(const mjModel* model, const TraceFrame& state, const RecordO
   const Extent e = world_extent(model, data.get());
   f.style.max_glyph =
       std::min(f.style.max_glyph, std::max(e.hi.x() - e.lo.x(), e.hi.y() - e.lo.y()) / 8.0);
+  // The follow view shows the robot's surroundings, not where in the world they are.
+  if (o.overlays && o.inset_share > 0 && f.camera.type == mjCAMERA_TRACKING)
+    f.inset = make_inset_map(renderer, model, data.get(), tracked_body(model),
+                             int(o.inset_share * o.width), int(o.inset_share * o.height));
   return f;
+}
+
+// Drone Tag's target is as small in the frame as its drones: where they get halos it gets one
+// too, in its own colour. It is a body of the world (mocap "target"), not part of the overlay, so
+// it comes from the state drawn.
+void add_target_halo(mjvScene& scene, const mjModel* model, const mjData* data,
+                     const OverlayStyle& style) {
+  const int body = mj_name2id(model, mjOBJ_BODY, "target");
+  if (body < 0) return;
+  float rgba[4] = {0.1f, 0.9f, 0.2f, 1.0f};
+  for (int g = 0; g < model->ngeom; ++g)
+    if (model->geom_bodyid[g] == body) {
+      std::copy_n(model->geom_rgba + 4 * g, 3, rgba);
+      break;
+    }
+  add_halo(
+      scene,
+      Eigen::Vector3d(data->xpos[3 * body], data->xpos[3 * body + 1], data->xpos[3 * body + 2]),
+      style, rgba);
 }
 
 }  // namespace
@@ -73,10 +97,18 @@ double robot_halo(const mjModel* model, const mjData* data, const mjvCamera& cam
 
 void render_frame(OffscreenRenderer& renderer, const mjModel* model, mjData* data,
                   mjvCamera& camera, const OverlayData* overlay, const OverlayStyle& style,
-                  Image& out) {
+                  Image& out, const InsetMap* inset) {
   renderer.update_scene(model, data, camera);
   if (overlay) add_overlay(renderer.scene(), *overlay, style, &renderer.markers());
+  if (overlay && style.robot_halo > 0) add_target_halo(renderer.scene(), model, data, style);
   renderer.draw(out, overlay ? status_line(*overlay) : std::string(), overlay != nullptr);
+  if (inset) {
+    std::optional<Eigen::Vector3d> robot;
+    if (const int body = tracked_body(model); body >= 0)
+      robot =
+          Eigen::Vector3d(data->xpos[3 * body], data->xpos[3 * body + 1], data->xpos[3 * body + 2]);
+    draw_inset(out, *inset, overlay, robot);
+  }
 }
 
 Recorder::Recorder(const mjModel* model, const mjData* data, const RecordOptions& options,
@@ -93,9 +125,10 @@ Recorder::Recorder(const mjModel* model, const mjData* data, const RecordOptions
   trace_.site_pos.assign(model->site_pos, model->site_pos + 3 * model->nsite);
   trace_.site_size.assign(model->site_size, model->site_size + 3 * model->nsite);
   trace_.site_rgba.assign(model->site_rgba, model->site_rgba + 4 * model->nsite);
-  const Framing f = frame_world(model, trace_.initial, options_, renderer_);
+  Framing f = frame_world(model, trace_.initial, options_, renderer_);
   camera_ = f.camera;
   options_.style = f.style;
+  inset_ = std::move(f.inset);
   // The GL context moves to the drawing thread: an OSMesa context is current on one thread.
   renderer_.release();
   drawer_ = std::thread([this] { draw_frames(); });
@@ -162,7 +195,7 @@ void Recorder::draw_frames() {
         restore_state(model_, data.get(), job.state);
         follow_.update(model_, data.get(), camera_);
         render_frame(renderer_, model_, data.get(), camera_, job.overlay ? &*job.overlay : nullptr,
-                     options_.style, frame);
+                     options_.style, frame, inset_ ? &*inset_ : nullptr);
       }
       if (frame.rgb.empty()) continue;  // a repeat before any frame: nothing to repeat
       sink_->write(frame);
@@ -228,7 +261,8 @@ int replay(const mjModel* model, const EpisodeTrace& trace, const RecordOptions&
     }
     const OverlayData* o =
         options.overlays && f.overlay >= 0 ? &trace.overlays[f.overlay] : nullptr;
-    render_frame(renderer, model, data.get(), framing.camera, o, style, frame);
+    render_frame(renderer, model, data.get(), framing.camera, o, style, frame,
+                 framing.inset ? &*framing.inset : nullptr);
     sink.write(frame);
     if (progress) progress(sink.frames(), int(trace.frames.size()));
   }

@@ -18,6 +18,7 @@
 
 #include "sim/render/camera.h"
 #include "sim/render/frame_clock.h"
+#include "sim/render/inset_map.h"
 #include "sim/render/offscreen.h"
 #include "sim/render/overlay.h"
 #include "sim/render/trace.h"
@@ -42,6 +43,10 @@ struct RecordOptions {
   OverlayStyle style;  // style.scale <= 0: chosen from the world's size
   // How long the episode's last frame (its outcome) stays on screen: hold() repeats it.
   double hold_seconds = 2.0;
+  // With overlays and a camera that follows the robot: a map of the whole world from above in
+  // the bottom right corner (inset_map.h), at most this share of the frame's width and height,
+  // with the robot, its plan and its belief on it. 0: none.
+  double inset_share = 0.3;
 };
 
 // The sink `options` asks for: PNGs when frames_dir is set, else the MP4; throws
@@ -58,11 +63,12 @@ double overlay_scale(const mjModel* model, const mjData* data);
 // view (Drone Tag's wide one); else 0.
 double robot_halo(const mjModel* model, const mjData* data, const mjvCamera& camera);
 
-// Renders one frame: the world as `camera` sees it, the overlay, and the status line (in a
-// band above the world, so it covers none of it).
+// Renders one frame: the world as `camera` sees it, the overlay, the status line (in a
+// band above the world, so it covers none of it), and the inset map when given, with the
+// tracked body (tracked_body()) where `data` has it.
 void render_frame(OffscreenRenderer& renderer, const mjModel* model, mjData* data,
                   mjvCamera& camera, const OverlayData* overlay, const OverlayStyle& style,
-                  Image& out);
+                  Image& out, const InsetMap* inset = nullptr);
 
 // Frames are drawn and sent to the sink on a thread of the recorder's own, from copies of the
 // captured states (as a replay draws them), so the episode runs on while a frame renders and
@@ -118,7 +124,8 @@ class Recorder {
   const mjModel* model_;
   OffscreenRenderer renderer_;
   mjvCamera camera_;
-  FollowView follow_;  // turns camera_ when the robot is hidden (drawing thread only)
+  std::optional<InsetMap> inset_;  // set when options ask for it and the camera follows
+  FollowView follow_;              // turns camera_ when the robot is hidden (drawing thread only)
   FrameClock clock_;
   std::unique_ptr<FrameSink> sink_;
   EpisodeTrace trace_;  // kept always: a few hundred bytes per frame

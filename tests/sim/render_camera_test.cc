@@ -121,6 +121,40 @@ TEST(TopDown, WholeFloorFitsInTheFrame) {
   EXPECT_GT(lo->y(), hi->y());
 }
 
+// The wide view (Drone Tag's) frames the whole world as tightly as the frame allows and centres
+// it: before, a square arena filled half the frame's width with sky above it.
+TEST(Wide, FramesTheWholeWorldTightlyAndCentred) {
+  for (const double aspect : {4.0 / 3.0, 16.0 / 9.0}) {
+    auto m = load_inline(scene("dronetag", true));
+    DataPtr d(mj_makeData(m.get()));
+    mj_forward(m.get(), d.get());
+    const int h = 240, w = int(std::lround(h * aspect));
+    OffscreenRenderer r(m.get(), w, h);
+    mjvCamera cam = make_camera(m.get(), d.get(), CameraPreset::Wide, double(w) / h);
+    r.update_scene(m.get(), d.get(), cam);
+    const Extent e = world_extent(m.get(), d.get());
+    Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3d corner((k & 1 ? e.hi : e.lo).x(), (k & 2 ? e.hi : e.lo).y(),
+                                   (k & 4 ? e.hi : e.lo).z());
+      const auto p = project(r.scene(), w, h, corner);
+      ASSERT_TRUE(p) << "corner behind the camera: " << corner.transpose();
+      lo = lo.cwiseMin(*p);
+      hi = hi.cwiseMax(*p);
+    }
+    SCOPED_TRACE("aspect " + std::to_string(aspect));
+    EXPECT_GE(lo.x(), 0);
+    EXPECT_GE(lo.y(), 0);
+    EXPECT_LE(hi.x(), w);
+    EXPECT_LE(hi.y(), h);
+    // Tight: the world spans nearly all of the frame's width or of its height.
+    EXPECT_GT(std::max((hi.x() - lo.x()) / w, (hi.y() - lo.y()) / h), 0.93);
+    // Centred: as much room above it as below, and left as right.
+    EXPECT_NEAR(lo.y(), h - hi.y(), 0.03 * h);
+    EXPECT_NEAR(lo.x(), w - hi.x(), 0.03 * w);
+  }
+}
+
 // The follow camera turns when a block comes between it and the robot, to the clear view
 // nearest the one it had, only after kBlockedFrames hidden frames in a row, and never while
 // the robot is in sight.

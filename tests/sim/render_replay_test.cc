@@ -13,17 +13,7 @@ namespace {
 
 using testing::DataPtr;
 using testing::load_inline;
-
-// Keeps every frame in memory.
-class MemorySink final : public FrameSink {
- public:
-  void write(const Image& frame) override { images.push_back(frame); }
-  void finish() override { finished = true; }
-  int frames() const override { return int(images.size()); }
-  std::string describe() const override { return "memory"; }
-  std::vector<Image> images;
-  bool finished = false;
-};
+using testing::MemorySink;
 
 constexpr char kWorld[] = R"(
 <mujoco>

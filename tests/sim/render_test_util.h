@@ -6,12 +6,15 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "sim/render/offscreen.h"
+#include "sim/render/video.h"
 #include "sim/world/mujoco_errors.h"
 
 namespace ropras3::sim::testing {
@@ -70,6 +73,26 @@ inline double window_diff(const render::Image& a, const render::Image& b, int x,
       n += 3;
     }
   return n ? sum / n : 0;
+}
+
+// A frame sink that keeps every frame in memory.
+class MemorySink final : public render::FrameSink {
+ public:
+  void write(const render::Image& frame) override { images.push_back(frame); }
+  void finish() override { finished = true; }
+  int frames() const override { return int(images.size()); }
+  std::string describe() const override { return "memory"; }
+  std::vector<render::Image> images;
+  bool finished = false;
+};
+
+// A width × height image with every byte `value`.
+inline render::Image blank_image(int width, int height, std::uint8_t value = 0) {
+  render::Image img;
+  img.width = width;
+  img.height = height;
+  img.rgb.assign(std::size_t(width) * height * 3, value);
+  return img;
 }
 
 }  // namespace ropras3::sim::testing

@@ -169,6 +169,35 @@ TEST(RobotHalo, MarksRobotsOnlyWhereTheyAreTooSmallToSee) {
   EXPECT_EQ(halo("lightdark", CameraPreset::Auto), 0);   // an 8 m box: the robot reads well
 }
 
+// Drone Tag's target is a few pixels across in the wide view, like the drones: where they get
+// halos it gets one in its own colour (green), and without halos it stays as small as it is.
+TEST(RobotHalo, MarksDroneTagsTargetToo) {
+  const std::string path = ropras3::sim::world::source_tree() + "/worlds/dronetag.xml";
+  auto m = testing::load_file(path);
+  DataPtr d(mj_makeData(m.get()));
+  if (m->nkey > 0) mj_resetDataKeyframe(m.get(), d.get(), 0);
+  mj_forward(m.get(), d.get());
+  const int target = mj_name2id(m.get(), mjOBJ_BODY, "target");
+  ASSERT_GE(target, 0);
+  const int w = 320, h = 240;
+  OffscreenRenderer renderer(m.get(), w, h);
+  mjvCamera camera = make_camera(m.get(), d.get(), CameraPreset::Wide, double(w) / h);
+  OverlayData overlay;  // no plans: the drones get no halos, only the target is marked
+  OverlayStyle style;
+  style.scale = overlay_scale(m.get(), d.get());
+  const auto green_pixels = [&](double halo) {
+    style.robot_halo = halo;
+    Image img;
+    render_frame(renderer, m.get(), d.get(), camera, &overlay, style, img);
+    int n = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) n += chroma_at(img, x, y)[1] > 0.5;
+    return n;
+  };
+  const int plain = green_pixels(0), marked = green_pixels(robot_halo(m.get(), d.get(), camera));
+  EXPECT_GT(marked, plain + 20) << plain << " green pixels without the halo, " << marked << " with";
+}
+
 INSTANTIATE_TEST_SUITE_P(Render, RenderedWorld, ::testing::ValuesIn(committed_worlds()),
                          [](const auto& p) {
                            std::string n = fs::path(p.param).stem().string();

@@ -34,6 +34,9 @@ void add_record_flags(CLI::App& cmd, RecordFlags& f, bool with_fps) {
   cmd.add_flag(
       "--no-overlays", [&o](std::int64_t) { o.overlays = false; },
       "draw only the world: no belief, plan, readings or status line");
+  cmd.add_flag(
+      "--no-inset", [&o](std::int64_t) { o.inset_share = 0; },
+      "no map of the whole world in the corner of a follow camera's frames");
   cmd.add_option("--frames", o.frames_dir, "write numbered PNG frames into DIR instead of a video");
 }
 
