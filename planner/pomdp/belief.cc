@@ -105,6 +105,25 @@ double ParticleBelief::effective_sample_size() const {
   return s2 > 0 ? 1.0 / s2 : 0.0;
 }
 
+double loss_probability(const Model& model, const ParticleBelief& belief,
+                        std::span<const Move> moves, Rng& rng) {
+  const std::size_t n = std::size_t(model.robots());
+  if (n == 0 || moves.size() % n != 0)
+    throw std::invalid_argument("loss_probability: moves must be whole joint actions");
+  double p = 0;
+  for (std::size_t i = 0; i < belief.size(); ++i) {
+    State s = belief.particle(i);
+    for (std::size_t k = 0; k < moves.size() && !s.terminal; k += n) {
+      const Step step = model.step(s, moves.subspan(k, n), rng);
+      // Below the step's own cost: a penalty, not the horizon's end (which costs one step).
+      if (step.next.terminal && step.reward < model.params().step_reward - 1e-9)
+        p += belief.weight(i);
+      s = step.next;
+    }
+  }
+  return p;
+}
+
 double normalized_entropy(const Model& model, std::span<const State> particles,
                           std::span<const double> weights, double cell) {
   const std::size_t n = particles.size();

@@ -80,6 +80,14 @@ class ParticleBelief {
   std::vector<double> cdf_;
 };
 
+// The belief's probability that the joint primitive actions `moves` (robots() moves each, in
+// order) end the episode with a loss (a terminal step rewarded below the step reward: a danger
+// zone, not the horizon's end), estimated by running every particle through them once with
+// `rng`'s draws (slips included). What an executor checks before each move of a macro action
+// planned for an older belief (sim/experiment/episode.cc's replan_risk).
+double loss_probability(const Model& model, const ParticleBelief& belief,
+                        std::span<const Move> moves, Rng& rng);
+
 // The normalised entropy of a particle set with the given weights (empty weights: equal),
 // as ParticleBelief::normalized_entropy; used for the particles of tree nodes too.
 double normalized_entropy(const Model& model, std::span<const State> particles,

@@ -67,6 +67,7 @@ static EpisodeRecord episode_body(const world::World& world, const WorldPlanning
   planner::Rng root(seed);
   planner::Rng world_rng = root.split(), agent_rng = root.split(), plan_seeds = root.split();
   planner::Rng record_rng = root.split();
+  planner::Rng risk_rng = root.split();  // after the others: adding it moved none of their draws
 
   const scenarios::Scenario& scenario = scenarios::of(world);
   physics::Environment env(world, scenario, settings.settle);
@@ -102,6 +103,10 @@ static EpisodeRecord episode_body(const world::World& world, const WorldPlanning
   record.replan_on_reading = settings.replan_on_reading >= 0
                                  ? settings.replan_on_reading != 0
                                  : scene.params.extra_or("replan_on_reading", 1, 0, 1, true) != 0;
+  record.replan_risk = scene.params.extra_or("replan_risk", 0, 0, 1, false);
+  // How many of the macro action's remaining moves the risk check looks at: 1 the next move
+  // alone, 0 all of them.
+  const int risk_steps = int(scene.params.extra_or("replan_risk_steps", 0, 0, 1e6, true));
 
   const solvers::Budget budget = settings.budget.seconds > 0 || settings.budget.simulations > 0
                                      ? settings.budget
@@ -117,8 +122,18 @@ static EpisodeRecord episode_body(const world::World& world, const WorldPlanning
     if (plan.action.steps() == 0)
       throw std::logic_error(solver->name() + " returned an empty macro action");
     for (int k = 0; k < plan.action.steps() && !terminal && record.steps < record.max_steps; ++k) {
+      const int left = plan.action.steps() - k;
+      const int risk_lookahead = risk_steps > 0 ? std::min(risk_steps, left) : left;
       const std::span<const planner::Move> joint(&plan.action.moves[std::size_t(k) * n],
                                                  std::size_t(n));
+      if (k > 0 && record.replan_risk > 0 &&
+          pomdp::loss_probability(model, belief,
+                                  std::span<const planner::Move>(plan.action.moves)
+                                      .subspan(std::size_t(k) * n, std::size_t(risk_lookahead) * n),
+                                  risk_rng) > record.replan_risk) {
+        ++record.risk_replans;
+        break;
+      }
       StepRecord step;
       step.t = record.steps;
       if (k == 0) step.plan = PlanRecord{plan.action, plan.stats};

@@ -9,6 +9,12 @@
 // macro action was chosen for a belief the agent no longer holds. Drone Tag sets it to 0: its
 // run is 40 planning calls of macro actions, and with the target in range every step brings a
 // reading, so replanning on readings would spend the calls one step at a time.
+// With the world's `replan_risk` ρ > 0 (a <custom> entry or `--set replan_risk=ρ`; default 0,
+// off) the agent also replans before any move after a macro action's first when its belief
+// gives that move a probability above ρ of ending in a loss (a danger zone;
+// pomdp::loss_probability): the macro action was chosen for an older belief, and walking on
+// into danger under a belief that now sees it is what the maze's failures from the northern
+// spawn did.
 //
 // Everything is recorded per step (true state, commanded and actual moves, observation,
 // reward, belief summary with a sample of particles, planner statistics), so an episode can be

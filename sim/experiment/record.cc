@@ -99,6 +99,8 @@ json to_json(const EpisodeRecord& e) {
   record["max_plans"] = e.max_plans;
   record["max_steps"] = e.max_steps;
   record["replan_on_reading"] = e.replan_on_reading;
+  record["replan_risk"] = e.replan_risk;
+  record["risk_replans"] = e.risk_replans;
   record["outcome"] = e.outcome;
   record["success"] = e.success;
   record["total_reward"] = e.total_reward;

@@ -66,6 +66,8 @@ struct EpisodeRecord {
   int max_plans = 0;
   int max_steps = 0;
   bool replan_on_reading = true;  // the rule the episode ran under (episode.h)
+  double replan_risk = 0;         // the world's replan_risk the episode ran under (episode.h)
+  int risk_replans = 0;           // macro actions cut short by it
   std::string outcome;
   bool success = false;
   double total_reward = 0;

@@ -21,6 +21,8 @@ void check_planning_entries(const world::World& world, const WorldPlanning& plan
     (void)scenarios::plan_seconds(world);
     (void)p.extra_or("max_plans", 0, 0, 1e9, true);
     (void)p.extra_or("replan_on_reading", 1, 0, 1, true);
+    (void)p.extra_or("replan_risk", 0, 0, 1, false);
+    (void)p.extra_or("replan_risk_steps", 0, 0, 1e6, true);
     // A scene as an episode draws it (Light-Dark's layout is drawn per episode), from a seed
     // of its own: no episode's draws are touched.
     planner::Rng rng(1);

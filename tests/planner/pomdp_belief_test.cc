@@ -126,5 +126,48 @@ TEST(ParticleBelief, EntropyAndSummary) {
   EXPECT_NEAR(c.summary(m).mean.y(), 7.5, 0.1);
 }
 
+// The executor's risk check (replan_risk): the share of the belief whose next move ends in a
+// danger zone, slips included, and never the horizon's end, which is no penalty.
+TEST(LossProbability, IsTheBeliefsShareOfMovesIntoDanger) {
+  Scene scene = testing::small_maze();  // danger over x in [11.4, 14.6], y in [5.4, 10.6]
+  const Move east = 0;
+  const std::span<const Move> joint(&east, 1);
+  for (const double slip : {0.0, 0.2}) {
+    scene.params.slip_prob = slip;
+    const NavigationModel m(scene, testing::box_free_space(scene));
+    std::vector<State> ps(1000, at(11, 8));  // one step west of the zone
+    ps.insert(ps.end(), 3000, at(3, 3));     // far from it
+    const ParticleBelief b(ps);
+    Rng rng(3);
+    // A slip turns the move north or south, along the zone's west edge and not into it.
+    EXPECT_NEAR(loss_probability(m, b, joint, rng), 0.25 * (1 - slip), 0.02) << "slip " << slip;
+  }
+  const NavigationModel m(scene, testing::box_free_space(scene));
+  Rng rng(4);
+  EXPECT_EQ(loss_probability(m, ParticleBelief(std::vector<State>(50, at(3, 3))), joint, rng), 0);
+  // The last step of the horizon ends the episode at the step's own cost: not a loss.
+  State last = at(3, 3);
+  last.t = scene.params.max_steps - 1;
+  ASSERT_TRUE(m.step(last, joint, rng).next.terminal);
+  EXPECT_EQ(loss_probability(m, ParticleBelief(std::vector<State>(50, last)), joint, rng), 0);
+}
+
+// Over several moves the risks add up along each particle's own path: east, then south twice
+// from just north of the zone's corner enters it on the second move, not the first.
+TEST(LossProbability, CountsEveryMoveOfTheSequence) {
+  Scene scene = testing::small_maze();  // danger over x in [11.4, 14.6], y in [5.4, 10.6]
+  scene.params.slip_prob = 0.0;
+  const NavigationModel m(scene, testing::box_free_space(scene));
+  const std::vector<Move> path = {Move(0), Move(3), Move(3)};  // E, S, S
+  const ParticleBelief b(std::vector<State>(100, at(11, 11)));
+  Rng rng(5);
+  EXPECT_EQ(loss_probability(m, b, std::span<const Move>(path).first(1), rng), 0);
+  EXPECT_DOUBLE_EQ(loss_probability(m, b, path, rng), 1.0);
+  // A particle counts once, though it would stay in the zone for the third move.
+  std::vector<State> ps(100, at(11, 11));
+  ps.insert(ps.end(), 100, at(3, 3));
+  EXPECT_DOUBLE_EQ(loss_probability(m, ParticleBelief(ps), path, rng), 0.5);
+}
+
 }  // namespace
 }  // namespace ropras3::planner::pomdp
