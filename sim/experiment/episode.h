@@ -11,10 +11,10 @@
 // reading, so replanning on readings would spend the calls one step at a time.
 // With the world's `replan_risk` ρ > 0 (a <custom> entry or `--set replan_risk=ρ`; default 0,
 // off) the agent also replans before any move after a macro action's first when its belief
-// gives that move a probability above ρ of ending in a loss (a danger zone;
-// pomdp::loss_probability): the macro action was chosen for an older belief, and walking on
-// into danger under a belief that now sees it is what the maze's failures from the northern
-// spawn did.
+// gives the rest of the macro action (`replan_risk_steps` moves of it, when > 0) a probability
+// above ρ of ending in a loss (a danger zone; pomdp::loss_probability): the macro action was
+// chosen for an older belief. Measured in planner/README.md: it seldom fires, because the
+// danger zones the maze's agent enters are ones its belief does not see coming.
 //
 // Everything is recorded per step (true state, commanded and actual moves, observation,
 // reward, belief summary with a sample of particles, planner statistics), so an episode can be
