@@ -80,8 +80,8 @@ InsetMap make_inset_map(OffscreenRenderer& renderer, const mjModel* model, mjDat
   // the map is exact; taller things, nearer the camera, look a little larger).
   const Extent e = world_extent(model, data);
   const double z = hidden >= 0 ? data->xpos[3 * hidden + 2] : e.lo.z();
-  const auto at = [&](double x, double y, double z) {
-    return renderer.pixel(Eigen::Vector3d(x, y, z), false).value_or(Eigen::Vector2d::Zero());
+  const auto at = [&](double px, double py, double pz) {
+    return renderer.pixel(Eigen::Vector3d(px, py, pz), false).value_or(Eigen::Vector2d::Zero());
   };
   const Eigen::Vector2d c0 = at(e.lo.x(), e.hi.y(), z);  // top left
   const Eigen::Vector2d c1 = at(e.hi.x(), e.lo.y(), z);  // bottom right

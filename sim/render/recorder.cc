@@ -24,7 +24,7 @@ Framing frame_world(const mjModel* model, const TraceFrame& state, const RecordO
   // With overlays the status band takes the top of the frame: frame the world below it.
   const int scene_height = o.height - (o.overlays ? renderer.status_bar_height() : 0);
   Framing f{make_camera(model, data.get(), o.camera, double(o.width) / scene_height, o.focus),
-            o.style};
+            o.style, std::nullopt};
   if (!(f.style.scale > 0)) f.style.scale = overlay_scale(model, data.get());
   if (!(f.style.robot_halo > 0)) f.style.robot_halo = robot_halo(model, data.get(), f.camera);
   const Extent e = world_extent(model, data.get());
