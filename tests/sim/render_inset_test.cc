@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <utility>
 
 #include "render_test_util.h"
 #include "sim/render/inset_map.h"
@@ -151,13 +152,19 @@ std::vector<Image> record(const mjModel* m, RecordOptions o) {
   return frames->images;
 }
 
+// The same recording under `camera`, with the inset map and with it switched off.
+std::pair<std::vector<Image>, std::vector<Image>> record_with_and_without(const mjModel* m,
+                                                                          CameraPreset camera) {
+  RecordOptions with;
+  with.camera = camera;
+  RecordOptions without = with;
+  without.inset_share = 0;
+  return {record(m, with), record(m, without)};
+}
+
 TEST(Recorder, DrawsTheInsetMapOnlyUnderAFollowCamera) {
   auto m = load_inline(kWorld);
-  RecordOptions follow;
-  follow.camera = CameraPreset::Follow;
-  RecordOptions follow_plain = follow;
-  follow_plain.inset_share = 0;
-  const auto with = record(m.get(), follow), without = record(m.get(), follow_plain);
+  const auto [with, without] = record_with_and_without(m.get(), CameraPreset::Follow);
   ASSERT_EQ(with.size(), without.size());
   ASSERT_GE(with.size(), 3u);
   // The corner holds the map (its light border at least); the rest of the frame is as without.
@@ -177,11 +184,7 @@ TEST(Recorder, DrawsTheInsetMapOnlyUnderAFollowCamera) {
   EXPECT_FALSE(with.front().rgb == with.back().rgb);
 
   // A view from above already is a map: no inset there.
-  RecordOptions top;
-  top.camera = CameraPreset::TopDown;
-  RecordOptions top_plain = top;
-  top_plain.inset_share = 0;
-  const auto top_with = record(m.get(), top), top_without = record(m.get(), top_plain);
+  const auto [top_with, top_without] = record_with_and_without(m.get(), CameraPreset::TopDown);
   ASSERT_EQ(top_with.size(), top_without.size());
   for (std::size_t f = 0; f < top_with.size(); ++f)
     EXPECT_TRUE(top_with[f].rgb == top_without[f].rgb) << "frame " << f;
