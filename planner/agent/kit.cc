@@ -75,6 +75,7 @@ solvers::SolverOptions PlannerKit::default_options() const {
   o.widening = p.extra_or("progressive_widening", o.widening ? 1 : 0, 0, 1, true) != 0;
   o.macro_from_history =
       p.extra_or("macro_from_history", o.macro_from_history ? 1 : 0, 0, 1, true) != 0;
+  o.contact_macro_prob = p.extra_or("contact_macros", o.contact_macro_prob, 0, 1);
   return o;
 }
 

@@ -7,8 +7,12 @@
 namespace ropras3::planner::solvers {
 
 MacroSampler::MacroSampler(const pomdp::Model& model, const heuristics::TargetSampler& targets,
-                           PlanFn sbmp, int max_steps)
-    : model_(model), targets_(targets), sbmp_(std::move(sbmp)), max_steps_(max_steps) {}
+                           PlanFn sbmp, int max_steps, double contact_prob)
+    : model_(model),
+      targets_(targets),
+      sbmp_(std::move(sbmp)),
+      max_steps_(max_steps),
+      contact_prob_(contact_prob) {}
 
 MacroAction MacroSampler::random_primitive(Rng& rng) const {
   MacroAction a;
@@ -18,8 +22,19 @@ MacroAction MacroSampler::random_primitive(Rng& rng) const {
   return a;
 }
 
+MacroAction MacroSampler::contact_move(Rng& rng) const {
+  const MacroAction once = random_primitive(rng);
+  MacroAction a;
+  a.robots = once.robots;
+  for (int k = 0; k < max_steps_; ++k)
+    a.moves.insert(a.moves.end(), once.moves.begin(), once.moves.end());
+  return a;
+}
+
 MacroAction MacroSampler::sample(const pomdp::State& s, double entropy, Rng& rng, PlanStats& stats,
                                  const Deadline& deadline) const {
+  // No draw at all when off, so the default's episodes are those of a build without the option.
+  if (contact_prob_ > 0 && rng.bernoulli(contact_prob_)) return contact_move(rng);
   const int n = model_.robots();
   std::vector<Eigen::Vector3d> goals;
   targets_.sample(s, entropy, rng, goals);

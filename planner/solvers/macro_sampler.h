@@ -7,6 +7,10 @@
 // (the vocabulary has no "stay"). An SBMP failure, or a path of no moves (the robot already at
 // its target: not a failure), gives that robot one random primitive move instead, so every
 // call returns a usable macro action.
+//
+// With contact_prob > 0 (SolverOptions::contact_macro_prob), a proposal is instead, with that
+// probability, a contact move: each robot repeats one uniformly drawn cardinal move for
+// max_steps, which ends against a wall for every particle that has one that near.
 #pragma once
 
 #include <vector>
@@ -20,19 +24,22 @@ namespace ropras3::planner::solvers {
 class MacroSampler {
  public:
   MacroSampler(const pomdp::Model& model, const heuristics::TargetSampler& targets, PlanFn sbmp,
-               int max_steps);
+               int max_steps, double contact_prob = 0);
   // Every SBMP query is given `deadline` (the planning call's); one it stops counts as a failure
   // and in stats.sbmp_stopped. The solvers decide whether to sample at all past it.
   MacroAction sample(const pomdp::State& s, double entropy, Rng& rng, PlanStats& stats,
                      const Deadline& deadline) const;
   // A joint action of one random primitive move per robot.
   MacroAction random_primitive(Rng& rng) const;
+  // A joint action of one random cardinal move per robot, each repeated max_steps times.
+  MacroAction contact_move(Rng& rng) const;
 
  private:
   const pomdp::Model& model_;
   const heuristics::TargetSampler& targets_;
   PlanFn sbmp_;
   int max_steps_;
+  double contact_prob_;
 };
 
 }  // namespace ropras3::planner::solvers

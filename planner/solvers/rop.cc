@@ -32,7 +32,8 @@ RefSolver::RefSolver(const SolverContext& context, const SolverOptions& options,
   if (reference_ == Reference::Sbmp) {
     if (!context_.sbmp || !context_.targets)
       throw std::invalid_argument("rop: the context needs an SBMP and a sampling heuristic");
-    sampler_.emplace(*context_.model, *context_.targets, context_.sbmp, options_.max_macro_steps);
+    sampler_.emplace(*context_.model, *context_.targets, context_.sbmp, options_.max_macro_steps,
+                     options_.contact_macro_prob);
   }
   if (!(options_.eta > 0)) throw std::invalid_argument("solver: eta must be positive");
 }

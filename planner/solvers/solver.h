@@ -109,6 +109,13 @@ struct SolverOptions {
   // split belief looks as good as a known one. True: from another draw of the history's
   // particles (the belief at the root), so what the tree proposes depends on the history alone.
   bool macro_from_history = false;
+  // ROP-RaS3: the share of macro-action proposals that are contact moves instead of SBMP paths:
+  // every robot repeats one cardinal move (drawn uniformly) for max_macro_steps. A path ends at
+  // a free target fitted to one particle, so the reference policy never asks for what localises
+  // a belief a few cells wide where no landmark is: pushing against a wall until every particle
+  // has stopped at it (moves into walls are blocked alike in the model and in physics). Ours,
+  // not in the paper; 0 (the default) proposes SBMP paths alone, as Algorithm 2 does.
+  double contact_macro_prob = 0;
 };
 
 // What a solver plans with: all shared, read-only, and outliving the solver.

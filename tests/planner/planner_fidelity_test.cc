@@ -178,6 +178,42 @@ TEST(PlannerFidelity, StartAtTheTargetIsSolvedNotAFailure) {
   EXPECT_EQ(stats.sbmp_failures, 0);
 }
 
+// Contact moves (SolverOptions::contact_macro_prob): a proposal that repeats one cardinal move
+// for the whole macro action, which ends every particle that has a wall that near against it,
+// so a belief spread along the wall's normal comes out of it at one cell.
+TEST(PlannerFidelity, ContactMovesPushEveryParticleAgainstTheWall) {
+  Scene scene = testing::small_maze();
+  scene.params.slip_prob = 0;  // the test is about the walls, not the slips
+  const agent::MotionWiring w = agent::wire_motion(scene);
+  const pomdp::FreeSpace free = testing::box_free_space(scene);
+  const agent::PlannerKit kit(scene, free, w.sbmp);
+  solvers::PlanStats stats;
+  const solvers::MacroSampler sampler(kit.model(), *kit.context().targets, w.sbmp, 10, 1.0);
+  Rng rng(11);
+  const Move east = make_move(0, +1);
+  std::map<int, int> directions;
+  MacroAction push_east;
+  for (int k = 0; k < 40; ++k) {
+    const MacroAction a = sampler.sample(at(4, 3), 0.0, rng, stats, {});
+    ASSERT_EQ(a.steps(), 10);
+    for (const Move m : a.moves) ASSERT_EQ(m, a.moves.front());
+    ++directions[int(a.moves.front())];
+    if (a.moves.front() == east) push_east = a;
+  }
+  EXPECT_EQ(directions.size(), 4u);  // every cardinal move is proposed
+  EXPECT_EQ(stats.sbmp_calls, 0);    // and none of them asks the SBMP
+  // The wall's west face is at x 9.5: particles 1-7 cells from it all end in its cell row's
+  // last cell, x 9.
+  for (const double x : {2.0, 4.0, 6.0, 8.0}) {
+    const pomdp::MacroStep r = kit.model().step_macro(at(x, 3), push_east, rng);
+    EXPECT_DOUBLE_EQ(kit.model().robot_position(r.next, 0).x(), 9.0) << "from x " << x;
+  }
+  // Off (the default), no proposal is a contact move.
+  const solvers::MacroSampler plain(kit.model(), *kit.context().targets, w.sbmp, 10);
+  for (int k = 0; k < 10; ++k) plain.sample(at(4, 3), 0.0, rng, stats, {});
+  EXPECT_EQ(stats.sbmp_calls, 10);
+}
+
 // 5. Algorithm 2 as written: without widening every visit samples the reference policy
 // afresh, so each simulation makes one SBMP call per macro level it passes.
 TEST(PlannerFidelity, WithoutWideningEveryVisitSamplesTheReferencePolicy) {
