@@ -31,10 +31,10 @@ class MacroSampler {
                      const Deadline& deadline) const;
   // A joint action of one random primitive move per robot.
   MacroAction random_primitive(Rng& rng) const;
-  // A joint action of one random cardinal move per robot, each repeated max_steps times.
-  MacroAction contact_move(Rng& rng) const;
 
  private:
+  // A joint action of one random cardinal move per robot, each repeated max_steps times.
+  MacroAction contact_move(Rng& rng) const;
   const pomdp::Model& model_;
   const heuristics::TargetSampler& targets_;
   PlanFn sbmp_;

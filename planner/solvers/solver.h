@@ -111,10 +111,10 @@ struct SolverOptions {
   bool macro_from_history = false;
   // ROP-RaS3: the share of macro-action proposals that are contact moves instead of SBMP paths:
   // every robot repeats one cardinal move (drawn uniformly) for max_macro_steps. A path ends at
-  // a free target fitted to one particle, so the reference policy never asks for what localises
-  // a belief a few cells wide where no landmark is: pushing against a wall until every particle
-  // has stopped at it (moves into walls are blocked alike in the model and in physics). Ours,
-  // not in the paper; 0 (the default) proposes SBMP paths alone, as Algorithm 2 does.
+  // a free target fitted to one particle, so the reference policy asks only by chance for what
+  // localises a belief a few cells wide where no landmark is: pushing against a wall until every
+  // particle has stopped at it (moves into walls are blocked alike in the model and in physics).
+  // Ours, not in the paper; 0 (the default) proposes SBMP paths alone, as Algorithm 2 does.
   double contact_macro_prob = 0;
 };
 
