@@ -240,13 +240,15 @@ mjvCamera make_camera(const mjModel* m, const mjData* d, CameraPreset preset, do
       break;
     }
     case CameraPreset::Wide: {
-      // From the south at 60 degrees down, as near as the whole world allows: the world's
-      // centre moved along the ground so that as much of the picture is left above the world as
-      // below it (its near edge looks larger than its far one), then the nearest distance at
-      // which every corner of its extent is in the frame; twice, as each step moves the other.
+      // From the south at 75 degrees down (steep, so the far half is drawn nearly as large as
+      // the near: at 60 the far edge was three quarters as wide), as near as the whole world
+      // allows: the world's centre moved along the ground so that as much of the picture is
+      // left above the world as below it (its near edge still looks a little larger than its
+      // far one), then the nearest distance at which every corner of its extent is in the
+      // frame; twice, as each step moves the other.
       cam.type = mjCAMERA_FREE;
       cam.azimuth = 90;
-      cam.elevation = -60;
+      cam.elevation = -75;
       constexpr double kFill = 0.96;
       const double az = cam.azimuth * M_PI / 180.0;
       const Eigen::Vector3d along(std::cos(az), std::sin(az), 0.0);

@@ -155,6 +155,29 @@ TEST(Wide, FramesTheWholeWorldTightlyAndCentred) {
   }
 }
 
+// The wide view looks down steeply enough that the arena's far half is not squeezed: its far
+// edge is drawn at least four fifths as wide as its near edge (0.87 at 75 degrees down; at the
+// 60 degrees before, 0.77, and the far half's drones and particles were drawn visibly smaller).
+TEST(Wide, FarEdgeIsNearlyAsWideAsTheNearEdge) {
+  auto m = load_inline(scene("dronetag", true));
+  DataPtr d(mj_makeData(m.get()));
+  mj_forward(m.get(), d.get());
+  const int w = 320, h = 240;
+  OffscreenRenderer r(m.get(), w, h);
+  mjvCamera cam = make_camera(m.get(), d.get(), CameraPreset::Wide, double(w) / h);
+  r.update_scene(m.get(), d.get(), cam);
+  const Extent e = world_extent(m.get(), d.get());
+  auto width_at = [&](double y) {
+    const auto west = project(r.scene(), w, h, Eigen::Vector3d(e.lo.x(), y, e.lo.z()));
+    const auto east = project(r.scene(), w, h, Eigen::Vector3d(e.hi.x(), y, e.lo.z()));
+    EXPECT_TRUE(west && east);
+    return west && east ? east->x() - west->x() : 0.0;
+  };
+  const double near = width_at(e.lo.y()), far = width_at(e.hi.y());
+  EXPECT_GT(near, 0);
+  EXPECT_GE(far / near, 0.8) << "far " << far << " px, near " << near << " px";
+}
+
 // The follow camera turns when a block comes between it and the robot, to the clear view
 // nearest the one it had, only after kBlockedFrames hidden frames in a row, and never while
 // the robot is in sight.
