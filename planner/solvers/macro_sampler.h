@@ -11,8 +11,14 @@
 // With contact_prob > 0 (SolverOptions::contact_macro_prob), a proposal is instead, with that
 // probability, a contact move: each robot repeats one uniformly drawn cardinal move for
 // max_steps, which ends against a wall for every particle that has one that near.
+//
+// aimed_push (SolverOptions::aimed_push_prob) sees a node's particles instead of one: of the
+// cardinal moves it proposes the one that, repeated, narrows the belief most along its own axis
+// (every particle stopped by the same wall), or none where no push does.
 #pragma once
 
+#include <optional>
+#include <span>
 #include <vector>
 
 #include "planner/heuristics/targets.h"
@@ -31,6 +37,14 @@ class MacroSampler {
                      const Deadline& deadline) const;
   // A joint action of one random primitive move per robot.
   MacroAction random_primitive(Rng& rng) const;
+  // From `particles` (draws from a node's belief): the cardinal move that, repeated k <=
+  // max_steps times, narrows the belief's standard deviation along the move's axis the most per
+  // step, to at most half of what it was, with no particle ending in a danger zone on the way;
+  // repeated those k times. None for a robot team, for fewer than kMinPushParticles particles,
+  // or when no move does that (a belief already within a step along the axis, no wall near).
+  // The particles are run through the model, slips included, on `rng`.
+  std::optional<MacroAction> aimed_push(std::span<const pomdp::State> particles, Rng& rng) const;
+  static constexpr std::size_t kMinPushParticles = 16;
 
  private:
   // A joint action of one random cardinal move per robot, each repeated max_steps times.

@@ -67,8 +67,15 @@ int RefSolver::select_action(int h, const pomdp::State& s) {
   } else if (afresh) {
     MacroAction a;
     if (reference_ == Reference::Sbmp) {
-      const double entropy = context_.targets->uses_entropy() ? node_entropy(h) : 0.0;
-      a = sampler_->sample(s, entropy, rng_, stats_, deadline_);
+      std::optional<MacroAction> push;
+      if (options_.aimed_push_prob > 0 && rng_.bernoulli(options_.aimed_push_prob))
+        push = aimed_push(h);
+      if (push) {
+        a = std::move(*push);
+      } else {
+        const double entropy = context_.targets->uses_entropy() ? node_entropy(h) : 0.0;
+        a = sampler_->sample(s, entropy, rng_, stats_, deadline_);
+      }
     } else {
       a = random_primitive(model, rng_);
     }
@@ -88,6 +95,18 @@ int RefSolver::select_action(int h, const pomdp::State& s) {
   for (int a : tree_.history(h).actions)
     if ((u -= tree_.action(a).ref_weight) <= 0) return a;
   return tree_.history(h).actions.back();
+}
+
+std::optional<MacroAction> RefSolver::aimed_push(int h) {
+  // A fixed number of draws from the history's belief (the root's weighted one, a node's kept
+  // particles), so the push's cost does not grow with the node's visits.
+  constexpr std::size_t kDraws = 64;
+  const auto& kept = tree_.history(h).particles;
+  if (h != 0 && kept.size() < MacroSampler::kMinPushParticles) return std::nullopt;
+  push_draws_.clear();
+  for (std::size_t i = 0; i < kDraws; ++i)
+    push_draws_.push_back(h == 0 ? belief_->sample(rng_) : kept[rng_.below(kept.size())]);
+  return sampler_->aimed_push(push_draws_, rng_);
 }
 
 const pomdp::State& RefSolver::macro_start(int h, const pomdp::State& s) {

@@ -12,6 +12,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "planner/solvers/macro_sampler.h"
 #include "planner/solvers/ref_tree.h"
@@ -37,6 +38,8 @@ class RefSolver final : public Solver {
   int select_action(int h, const pomdp::State& s);
   // The state a new macro action is planned from (SolverOptions::macro_from_history).
   const pomdp::State& macro_start(int h, const pomdp::State& s);
+  // An aimed push from history h's belief (SolverOptions::aimed_push_prob), if one narrows it.
+  std::optional<MacroAction> aimed_push(int h);
   double node_entropy(int h);
 
   SolverContext context_;
@@ -51,6 +54,7 @@ class RefSolver final : public Solver {
   PlanStats stats_;
   Deadline deadline_;  // the budget's end (Budget::deadline)
   double root_entropy_ = 0;
+  std::vector<pomdp::State> push_draws_;  // aimed_push's draws, kept to reuse the allocation
 };
 
 }  // namespace ropras3::planner::solvers

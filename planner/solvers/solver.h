@@ -116,6 +116,13 @@ struct SolverOptions {
   // particle has stopped at it (moves into walls are blocked alike in the model and in physics).
   // Ours, not in the paper; 0 (the default) proposes SBMP paths alone, as Algorithm 2 does.
   double contact_macro_prob = 0;
+  // ROP-RaS3: the share of macro-action proposals that are aimed pushes, where the node's belief
+  // allows one (MacroSampler::aimed_push): of the cardinal moves, the one that, repeated, stops
+  // the node's particles against one wall and so narrows the belief along the wall's normal the
+  // most. Unlike a contact move it is fitted to the history's particles, not to one drawn
+  // blindly; where no push narrows the belief the proposal is the SBMP path. Ours, not in the
+  // paper; 0 (the default) proposes SBMP paths alone.
+  double aimed_push_prob = 0;
 };
 
 // What a solver plans with: all shared, read-only, and outliving the solver.

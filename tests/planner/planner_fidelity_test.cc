@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
+#include <span>
 #include <vector>
 
 #include "planner/agent/kit.h"
@@ -16,6 +18,7 @@
 #include "planner/scenarios/navigation_model.h"
 #include "planner/solvers/lattice_planner.h"
 #include "planner/solvers/macro_sampler.h"
+#include "planner/solvers/rop.h"
 #include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner {
@@ -212,6 +215,83 @@ TEST(PlannerFidelity, ContactMovesPushEveryParticleAgainstTheWall) {
   const solvers::MacroSampler plain(kit.model(), *kit.context().targets, w.sbmp, 10);
   for (int k = 0; k < 10; ++k) plain.sample(at(4, 3), 0.0, rng, stats, {});
   EXPECT_EQ(stats.sbmp_calls, 10);
+}
+
+// Aimed pushes (SolverOptions::aimed_push_prob): the push is chosen from the node's particles,
+// not drawn blindly. A belief spread along x in front of the wall's west face (x 9.5) is pushed
+// east for as many steps as its farthest particle needs, and comes out of it in one cell; a
+// belief already in one cell, or too few particles to say, gives none.
+std::vector<pomdp::State> row_of_particles(double x0, double x1, double y) {
+  std::vector<pomdp::State> ps;
+  for (int i = 0; i < 32; ++i) ps.push_back(at(x0 + double(i % int(x1 - x0 + 1)), y));
+  return ps;
+}
+
+TEST(PlannerFidelity, AimedPushStopsTheBeliefAgainstOneWall) {
+  Scene scene = testing::small_maze();
+  scene.params.slip_prob = 0;  // the test is about the walls, not the slips
+  const agent::MotionWiring w = agent::wire_motion(scene);
+  const pomdp::FreeSpace free = testing::box_free_space(scene);
+  const agent::PlannerKit kit(scene, free, w.sbmp);
+  const solvers::MacroSampler sampler(kit.model(), *kit.context().targets, w.sbmp, 10);
+  Rng rng(12);
+  const std::vector<pomdp::State> spread = row_of_particles(2, 8, 3);  // x 2..8 at y 3
+  const std::optional<MacroAction> push = sampler.aimed_push(spread, rng);
+  ASSERT_TRUE(push.has_value());
+  // East: 7 steps bring the westernmost (x 2) to x 9; west would need 8 to the edge.
+  EXPECT_EQ(push->steps(), 7);
+  for (const Move m : push->moves) EXPECT_EQ(m, make_move(0, +1));
+  for (const pomdp::State& s : spread) {
+    const pomdp::MacroStep r = kit.model().step_macro(s, *push, rng);
+    EXPECT_DOUBLE_EQ(kit.model().robot_position(r.next, 0).x(), 9.0);
+  }
+  // Already in one cell: nothing to narrow.
+  EXPECT_FALSE(sampler.aimed_push(std::vector<pomdp::State>(32, at(4, 3)), rng).has_value());
+  // Too few particles to tell a spread from a handful of draws.
+  EXPECT_FALSE(sampler.aimed_push(std::span(spread).first(8), rng).has_value());
+}
+
+// A push is never one that runs part of the belief into a danger zone: spread along y above the
+// danger zone (x 11.4-14.6, y 5.4-10.6), the belief is pushed north, to the world's edge, not
+// south, where the particles that entered the zone would stop counting and the rest would
+// look narrower sooner.
+TEST(PlannerFidelity, AimedPushNeverRunsParticlesIntoDanger) {
+  Scene scene = testing::small_maze();
+  scene.params.slip_prob = 0;
+  const agent::MotionWiring w = agent::wire_motion(scene);
+  const pomdp::FreeSpace free = testing::box_free_space(scene);
+  const agent::PlannerKit kit(scene, free, w.sbmp);
+  const solvers::MacroSampler sampler(kit.model(), *kit.context().targets, w.sbmp, 10);
+  Rng rng(13);
+  std::vector<pomdp::State> column;
+  for (int i = 0; i < 32; ++i) column.push_back(at(13, 11 + i % 7));  // y 11..17 at x 13
+  const std::optional<MacroAction> push = sampler.aimed_push(column, rng);
+  ASSERT_TRUE(push.has_value());
+  for (const Move m : push->moves) EXPECT_EQ(m, make_move(1, +1));
+}
+
+// In the tree: with every proposal an aimed push where one exists, ROP-RaS3's root holds the
+// push, and off (the default) it holds none.
+TEST(PlannerFidelity, AimedPushesAreProposedAtTheRoot) {
+  Scene scene = testing::small_maze();
+  scene.params.slip_prob = 0;
+  const pomdp::FreeSpace free = testing::box_free_space(scene);
+  const agent::PlannerKit kit(scene, free, solvers::lattice_plan_fn(scene, free));
+  const pomdp::ParticleBelief belief(row_of_particles(2, 8, 3));
+  auto is_push_east = [](const MacroAction& a) {
+    return a.steps() == 7 && std::all_of(a.moves.begin(), a.moves.end(),
+                                         [](Move m) { return m == make_move(0, +1); });
+  };
+  for (const double prob : {0.0, 1.0}) {
+    solvers::SolverOptions o = kit.default_options();
+    o.aimed_push_prob = prob;
+    auto solver = kit.make_solver("rop", o);
+    solver->plan(belief, solvers::Budget::sims(200), 3);
+    const auto& tree = dynamic_cast<const solvers::RefSolver&>(*solver).tree();
+    int pushes = 0;
+    for (int a : tree.history(0).actions) pushes += is_push_east(tree.action(a).action);
+    EXPECT_EQ(pushes, prob > 0 ? 1 : 0) << "aimed_push_prob " << prob;
+  }
 }
 
 // 5. Algorithm 2 as written: without widening every visit samples the reference policy
