@@ -6,10 +6,13 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "planner/random.h"
+#include "sim/render/camera.h"
+#include "sim/render/inset_map.h"
 #include "sim/render/recorder.h"
 #include "sim/scenarios/scenario.h"
 #include "sim/world/world.h"
@@ -65,11 +68,16 @@ OverlayData overlay_near_robot(const mjModel* m, const mjData* d) {
 }
 
 // `translucent`: the particles as the renderer drew them before 2026-12-17 (alpha 0.55, so
-// depth-sorted and blended), for a side-by-side figure in one run.
+// depth-sorted and blended), for a side-by-side figure in one run. `inset`: with the map of the
+// whole world in the corner, as a follow camera's recording draws it (RecordOptions::
+// inset_share 0.3), for the worlds whose camera follows a robot (follows()).
 void frame(benchmark::State& state, const std::string& path, bool overlays,
-           bool translucent = false) {
+           bool translucent = false, bool inset = false) {
   Loaded l = load(path);
   OffscreenRenderer r(l.m, 640, 480);
+  std::optional<InsetMap> map;
+  if (inset)
+    map = make_inset_map(r, l.m, l.d.get(), tracked_body(l.m), int(0.3 * 640), int(0.3 * 480));
   mjvCamera cam = make_camera(l.m, l.d.get(), l.camera, 640.0 / 480.0);
   const OverlayData o = overlay_near_robot(l.m, l.d.get());
   OverlayStyle style;
@@ -78,14 +86,21 @@ void frame(benchmark::State& state, const std::string& path, bool overlays,
   Image img;
   // Warm up: llvmpipe compiles a shader variant the first time each GL state is drawn (tens
   // of milliseconds each); a recording pays that once per episode, not per frame.
+  const InsetMap* corner = map ? &*map : nullptr;
   for (int i = 0; i < 3; ++i)
-    render_frame(r, l.m, l.d.get(), cam, overlays ? &o : nullptr, style, img);
+    render_frame(r, l.m, l.d.get(), cam, overlays ? &o : nullptr, style, img, corner);
   for (auto _ : state) {
-    render_frame(r, l.m, l.d.get(), cam, overlays ? &o : nullptr, style, img);
+    render_frame(r, l.m, l.d.get(), cam, overlays ? &o : nullptr, style, img, corner);
     benchmark::DoNotOptimize(img.rgb.data());
   }
   state.counters["fps"] =
       benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// Whether the world's automatic camera follows a robot (so its recordings carry the inset map).
+bool follows(const std::string& path) {
+  const Loaded l = load(path);
+  return l.camera == CameraPreset::Follow && tracked_body(l.m) >= 0;
 }
 
 // Discards frames: measures rendering, not encoding.
@@ -142,6 +157,13 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond)
         ->MinTime(2.0)
         ->UseRealTime();
+    if (ropras3::bench::follows(w))
+      benchmark::RegisterBenchmark(
+          ("frame/" + name + "/overlays_inset").c_str(),
+          [w](benchmark::State& s) { ropras3::bench::frame(s, w, true, false, true); })
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(2.0)
+          ->UseRealTime();
     benchmark::RegisterBenchmark(("frame/" + name + "/bare").c_str(),
                                  [w](benchmark::State& s) { ropras3::bench::frame(s, w, false); })
         ->Unit(benchmark::kMillisecond)

@@ -181,17 +181,28 @@ TEST(PlannerFidelity, StartAtTheTargetIsSolvedNotAFailure) {
   EXPECT_EQ(stats.sbmp_failures, 0);
 }
 
+// The small maze without slips (the push tests are about the walls, not the slips), wired as
+// episodes wire it.
+Scene slip_free_maze() {
+  Scene scene = testing::small_maze();
+  scene.params.slip_prob = 0;
+  return scene;
+}
+struct WallMaze {
+  const Scene scene = slip_free_maze();
+  const agent::MotionWiring w = agent::wire_motion(scene);
+  const pomdp::FreeSpace free = testing::box_free_space(scene);
+  const agent::PlannerKit kit{scene, free, w.sbmp};
+};
+
 // Contact moves (SolverOptions::contact_macro_prob): a proposal that repeats one cardinal move
 // for the whole macro action, which ends every particle that has a wall that near against it,
 // so a belief spread along the wall's normal comes out of it at one cell.
 TEST(PlannerFidelity, ContactMovesPushEveryParticleAgainstTheWall) {
-  Scene scene = testing::small_maze();
-  scene.params.slip_prob = 0;  // the test is about the walls, not the slips
-  const agent::MotionWiring w = agent::wire_motion(scene);
-  const pomdp::FreeSpace free = testing::box_free_space(scene);
-  const agent::PlannerKit kit(scene, free, w.sbmp);
+  const WallMaze maze;
+  const agent::PlannerKit& kit = maze.kit;
   solvers::PlanStats stats;
-  const solvers::MacroSampler sampler(kit.model(), *kit.context().targets, w.sbmp, 10, 1.0);
+  const solvers::MacroSampler sampler(kit.model(), *kit.context().targets, maze.w.sbmp, 10, 1.0);
   Rng rng(11);
   const Move east = make_move(0, +1);
   std::map<int, int> directions;
@@ -212,7 +223,7 @@ TEST(PlannerFidelity, ContactMovesPushEveryParticleAgainstTheWall) {
     EXPECT_DOUBLE_EQ(kit.model().robot_position(r.next, 0).x(), 9.0) << "from x " << x;
   }
   // Off (the default), no proposal is a contact move.
-  const solvers::MacroSampler plain(kit.model(), *kit.context().targets, w.sbmp, 10);
+  const solvers::MacroSampler plain(kit.model(), *kit.context().targets, maze.w.sbmp, 10);
   for (int k = 0; k < 10; ++k) plain.sample(at(4, 3), 0.0, rng, stats, {});
   EXPECT_EQ(stats.sbmp_calls, 10);
 }
@@ -228,12 +239,9 @@ std::vector<pomdp::State> row_of_particles(double x0, double x1, double y) {
 }
 
 TEST(PlannerFidelity, AimedPushStopsTheBeliefAgainstOneWall) {
-  Scene scene = testing::small_maze();
-  scene.params.slip_prob = 0;  // the test is about the walls, not the slips
-  const agent::MotionWiring w = agent::wire_motion(scene);
-  const pomdp::FreeSpace free = testing::box_free_space(scene);
-  const agent::PlannerKit kit(scene, free, w.sbmp);
-  const solvers::MacroSampler sampler(kit.model(), *kit.context().targets, w.sbmp, 10);
+  const WallMaze maze;
+  const agent::PlannerKit& kit = maze.kit;
+  const solvers::MacroSampler sampler(kit.model(), *kit.context().targets, maze.w.sbmp, 10);
   Rng rng(12);
   const std::vector<pomdp::State> spread = row_of_particles(2, 8, 3);  // x 2..8 at y 3
   const std::optional<MacroAction> push = sampler.aimed_push(spread, rng);
@@ -256,12 +264,9 @@ TEST(PlannerFidelity, AimedPushStopsTheBeliefAgainstOneWall) {
 // south, where the particles that entered the zone would stop counting and the rest would
 // look narrower sooner.
 TEST(PlannerFidelity, AimedPushNeverRunsParticlesIntoDanger) {
-  Scene scene = testing::small_maze();
-  scene.params.slip_prob = 0;
-  const agent::MotionWiring w = agent::wire_motion(scene);
-  const pomdp::FreeSpace free = testing::box_free_space(scene);
-  const agent::PlannerKit kit(scene, free, w.sbmp);
-  const solvers::MacroSampler sampler(kit.model(), *kit.context().targets, w.sbmp, 10);
+  const WallMaze maze;
+  const agent::PlannerKit& kit = maze.kit;
+  const solvers::MacroSampler sampler(kit.model(), *kit.context().targets, maze.w.sbmp, 10);
   Rng rng(13);
   std::vector<pomdp::State> column;
   for (int i = 0; i < 32; ++i) column.push_back(at(13, 11 + i % 7));  // y 11..17 at x 13
