@@ -104,17 +104,20 @@ std::optional<MacroAction> RefSolver::aimed_push(int h) {
   const auto& kept = tree_.history(h).particles;
   if (h != 0 && kept.size() < MacroSampler::kMinPushParticles) return std::nullopt;
   push_draws_.clear();
-  for (std::size_t i = 0; i < kDraws; ++i)
-    push_draws_.push_back(h == 0 ? belief_->sample(rng_) : kept[rng_.below(kept.size())]);
+  for (std::size_t i = 0; i < kDraws; ++i) push_draws_.push_back(history_particle(h));
   return sampler_->aimed_push(push_draws_, rng_);
 }
 
 const pomdp::State& RefSolver::macro_start(int h, const pomdp::State& s) {
   if (!options_.macro_from_history || reference_ != Reference::Sbmp) return s;
-  const pomdp::State& other =
-      h == 0 ? belief_->sample(rng_)
-             : tree_.history(h).particles[rng_.below(tree_.history(h).particles.size())];
+  const pomdp::State& other = history_particle(h);
   return other.terminal ? s : other;
+}
+
+const pomdp::State& RefSolver::history_particle(int h) {
+  if (h == 0) return belief_->sample(rng_);
+  const auto& ps = tree_.history(h).particles;
+  return ps[rng_.below(ps.size())];
 }
 
 double RefSolver::leaf(int h, const pomdp::State& s) {
@@ -129,13 +132,7 @@ double RefSolver::leaf(int h, const pomdp::State& s) {
 
 double RefSolver::simulate(int h) {
   const pomdp::Model& model = *context_.model;
-  pomdp::State s;
-  if (h == 0) {
-    s = belief_->sample(rng_);
-  } else {
-    const auto& ps = tree_.history(h).particles;
-    s = ps[rng_.below(ps.size())];
-  }
+  pomdp::State s = history_particle(h);
   const int depth = tree_.history(h).depth;
   stats_.depth_reached = std::max(stats_.depth_reached, depth);
   if (s.terminal) return tree_.record_leaf(h, 0.0);

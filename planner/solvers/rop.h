@@ -38,6 +38,8 @@ class RefSolver final : public Solver {
   int select_action(int h, const pomdp::State& s);
   // The state a new macro action is planned from (SolverOptions::macro_from_history).
   const pomdp::State& macro_start(int h, const pomdp::State& s);
+  // One draw of history h's belief: the root's weighted particles, a node's kept ones.
+  const pomdp::State& history_particle(int h);
   // An aimed push from history h's belief (SolverOptions::aimed_push_prob), if one narrows it.
   std::optional<MacroAction> aimed_push(int h);
   double node_entropy(int h);
