@@ -17,15 +17,6 @@
 namespace ropras3::sim::experiment {
 namespace {
 
-// The regions the sampling heuristics aim at: goals, landmarks and lights.
-std::vector<const planner::Region*> target_regions(const planner::Scene& s) {
-  std::vector<const planner::Region*> out;
-  for (auto kind :
-       {planner::RegionKind::Goal, planner::RegionKind::Landmark, planner::RegionKind::Light})
-    for (const planner::Region* r : s.regions_of(kind)) out.push_back(r);
-  return out;
-}
-
 using Query = std::pair<Eigen::Vector3d, Eigen::Vector3d>;
 
 ReferenceRun measure(const char* label, const planner::Scene& keepout,
@@ -94,14 +85,23 @@ ReferenceCheck check_reference_policy(const world::World& world, int count, std:
   const auto model = planner::scenarios::make_model(s, free);
   const planner::heuristics::TargetSampler sampler(
       *model, free, model->tracks_target() ? "drone" : "uniform", {});
-  const auto regions = target_regions(s);
+  // The regions the heuristic aims at: every goal, and the landmarks and lights it kept.
+  std::vector<const planner::Region*> regions = sampler.goals();
+  regions.insert(regions.end(), sampler.informative().begin(), sampler.informative().end());
+  ReferenceCheck out;
+  for (auto kind : {planner::RegionKind::Landmark, planner::RegionKind::Light})
+    for (const planner::Region* r : model->scene().regions_of(kind))  // the sampler's copy
+      if (std::find(regions.begin(), regions.end(), r) == regions.end())
+        out.unaimed.push_back(r->name);
+  planner::Rng probe(seed + 1);  // apart from the queries' stream
+  for (const planner::Region* g : sampler.goals())
+    if (!free.valid(sampler.point_in(*g, probe))) out.goals_without_free_point.push_back(g->name);
   std::vector<Query> queries;
   for (const auto& start : starts) {
     for (const planner::Region* r : regions) queries.emplace_back(start, sampler.point_in(*r, rng));
     if (regions.empty())
       for (int k = 0; k < 4; ++k) queries.emplace_back(start, sampler.free_point(rng));
   }
-  ReferenceCheck out;
   out.starts = starts.size();
   out.targets = regions.empty() ? 4 : regions.size();
   out.free_targets = regions.empty();

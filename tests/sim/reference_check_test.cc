@@ -31,5 +31,25 @@ TEST(ReferenceCheck, DroneTagPlansOneDroneToFreePoints) {
   for (const ReferenceRun& run : r.runs) EXPECT_EQ(run.calls, 12);
 }
 
+// Random3D #2 has landmarks buried in its obstacles or inside a danger's keep-out band. The
+// sampling heuristic never aims at them (TargetSampler drops a region with no free point), so
+// the check must not query them either: it did, and reported 8 % "invalid goal" failures that
+// no episode ever meets. It names them instead, and queries each goal and kept region.
+TEST(ReferenceCheck, QueriesOnlyTheRegionsTheHeuristicAimsAt) {
+  const world::World w = world::World::load(testing::world_path("random3d_2"));
+  const ReferenceCheck r = check_reference_policy(w, 20, 7);
+  EXPECT_FALSE(r.unaimed.empty());
+  EXPECT_TRUE(r.goals_without_free_point.empty());
+  const auto& scene = w.scene();
+  const std::size_t regions = scene.regions_of(planner::RegionKind::Goal).size() +
+                              scene.regions_of(planner::RegionKind::Landmark).size() +
+                              scene.regions_of(planner::RegionKind::Light).size();
+  EXPECT_EQ(r.targets + r.unaimed.size(), regions);
+  for (const ReferenceRun& run : r.runs) {
+    EXPECT_EQ(run.calls, long(r.starts * r.targets));
+    EXPECT_EQ(run.failure_reasons.count("invalid goal"), 0u) << run.label;
+  }
+}
+
 }  // namespace
 }  // namespace ropras3::sim::experiment

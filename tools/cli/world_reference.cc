@@ -3,6 +3,7 @@
 // by side, so a user can see what tuning them buys before running episodes. The queries are
 // the planner's (sim/experiment/reference_check.h).
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <string>
 
@@ -48,8 +49,18 @@ void run_reference(const ReferenceArgs& a) {
       sim::experiment::check_reference_policy(world, a.starts, a.seed);
   fmt::print("{}: {} starts x {} targets ({}), seed {}\n", a.file, r.starts, r.targets,
              r.free_targets ? "free points of the map"
-                            : "a free point of each goal, landmark and light region",
+                            : "a free point of each goal, landmark and light region aimed at",
              a.seed);
+  if (!r.unaimed.empty())
+    fmt::print(
+        "{} landmark/light region(s) with no free point in the keep-out scene, never aimed at "
+        "(no queries): {}\n",
+        r.unaimed.size(), fmt::join(r.unaimed, ", "));
+  for (const std::string& g : r.goals_without_free_point)
+    fmt::print(
+        "warning: {}: no free point found in goal \"{}\" (in an obstacle or a danger's band); "
+        "every plan to it fails\n",
+        a.file, g);
   fmt::print("free-space scale {:.2f} m (the derived range is {} of it)\n", r.free_space_scale,
              planner::motion::kRangeScale);
   for (const sim::experiment::ReferenceRun& run : r.runs) print_run(run);
