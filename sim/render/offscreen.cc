@@ -181,6 +181,17 @@ void OffscreenRenderer::draw_sky(const mjrRect& viewport) {
   glDepthFunc(GL_LEQUAL);
 }
 
+unsigned visible_faces(const BoxMarker& b, const float eye[3]) {
+  static constexpr int kAxis[3] = {2, 0, 1};  // the face pairs' order: z, x, y
+  unsigned faces = 0;
+  for (int i = 0; i < 3; ++i) {
+    const float d = eye[kAxis[i]] - b.pos[kAxis[i]];
+    if (d > b.half) faces |= 1u << (2 * i);       // the + face
+    if (d < -b.half) faces |= 1u << (2 * i + 1);  // the - face
+  }
+  return faces;
+}
+
 void OffscreenRenderer::draw_markers(const mjrRect& viewport) {
   // The camera mjr_render just used (see camera.cc's project(), which mirrors it).
   const mjvGLCamera c = mjv_averageCamera(&scene_.camera[0], &scene_.camera[1]);
@@ -229,8 +240,12 @@ void OffscreenRenderer::draw_markers(const mjrRect& viewport) {
   marker_rgb_.resize(markers_.size() * 6 * 4 * 3);
   float* v = marker_xyz_.data();
   float* col = marker_rgb_.data();
+  const float eye_xyz[3] = {eye.x(), eye.y(), eye.z()};
   for (const BoxMarker& b : markers_) {
+    const unsigned faces = visible_faces(b, eye_xyz);
     for (int face = 0; face < 6; ++face) {
+      // The hidden faces too would be filled and depth-tested by the software rasteriser.
+      if (!(faces >> face & 1u)) continue;
       for (int k = 0; k < 4; ++k) {
         for (int a = 0; a < 3; ++a) {
           *v++ = b.pos[a] + b.half * kCorner[face][k][a];
@@ -247,7 +262,7 @@ void OffscreenRenderer::draw_markers(const mjrRect& viewport) {
   glEnableClientState(GL_COLOR_ARRAY);
   glVertexPointer(3, GL_FLOAT, 0, marker_xyz_.data());
   glColorPointer(3, GL_FLOAT, 0, marker_rgb_.data());
-  glDrawArrays(GL_QUADS, 0, GLsizei(markers_.size() * 24));
+  glDrawArrays(GL_QUADS, 0, GLsizei((v - marker_xyz_.data()) / 3));
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
 }

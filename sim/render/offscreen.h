@@ -30,6 +30,11 @@ struct BoxMarker {
   float rgba[4];  // alpha is ignored: markers are opaque
 };
 
+// The faces of marker `b` a viewer at `eye` sees, one bit per face in the order +z, -z, +x, -x,
+// +y, -y (bit 0 is +z): those whose outer side the eye is on, at most three. Only these are
+// drawn; the others lie behind them.
+unsigned visible_faces(const BoxMarker& b, const float eye[3]);
+
 // Quality knobs that matter for software rendering speed.
 struct RenderQuality {
   bool shadows = false;

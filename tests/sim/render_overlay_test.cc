@@ -258,6 +258,18 @@ TEST_F(OverlayFrame, BatchedParticlesBelowTheFloorAreHidden) {
   EXPECT_EQ(window_diff(plain, with, int(p.x()), int(p.y()), 2), 0);
 }
 
+// Particle boxes are drawn by the faces the eye sees only: one from straight above, three from
+// above a corner, none from inside.
+TEST(Overlay, MarkersDrawOnlyTheFacesTheEyeSees) {
+  const BoxMarker b{{1, 2, 3}, 0.5f, {1, 0, 0, 1}};
+  const float above[3] = {1, 2, 10};
+  EXPECT_EQ(visible_faces(b, above), 0b000001u);  // +z
+  const float below_corner[3] = {-4, 9, -2};
+  EXPECT_EQ(visible_faces(b, below_corner), 0b011010u);  // -z, -x, +y
+  const float inside[3] = {1, 2.2f, 3.4f};
+  EXPECT_EQ(visible_faces(b, inside), 0u);
+}
+
 TEST(Overlay, WeightColourRunsFromBlueToRed) {
   float lo[4], hi[4];
   weight_color(0, lo);
