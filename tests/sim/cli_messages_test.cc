@@ -121,6 +121,22 @@ TEST(CliMessages, RenderEpisodeSaysItCountsFromZero) {
   EXPECT_NE(r.out.find("counting from 0"), std::string::npos) << r.out;
 }
 
+// A live recording encodes beside the planner, so `run` defaults to x264's cheapest preset and
+// `render` (offline) to veryfast; a preset x264 does not have is refused.
+TEST(CliMessages, VideoPresetDefaultsDifferForRunAndRender) {
+  const Ran run_help = run(case_dir("preset_run"), "run --help");
+  EXPECT_TRUE(std::regex_search(run_help.out, std::regex(R"(--video-preset[^\n]*=ultrafast)")))
+      << run_help.out;
+  const Ran render_help = run(case_dir("preset_render"), "render --help");
+  EXPECT_TRUE(std::regex_search(render_help.out, std::regex(R"(--video-preset[^\n]*=veryfast)")))
+      << render_help.out;
+  const Ran bad =
+      run(case_dir("preset_bad"),
+          "run --world lightdark --sims 5 --video v.mp4 --video-preset quick --out o.jsonl");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("--video-preset"), std::string::npos) << bad.err;
+}
+
 // The message for an episode recorded without a trace names flags that `run` has.
 TEST(CliMessages, TheTraceErrorNamesFlagsThatExist) {
   const fs::path dir = case_dir("trace_flag");

@@ -37,6 +37,11 @@ void add_record_flags(CLI::App& cmd, RecordFlags& f, bool with_fps) {
   cmd.add_flag(
       "--no-inset", [&o](std::int64_t) { o.inset_share = 0; },
       "no map of the whole world in the corner of a follow camera's frames");
+  cmd.add_option("--video-preset", o.video_options.preset,
+                 "x264 preset of the MP4: faster ones cost less CPU and make larger files")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"ultrafast", "superfast", "veryfast", "faster", "fast", "medium",
+                             "slow", "slower", "veryslow"}));
   cmd.add_option("--frames", o.frames_dir, "write numbered PNG frames into DIR instead of a video");
 }
 

@@ -11,8 +11,8 @@
 namespace ropras3::cli {
 
 // Flags that fill `flags` when parsed: --width, --height, --fps (unless !with_fps), --camera,
-// --quality,
-// --shadows, --reflections, --msaa, --no-overlays, --frames DIR. (The output file flag
+// --quality, --shadows, --reflections, --msaa, --no-overlays, --no-inset, --video-preset (its
+// default is what flags.options holds when this is called), --frames DIR. (The output file flag
 // differs per command: `run` adds --video FILE, `render` adds -o FILE.) Call
 // finish_record_flags() in the command's callback to apply the combined choices.
 struct RecordFlags {

@@ -210,6 +210,10 @@ void add_run(CLI::App& app) {
                   "belief with its weights when it has no more, else a sample by weight "
                   "(default: 32; with --video/--frames the whole belief, up to 2000)")
       ->check(whole_number(0, 100000));
+  // A live recording's frames are encoded while the next plan is made, on the same cores: the
+  // cheapest preset keeps a Maze2D episode's recording near +40 % of its wall time instead of
+  // +52 % (bench/README.md), for MP4s about three times as large. `render` keeps veryfast.
+  a->record.options.video_options.preset = "ultrafast";
   add_record_flags(*cmd, a->record);
   cmd->callback([a] { run(*a); });
 }
