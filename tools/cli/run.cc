@@ -211,7 +211,7 @@ void add_run(CLI::App& app) {
                   "(default: 32; with --video/--frames the whole belief, up to 2000)")
       ->check(whole_number(0, 100000));
   // A live recording's frames are encoded while the next plan is made, on the same cores: the
-  // cheapest preset keeps a Maze2D episode's recording near +40 % of its wall time instead of
+  // cheapest preset keeps 40 plans of a Maze2D episode at +45 % of their wall time instead of
   // +52 % (bench/README.md), for MP4s about three times as large. `render` keeps veryfast.
   a->record.options.video_options.preset = "ultrafast";
   add_record_flags(*cmd, a->record);
