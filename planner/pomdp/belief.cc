@@ -68,6 +68,10 @@ UpdateReport ParticleBelief::update(const Model& model, std::span<const Move> jo
     const std::size_t k = std::size_t(reinvigorate_fraction * double(n));
     for (std::size_t j = 0; j < k; ++j) {
       State candidate = particles_[rng.below(n)];
+      // The observation says whether the run goes on; a copy of a particle that ended (a
+      // capture the belief predicted and the truth did not make) must not carry that over,
+      // or no candidate could explain the reading and the belief would stay ended for good.
+      candidate.terminal = o.terminal;
       model.reseed(candidate, o, rng);
       if (model.log_likelihood(o, candidate) > Model::kImpossibleLogLikelihood)
         particles_[rng.below(n)] = candidate;

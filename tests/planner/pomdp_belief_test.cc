@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 
 #include "planner/pomdp/belief.h"
+#include "planner/scenarios/dronetag_model.h"
 #include "planner/scenarios/lightdark_model.h"
 #include "planner/scenarios/navigation_model.h"
 #include "tests/planner/scene_builder.h"
@@ -102,6 +104,35 @@ TEST(ParticleBelief, ReinvigoratesWhenNoParticleExplainsTheReading) {
   for (std::size_t i = 0; i < b.size(); ++i)
     near += std::hypot(b.particle(i).x[0] - 8, b.particle(i).x[1] - 15) < 1;
   EXPECT_GT(near, 100);
+}
+
+// Drone Tag: every particle predicted a capture the truth did not make (the drone passed the
+// believed target, which was a metre off). The next reading says the run goes on: the belief
+// must re-seed around it, not keep the ended particles that no reading can ever explain
+// (seen in a 1 s Drone Tag episode: 330 steps planned from a belief that thought it had won).
+TEST(ParticleBelief, ReseedsWhenEveryParticleEndedButTheRunGoesOn) {
+  const Scene scene = testing::drone_arena();
+  const DroneTagModel m(scene, testing::box_free_space(scene, 0.1));
+  Rng rng(11);
+  State s = m.sample_initial(rng);
+  const Eigen::Vector3d d0 = m.robot_position(s, 0);
+  for (int a = 0; a < 3; ++a) s.x[12 + a] = d0[a] + (a == 0 ? 0.5 : 0.0);
+  s.terminal = true;  // the model's capture
+  ParticleBelief b(std::vector<State>(200, s));
+  Observation o;  // the truth: not captured, the target read 2 m north of drone 0
+  o.reading = true;
+  o.n = 15;
+  for (int i = 0; i < 12; ++i) o.v[i] = s.x[i];
+  const Eigen::Vector3d read = d0 + Eigen::Vector3d(0, 2, 0);
+  for (int a = 0; a < 3; ++a) o.v[12 + a] = read[a];
+  const std::array<Move, 4> joint{0, 0, 0, 0};
+  // The drones stay put: the joint move is undone by conditioning on the observed positions.
+  const UpdateReport r = b.update(m, joint, o, rng);
+  EXPECT_TRUE(r.reinvigorated);
+  int live_near = 0;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    live_near += !b.particle(i).terminal && (m.target_position(b.particle(i)) - read).norm() < 1.5;
+  EXPECT_GT(live_near, 50);
 }
 
 TEST(ParticleBelief, EntropyAndSummary) {
