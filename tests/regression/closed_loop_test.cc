@@ -120,8 +120,12 @@ TEST(ClosedLoop, Maze2dFigure1bRopRas3) {
 //   command: 7/20, -150.2; paper, 1 s per plan: 50 % entropy, 60 % uniform). The four failures:
 //   two danger zones, two timeouts. The 20 episodes took 52 s of wall time on one core.
 // Re-measured 2026-12-17 with the record's own random stream (issue 16): 16/20, 491.70.
+// Re-measured 2026-12-23 with re-seeded particles that no longer keep an ended copy's flag
+// (pomdp/belief.cc): 18/20, 611.69 (episodes 4 and 13 now reach the goal, a timeout and a
+// danger zone before; what changed is only that a re-seeded copy of an ended particle, one in a
+// danger zone or at the goal, is no longer refused after a landmark reading no particle explains).
 TEST(ClosedLoop, Random3d1RopRas3) {
-  run_gate({"random3d_1", 20, 100, 1000, 1, 16, 491.70 - 0.05});
+  run_gate({"random3d_1", 20, 100, 1000, 1, 18, 611.69 - 0.05});
 }
 
 // Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded): Drone Tag replans when a
@@ -131,8 +135,14 @@ TEST(ClosedLoop, Random3d1RopRas3) {
 //   the same command: 10/20, 239.0, 36 plans; paper, 1 s per plan: 89 %, 423). The six
 //   failures run out of the 40 planning calls. The 20 episodes took 55 s on one core.
 // Re-measured 2026-12-17 with the record's own random stream (issue 16): 14/20, 338.02.
+// Re-measured 2026-12-23 (2-core AMD EPYC, AVX-512) with macro actions of up to 10 moves (the
+// paper's, 5 before) and a belief that re-seeds when every particle predicted a capture the
+// truth did not make (planner/README.md), the same command: 20/20 captures, mean total reward
+// 488.385, 116 steps, 12.1 plans (before, rerun beside it: 14/20, 338.0; its six failures five
+// targets never sensed in the 200 moves, one first sensed at move 163; exact McNemar p 0.031).
+// The 20 episodes took 16 s on one core.
 TEST(ClosedLoop, DroneTagRopRas3) {
-  run_gate({"dronetag", 20, 1000, 1000, 1, 14, 338.02 - 0.05});
+  run_gate({"dronetag", 20, 1000, 1000, 1, 20, 488.385 - 0.05});
 }
 
 }  // namespace
