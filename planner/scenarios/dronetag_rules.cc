@@ -9,7 +9,17 @@ namespace ropras3::planner::scenarios::rules {
 
 DroneTagRules DroneTagRules::from_scene(const Scene& scene) {
   DroneTagRules r;
-  r.bounds = scene.bounds;
+  // The target shares the drones' state space (the paper's S, [0, 30]^2 x [0, 4] for every
+  // body): the box a drone's centre can occupy, the world's `bounds` (the box a drone's body
+  // stays in) less the drone's half-extents. Wrapping at the body box left a strip along each
+  // side that the target could enter but, fleeing outwards, not leave: a step that stayed in
+  // the strip put it closer to the wall than the free-space check allows, so it stood still
+  // (for 330 moves in two Drone Tag episodes at 1 s).
+  const Eigen::Vector3d margin = scene.robot.shape == RobotShape::Box
+                                     ? scene.robot.half
+                                     : Eigen::Vector3d::Constant(scene.robot.radius);
+  r.bounds.lo = scene.bounds.lo + margin;
+  r.bounds.hi = scene.bounds.hi - margin;
   r.step = scene.params.step_size;
   r.reading_sd = scene.params.obs_noise;
   r.capture_reward = scene.params.goal_reward;

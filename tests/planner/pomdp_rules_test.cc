@@ -83,6 +83,33 @@ TEST(Rules, TargetTeleportsAcrossTheBoundary) {
   EXPECT_NEAR(next.y(), 15, 1e-9);
 }
 
+// worlds/dronetag.xml: `bounds` is the box a drone's body stays in, its walls' inner faces. A
+// target 0.2 m from the north face (as far as a drone's centre gets) flees a drone south-east
+// of it: the step ends 0.04 m from the face, inside the body box, where the free-space check
+// (a drone's body) refuses it. Wrapping at the body box kept it there for good; the rules wrap
+// at the box a drone's centre can occupy, so it comes out at the south side.
+TEST(Rules, TargetAtTheEdgeWrapsInsteadOfStandingStill) {
+  Scene scene;
+  scene.bounds.lo = {-0.5, -0.5, 0};
+  scene.bounds.hi = {30.5, 30.5, 4.5};
+  scene.robot.half = {0.2, 0.2, 0.06};
+  scene.params.step_size = 0.5;
+  const auto body_fits = [&](const Eigen::Vector3d& p) {
+    return ((p - scene.bounds.lo).array() >= scene.robot.half.array()).all() &&
+           ((scene.bounds.hi - p).array() >= scene.robot.half.array()).all();
+  };
+  const Eigen::Vector3d target(23.63, 30.3, 3.0);
+  const std::array<Eigen::Vector3d, 1> drones{Eigen::Vector3d(25.25, 29.75, 3.75)};
+  Rng rng(7);
+  rules::DroneTagRules r = rules::DroneTagRules::from_scene(scene);
+  EXPECT_NEAR(r.bounds.hi.y(), 30.3, 1e-12);
+  const Eigen::Vector3d next = rules::target_step(r, target, drones, rng, body_fits);
+  EXPECT_LT(next.y(), 0.5);  // out at the south side
+  EXPECT_TRUE(body_fits(next));
+  r.bounds = scene.bounds;  // the body box, as before: the target stays where it is
+  EXPECT_EQ(rules::target_step(r, target, drones, rng, body_fits), target);
+}
+
 TEST(Rules, TargetWandersByCardinalStepsWhenAlone) {
   rules::DroneTagRules r;
   r.bounds.hi = {30, 30, 4};

@@ -105,8 +105,11 @@ Scene small_3d() {
 
 Scene drone_arena() {
   Scene s;
-  s.bounds.lo = {0, 0, 0};
-  s.bounds.hi = {30, 30, 4};
+  // As in worlds/dronetag.xml, `bounds` is the box the drones' bodies stay in, so the drones'
+  // centres (and the target, which shares their state space) stay in [0, 30]^2 x [0, 4].
+  s.robot.half = {0.2, 0.2, 0.06};
+  s.bounds.lo = -s.robot.half;
+  s.bounds.hi = Eigen::Vector3d(30, 30, 4) + s.robot.half;
   s.robot.dims = 3;
   s.robot.count = 4;
   s.params.scenario = "dronetag";
