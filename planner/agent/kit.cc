@@ -27,8 +27,10 @@ PlannerKit::PlannerKit(const Scene& scene, pomdp::FreeSpace free, solvers::PlanF
                                        : pomdp::Uncertainty::Measure::Spread;
   scenarios::LeafSpaces spaces;
   spaces.reference = options.keepout_danger ? keepout_free_space(m.scene(), free) : free;
+  heuristics::TargetOptions targets = options.targets;
+  targets.intercept_prob = m.params().extra_or("intercept_prob", targets.intercept_prob, 0, 1);
   context_.targets =
-      std::make_shared<heuristics::TargetSampler>(m, spaces.reference, kind, options.targets);
+      std::make_shared<heuristics::TargetSampler>(m, spaces.reference, kind, targets);
   // The keep-out band: the cells beside a danger zone, outside it (distance_field.h fills them
   // in through this space). (`keepout_band` 0: band cells stay unreachable, the old
   // behaviour, for ablations.)

@@ -159,6 +159,17 @@ void TargetSampler::sample(const pomdp::State& s, double entropy, Rng& rng,
       if (d < best) best = d, nearest = i;
     }
     for (int i = 0; i < n; ++i) targets[i] = i == nearest ? target : free_point(rng);
+    Eigen::Vector3d wait;
+    if (n > 1 && options_.intercept_prob > 0 && rng.bernoulli(options_.intercept_prob) &&
+        model_.interception_point(s, wait)) {
+      int waiter = -1;
+      double closest = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < n; ++i) {
+        const double d = (model_.robot_position(s, i) - wait).norm();
+        if (i != nearest && d < closest) closest = d, waiter = i;
+      }
+      targets[std::size_t(waiter)] = wait;
+    }
     return;
   }
   const Eigen::Vector3d p = model_.robot_position(s, 0);

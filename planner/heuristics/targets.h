@@ -9,7 +9,8 @@
 //             informative region as `distance` does;
 //  drone    - a team chasing a target (Model::tracks_target, Drone Tag): the robot nearest
 //             the particle's target heads for it, the others for uniformly sampled free
-//             positions.
+//             positions (with intercept_prob, one of them for where the fleeing target comes
+//             back in through the boundary).
 // Any of them with epsilon > 0: with probability epsilon every target is a uniformly sampled
 // free configuration instead (the paper's epsilon-exploration ablation).
 // Goal and informative targets are uniform points of the region that are free (rejection;
@@ -31,6 +32,10 @@ namespace ropras3::planner::heuristics {
 struct TargetOptions {
   double goal_prob = 0.5;
   double epsilon = 0;
+  // drone: with this probability the robot nearest Model::interception_point (other than the
+  // chaser) heads there instead of for a uniform free position (world entry `intercept_prob`;
+  // 0 is the paper's heuristic). Drone Tag at 8000 simulations: 24/30 with 0, 30/30 with 0.5.
+  double intercept_prob = 0.5;
 };
 
 class TargetSampler {

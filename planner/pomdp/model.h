@@ -75,6 +75,12 @@ class Model {
   // Whether uncertain_position is a target's that the robots chase (Drone Tag's) rather than
   // robot 0's own: the pursuit heuristic needs one, and records show it apart from the robots.
   virtual bool tracks_target() const { return false; }
+  // For a chased target: where a second robot could wait for it, by the task's rules, if it
+  // keeps fleeing the robot nearest to it (Drone Tag: where it comes back in after teleporting
+  // through the boundary). False where the task has no such place or the flight finds none.
+  virtual bool interception_point(const State& /*s*/, Eigen::Vector3d& /*out*/) const {
+    return false;
+  }
 
   // One joint primitive action (robots() moves, robot 0 first) from a non-terminal state.
   virtual Step step(const State& s, std::span<const Move> joint, Rng& rng) const = 0;

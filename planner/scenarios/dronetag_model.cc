@@ -140,6 +140,32 @@ State DroneTagModel::sample_initial(Rng& rng) const {
   return s;
 }
 
+bool DroneTagModel::interception_point(const State& s, Eigen::Vector3d& out) const {
+  // The target flies straight away from the nearest drone (rules::target_step) until it
+  // crosses the boundary and comes back in on the other side; a drone waiting a few steps in
+  // from there meets it head on, which the chaser alone never does (it flies as fast).
+  const int n = robots();
+  std::array<Eigen::Vector3d, 4> drones;
+  for (int i = 0; i < n; ++i) drones[i] = robot_position(s, i);
+  const Eigen::Vector3d target = target_position(s);
+  const auto [chaser, dist] =
+      rules::closest_drone(std::span<const Eigen::Vector3d>(drones.data(), n), target);
+  if (chaser < 0 || dist <= 0) return false;
+  const Eigen::Vector3d away = (target - drones[chaser]) / dist;
+  const auto& b = rules_.bounds;
+  const double reach = (b.hi - b.lo).head<2>().norm();  // no flight is longer than a diagonal
+  Eigen::Vector3d p = target;
+  for (double flown = 0; flown < reach; flown += rules_.step) {
+    const Eigen::Vector3d next = rules::teleport(rules_, p + rules_.step * away);
+    if ((next - p).head<2>().norm() > 2 * rules_.step) {  // came back in on the other side
+      out = rules::teleport(rules_, next + 2 * rules_.step * away);
+      return !free_.valid || free_.valid(out);
+    }
+    p = next;
+  }
+  return false;
+}
+
 ObsKey DroneTagModel::key(const Observation& o) const {
   ObsKey h = o.terminal ? 0x7e3a11ULL : 0x51ULL;
   if (!o.reading) return h;

@@ -51,6 +51,7 @@ class DroneTagModel final : public Model {
   }
   Eigen::Vector3d uncertain_position(const State& s) const override { return target_position(s); }
   bool tracks_target() const override { return true; }
+  bool interception_point(const State& s, Eigen::Vector3d& out) const override;
   Step step(const State& s, std::span<const Move> joint, Rng& rng) const override;
   Step arrive(const State& next, Rng& rng) const override;
   double log_likelihood(const Observation& o, const State& next) const override;

@@ -180,7 +180,9 @@ struct Arena {
 // uniformly drawn free position in the arena.
 TEST(Targets, DroneSendsTheNearestDroneToTheTargetAndTheOthersAnywhere) {
   const Arena a;
-  const TargetSampler t(a.model, a.free, "drone", {});
+  TargetOptions paper;
+  paper.intercept_prob = 0;  // the paper's heuristic
+  const TargetSampler t(a.model, a.free, "drone", paper);
   const Eigen::Vector3d target(20, 20, 2);
   for (const int nearest : {1, 3}) {
     SCOPED_TRACE(nearest);
@@ -233,6 +235,40 @@ TEST(Targets, EpsilonGivesTheWholeTeamFreeConfigurations) {
     for (const auto& p : out) EXPECT_TRUE(a.free.valid(p));
   }
   EXPECT_NEAR(chased, 0.7, 0.03);
+}
+
+// intercept_prob: the target at x 28 flees the chaser west of it, out through the east edge and
+// back in at the west one; with probability intercept_prob the drone nearest that point (not
+// the chaser) is sent a step or two in from where the target comes back in.
+TEST(Targets, InterceptSendsADroneToWhereTheFleeingTargetComesBackIn) {
+  const Arena a;
+  TargetOptions o;
+  o.intercept_prob = 0.5;  // the default
+  const TargetSampler t(a.model, a.free, "drone", o);
+  const Eigen::Vector3d target(28, 15, 2);
+  const pomdp::State s = a.state(target, {Eigen::Vector3d(25.5, 15, 2), Eigen::Vector3d(5, 14, 2),
+                                          Eigen::Vector3d(5, 25, 2), Eigen::Vector3d(25, 28, 2)});
+  Eigen::Vector3d wait;
+  ASSERT_TRUE(a.model.interception_point(s, wait));
+  EXPECT_LT(wait.x(), 2.0);  // in from the west edge
+  EXPECT_NEAR(wait.y(), 15, 1e-9);
+  EXPECT_NEAR(wait.z(), 2, 1e-9);
+  Rng rng(7);
+  std::vector<Eigen::Vector3d> out;
+  constexpr int kN = 4000;  // sd of the share 0.008
+  double waited = 0;
+  for (int i = 0; i < kN; ++i) {
+    t.sample(s, 0.0, rng, out);
+    EXPECT_EQ(out[0], target);                  // the chaser still chases
+    waited += out[1] == wait ? 1.0 / kN : 0.0;  // drone 1 is the nearest to the point
+    EXPECT_NE(out[2], wait);
+  }
+  EXPECT_NEAR(waited, 0.5, 0.03);
+  // Without it the drones are sent anywhere (the paper's heuristic).
+  o.intercept_prob = 0;
+  const TargetSampler plain(a.model, a.free, "drone", o);
+  plain.sample(s, 0.0, rng, out);
+  EXPECT_NE(out[1], wait);
 }
 
 // ---- The entropy heuristic's H --------------------------------------------------------------

@@ -98,8 +98,10 @@ TEST(ClosedLoop, LightDarkRopRas3) {
 // [30, 70]), mean total reward 82.53, against 15/20 ([53, 89]) on the old streams. The two
 // intervals overlap: that is the spread of 20 episodes of this maze, and why this gate reads
 // a regression only when it is large. All ten failures are danger zones.
+// Re-measured 2026-12-23 with re-seeded particles that no longer keep an ended copy's flag
+// (pomdp/belief.cc): 11/20, mean total reward 122.81; 703 s beside two other runs on 2 cores.
 TEST(ClosedLoop, Maze2dCorridorsRopRas3) {
-  run_gate({"maze2d_corridors", 20, 200, 1000, 2026, 10, 82.53 - 0.05});
+  run_gate({"maze2d_corridors", 20, 200, 1000, 2026, 11, 122.81 - 0.05});
 }
 
 // Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded), on the Figure 1(b) maze
@@ -135,14 +137,18 @@ TEST(ClosedLoop, Random3d1RopRas3) {
 //   the same command: 10/20, 239.0, 36 plans; paper, 1 s per plan: 89 %, 423). The six
 //   failures run out of the 40 planning calls. The 20 episodes took 55 s on one core.
 // Re-measured 2026-12-17 with the record's own random stream (issue 16): 14/20, 338.02.
-// Re-measured 2026-12-23 (2-core AMD EPYC, AVX-512) with macro actions of up to 10 moves (the
-// paper's, 5 before) and a belief that re-seeds when every particle predicted a capture the
-// truth did not make (planner/README.md), the same command: 20/20 captures, mean total reward
-// 488.385, 116 steps, 12.1 plans (before, rerun beside it: 14/20, 338.0; its six failures five
-// targets never sensed in the 200 moves, one first sensed at move 163; exact McNemar p 0.031).
-// The 20 episodes took 16 s on one core.
+// Re-measured 2026-12-23 (2-core AMD EPYC, AVX-512) after four changes (planner/README.md):
+// macro actions of up to 10 moves (the paper's, 5 before); a belief that re-seeds when every
+// particle predicted a capture the truth did not make; the target wrapping at the drones'
+// centre box, as the paper's does (before, it could stop for good in a strip along each wall,
+// easy prey: a harder task than the old threshold measured); and the sampling heuristic
+// sending, half the time, a second drone to where the fleeing target comes back in through
+// the boundary. The same command: 20/20 captures, mean total reward 486.765, 132 steps, 13.8
+// plans. On the paper's target without the last change: 14/20, 328.18 (six lost only then,
+// exact McNemar p 0.031); the old planner on the old target: 14/20, 338.0. The 20 episodes
+// took 20 s on one core.
 TEST(ClosedLoop, DroneTagRopRas3) {
-  run_gate({"dronetag", 20, 1000, 1000, 1, 20, 488.385 - 0.05});
+  run_gate({"dronetag", 20, 1000, 1000, 1, 20, 486.765 - 0.05});
 }
 
 }  // namespace
