@@ -20,9 +20,10 @@ class DroneTag final : public Scenario {
   solvers::SolverOptions default_options() const override {
     solvers::SolverOptions o;
     o.depth = 4;
-    // Macro actions of up to 10 moves, as the paper's: its baselines ran 345-390 primitive
-    // steps in a run of 40 planning steps. With 5 the 40 calls bought at most 200 moves, too
-    // few to sweep the arena for a target that was never sensed (planner/README.md).
+    // Macro actions of up to 10 moves. The paper gives no length; it ends a run after 40 steps
+    // and reports 171-390 primitive steps a run, which 40 calls of 5 moves cannot reach. With 5
+    // the 40 calls bought at most 200 moves, too few to sweep the arena for a target that was
+    // never sensed (planner/README.md).
     o.max_macro_steps = 10;
     o.primitive_depth = 20;
     return o;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 
 namespace ropras3::planner::scenarios {
@@ -152,17 +153,14 @@ bool DroneTagModel::interception_point(const State& s, Eigen::Vector3d& out) con
       rules::closest_drone(std::span<const Eigen::Vector3d>(drones.data(), n), target);
   if (chaser < 0 || dist <= 0) return false;
   const Eigen::Vector3d away = (target - drones[chaser]) / dist;
+  // No flight is longer than the box's diagonal before it crosses a side.
   const auto& b = rules_.bounds;
-  const double reach = (b.hi - b.lo).head<2>().norm();  // no flight is longer than a diagonal
-  Eigen::Vector3d p = target;
-  for (double flown = 0; flown < reach; flown += rules_.step) {
-    const Eigen::Vector3d next = rules::teleport(rules_, p + rules_.step * away);
-    if ((next - p).head<2>().norm() > 2 * rules_.step) {  // came back in on the other side
-      out = rules::teleport(rules_, next + 2 * rules_.step * away);
-      return !free_.valid || free_.valid(out);
+  const int longest = int(std::ceil((b.hi - b.lo).head<2>().norm() / rules_.step));
+  for (int t = 1; t <= longest; ++t)
+    if (rules::flight_wrapped(rules_, target, away, t)) {
+      out = rules::flight_point(rules_, target, away, t + 2);  // two steps in from the side
+      return free_.valid(out);
     }
-    p = next;
-  }
   return false;
 }
 

@@ -69,6 +69,19 @@ Eigen::Vector3d teleport(const DroneTagRules& rules, Eigen::Vector3d p) {
   return p;
 }
 
+Eigen::Vector3d flight_point(const DroneTagRules& rules, const Eigen::Vector3d& target,
+                             const Eigen::Vector3d& away, int t) {
+  return teleport(rules, target + (rules.step * t) * away);
+}
+
+bool flight_wrapped(const DroneTagRules& rules, const Eigen::Vector3d& target,
+                    const Eigen::Vector3d& away, int t) {
+  const Eigen::Vector3d raw = target + (rules.step * t) * away;
+  for (int a = 0; a < 2; ++a)
+    if (raw[a] > rules.bounds.hi[a] || raw[a] < rules.bounds.lo[a]) return true;
+  return false;
+}
+
 bool target_captured(const DroneTagRules& rules, std::span<const Eigen::Vector3d> drones,
                      const Eigen::Vector3d& target) {
   return closest_drone(drones, target).second <= rules.capture_radius;

@@ -39,6 +39,14 @@ Eigen::Vector3d target_step(const DroneTagRules& rules, const Eigen::Vector3d& t
 // Where the target is after moving to p: leaving the box in x or y teleports it to the
 // opposite side (it wraps around), z is clamped. The part of target_step after the move.
 Eigen::Vector3d teleport(const DroneTagRules& rules, Eigen::Vector3d p);
+// Where a target at `target` is after t steps of straight flight along unit `away` (its rule
+// while the nearest drone chases it): teleport(target + t * step * away). The wrap is modular, so
+// this is the same as t single steps.
+Eigen::Vector3d flight_point(const DroneTagRules& rules, const Eigen::Vector3d& target,
+                             const Eigen::Vector3d& away, int t);
+// Whether that flight has crossed the boundary in x or y by step t (it came back in elsewhere).
+bool flight_wrapped(const DroneTagRules& rules, const Eigen::Vector3d& target,
+                    const Eigen::Vector3d& away, int t);
 bool target_captured(const DroneTagRules& rules, std::span<const Eigen::Vector3d> drones,
                      const Eigen::Vector3d& target);
 bool target_sensed(const DroneTagRules& rules, std::span<const Eigen::Vector3d> drones,

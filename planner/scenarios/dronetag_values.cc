@@ -50,7 +50,7 @@ double PursuitValue::steps_to_capture(const pomdp::State& s) const {
   const Eigen::Vector3d away = (target - drones[chaser]) / dist;
   // Phase 2: the flight; the first step some drone can meet it (cardinal moves, L1).
   for (int t = 0; t <= lookahead_; ++t) {
-    const Eigen::Vector3d p = rules::teleport(r, target + (r.step * t) * away);
+    const Eigen::Vector3d p = rules::flight_point(r, target, away, t);
     const double time = approach + t;
     for (int i = 0; i < n; ++i) {
       const double moves =

@@ -138,7 +138,7 @@ TEST(ClosedLoop, Random3d1RopRas3) {
 //   failures run out of the 40 planning calls. The 20 episodes took 55 s on one core.
 // Re-measured 2026-12-17 with the record's own random stream (issue 16): 14/20, 338.02.
 // Re-measured 2026-12-23 (2-core AMD EPYC, AVX-512) after four changes (planner/README.md):
-// macro actions of up to 10 moves (the paper's, 5 before); a belief that re-seeds when every
+// macro actions of up to 10 moves (5 before); a belief that re-seeds when every
 // particle predicted a capture the truth did not make; the target wrapping at the drones'
 // centre box, as the paper's does (before, it could stop for good in a strip along each wall,
 // easy prey: a harder task than the old threshold measured); and the sampling heuristic
