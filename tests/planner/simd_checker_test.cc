@@ -137,7 +137,7 @@ INSTANTIATE_TEST_SUITE_P(Spaces, SimdAgreement, ::testing::ValuesIn(kSpaces),
 
 // The grid (used from SimdChecker::kGridMinItems reachable obstacles), the tree and no broad
 // phase at all give the scalar checker's verdicts and the same first invalid sample, on a
-// scene crowded enough for the grid, in every space.
+// scene crowded enough for the grid, in every space, for short motions and long ones.
 TEST(SimdChecker, EveryBroadPhaseAgreesOnACrowdedScene) {
   using BP = SimdChecker::BroadPhase;
   for (const Space& sp : kSpaces) {
@@ -177,7 +177,9 @@ TEST(SimdChecker, EveryBroadPhaseAgreesOnACrowdedScene) {
       int n = 0;
       if (sp.count == 1) {
         const Vector3d a = tricky_centre(rng, scene);
-        Vector3d b = a + rng.uniform(0, 3) * testing::unit_vector(rng);
+        // A third are long, across many of the grid's cells (and a tree's boxes).
+        const double len = i % 3 == 2 ? rng.uniform(3, 20) : rng.uniform(0, 3);
+        Vector3d b = a + len * testing::unit_vector(rng);
         if (sp.dims == 2) b.z() = a.z();
         ref = scalar.motion_valid(a, b, res);
         for (int k = 0; k < 3; ++k) {
@@ -187,7 +189,8 @@ TEST(SimdChecker, EveryBroadPhaseAgreesOnACrowdedScene) {
       } else {
         const std::vector<double> a = team_state(rng, scene);
         std::vector<double> b = a;
-        for (double& v : b) v += rng.uniform(-0.5, 0.5);
+        const double reach = i % 3 == 2 ? 8 : 0.5;
+        for (double& v : b) v += rng.uniform(-reach, reach);
         ref = scalar.team_motion_valid(a, b, res);
         for (int k = 0; k < 3; ++k) {
           got[k] = simd[k]->team_motion_valid(a, b, res);
