@@ -26,6 +26,18 @@ using testing::make_region;
 
 using testing::at;
 
+// The share of n draws of t's targets at s that `counts` accepts (it may check each draw too).
+template <class Counts>
+double share_of(const TargetSampler& t, const pomdp::State& s, Rng& rng, int n, Counts counts) {
+  std::vector<Eigen::Vector3d> out;
+  int hits = 0;
+  for (int i = 0; i < n; ++i) {
+    t.sample(s, 0.0, rng, out);
+    hits += counts(out) ? 1 : 0;
+  }
+  return double(hits) / n;
+}
+
 // 40 x 20, unit steps, a wall block at x 18..22, y 0..8; a goal and three landmarks, 2 x 2
 // each, at distances 3, sqrt(34) and sqrt(386) from the robot at (10, 10).
 struct Field {
@@ -226,14 +238,10 @@ TEST(Targets, EpsilonGivesTheWholeTeamFreeConfigurations) {
   const pomdp::State s = a.state(target, {Eigen::Vector3d(5, 5, 2), Eigen::Vector3d(18, 21, 2),
                                           Eigen::Vector3d(5, 25, 2), Eigen::Vector3d(28, 28, 2)});
   Rng rng(6);
-  std::vector<Eigen::Vector3d> out;
-  constexpr int kN = 4000;  // sd of the share 0.0072
-  double chased = 0;
-  for (int i = 0; i < kN; ++i) {
-    t.sample(s, 0.0, rng, out);
-    chased += out[1] == target ? 1.0 / kN : 0.0;
+  const double chased = share_of(t, s, rng, 4000, [&](const auto& out) {  // sd 0.0072
     for (const auto& p : out) EXPECT_TRUE(a.free.valid(p));
-  }
+    return out[1] == target;
+  });
   EXPECT_NEAR(chased, 0.7, 0.03);
 }
 
@@ -254,16 +262,13 @@ TEST(Targets, InterceptSendsADroneToWhereTheFleeingTargetComesBackIn) {
   EXPECT_NEAR(wait.y(), 15, 1e-9);
   EXPECT_NEAR(wait.z(), 2, 1e-9);
   Rng rng(7);
-  std::vector<Eigen::Vector3d> out;
-  constexpr int kN = 4000;  // sd of the share 0.008
-  double waited = 0;
-  for (int i = 0; i < kN; ++i) {
-    t.sample(s, 0.0, rng, out);
-    EXPECT_EQ(out[0], target);                  // the chaser still chases
-    waited += out[1] == wait ? 1.0 / kN : 0.0;  // drone 1 is the nearest to the point
+  const double waited = share_of(t, s, rng, 4000, [&](const auto& out) {  // sd 0.008
+    EXPECT_EQ(out[0], target);                                            // the chaser still chases
     EXPECT_NE(out[2], wait);
-  }
+    return out[1] == wait;  // drone 1 is the nearest to the point
+  });
   EXPECT_NEAR(waited, 0.5, 0.03);
+  std::vector<Eigen::Vector3d> out;
   // Without it the drones are sent anywhere (the paper's heuristic).
   o.intercept_prob = 0;
   const TargetSampler plain(a.model, a.free, "drone", o);
