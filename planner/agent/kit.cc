@@ -74,6 +74,7 @@ solvers::SolverOptions PlannerKit::default_options() const {
   o.depth = int(p.extra_or("tree_depth", o.depth, 1, 1000, true));
   o.max_macro_steps = int(p.extra_or("max_macro_steps", o.max_macro_steps, 1, 10000, true));
   o.leaf_entropy_weight = p.extra_or("leaf_entropy_weight", o.leaf_entropy_weight, 0, 1);
+  o.soft_backup_visits = p.extra_or("soft_backup_visits", o.soft_backup_visits, 0, 1e9);
   o.widening = p.extra_or("progressive_widening", o.widening ? 1 : 0, 0, 1, true) != 0;
   o.macro_from_history =
       p.extra_or("macro_from_history", o.macro_from_history ? 1 : 0, 0, 1, true) != 0;

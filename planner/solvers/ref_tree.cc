@@ -78,7 +78,7 @@ double RefTree::finish_update(int h, int a, int hao, const Pending& p, double v_
   RefHistoryNode& hn = history(h);
   hn.n += 1;
   hn.log_w = log_w_from_children(h);
-  hn.V = hn.log_w / eta_;
+  hn.V = hn.log_w / node_eta(h);
   return hn.V;
 }
 
@@ -96,14 +96,27 @@ double RefTree::log_policy_weight(int a) const {
   return std::log(double(an.n)) + eta_ * q(a);
 }
 
+double RefTree::node_eta(int h) const {
+  if (!(soft_backup_visits_ > 0)) return eta_;
+  const double share = double(std::max<std::int64_t>(history(h).n, 1)) / soft_backup_visits_;
+  return eta_ * std::min(1.0, share);
+}
+
 double RefTree::log_w_from_children(int h) const {
   const RefHistoryNode& hn = history(h);
+  const double eta_h = node_eta(h);
+  // log N(ha) + eta_h Q(ha): log_policy_weight at the node's own temperature.
+  auto log_weight = [&](int a) {
+    const RefActionNode& an = action(a);
+    if (an.n == 0) return -std::numeric_limits<double>::infinity();
+    return std::log(double(an.n)) + eta_h * q(a);
+  };
   double m = -std::numeric_limits<double>::infinity();
-  for (int a : hn.actions) m = std::max(m, log_policy_weight(a));
+  for (int a : hn.actions) m = std::max(m, log_weight(a));
   if (!std::isfinite(m) || hn.n == 0) return -std::numeric_limits<double>::infinity();
   double s = 0;
   for (int a : hn.actions)
-    if (action(a).n > 0) s += std::exp(log_policy_weight(a) - m);
+    if (action(a).n > 0) s += std::exp(log_weight(a) - m);
   return m + std::log(s) - std::log(double(hn.n));
 }
 

@@ -54,7 +54,10 @@ struct RefHistoryNode {
 
 class RefTree {
  public:
-  explicit RefTree(double eta) : eta_(eta) {}
+  // soft_backup_visits > 0: a node visited fewer times backs up with eta * N(h) / that
+  // (SolverOptions::soft_backup_visits); 0: eta everywhere, as Algorithm 2.
+  explicit RefTree(double eta, double soft_backup_visits = 0)
+      : eta_(eta), soft_backup_visits_(soft_backup_visits) {}
   void clear();
 
   int add_history(int depth, double entropy = 0);
@@ -87,12 +90,15 @@ class RefTree {
   // pi*(a | b) ∝ pi_ref(a | b) exp(eta Q(ha)), pi_ref estimated by N(ha) / N(h).
   double log_policy_weight(int a) const;
   double q(int a) const { return action(a).R + action(a).discount_k * action(a).D; }
-  // log W(h) from its children, from scratch.
+  // log W(h) from its children, from scratch, at the node's temperature.
   double log_w_from_children(int h) const;
+  // The temperature node h backs up with: eta, or less below soft_backup_visits visits.
+  double node_eta(int h) const;
   double eta() const { return eta_; }
 
  private:
   double eta_;
+  double soft_backup_visits_;
   NodeStore<RefHistoryNode> histories_;
   NodeStore<RefActionNode> actions_;
 };

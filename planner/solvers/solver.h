@@ -123,6 +123,15 @@ struct SolverOptions {
   // blindly; where no push narrows the belief the proposal is the SBMP path. Ours, not in the
   // paper; 0 (the default) proposes SBMP paths alone.
   double aimed_push_prob = 0;
+  // ROP-RaS3 / Ref-Basic: a history node visited N(h) < this many times backs up with the
+  // temperature eta * N(h) / this instead of eta, so its V(h) lies between the visit-weighted
+  // mean of its actions' Q (the reference policy's own value) and their soft maximum. Why: with
+  // eta * Q spanning tens, Algorithm 2's backup is close to a maximum, and at a node of a few
+  // visits each action's Q is one or two simulations, each from another particle, with a macro
+  // action fitted to it; the maximum then picks the luckiest particle, so a node whose particles
+  // are spread (a split belief) is valued as if the tree knew which one is true. Ours, not in
+  // the paper; 0 (the default) is Algorithm 2's fixed eta.
+  double soft_backup_visits = 0;
 };
 
 // What a solver plans with: all shared, read-only, and outliving the solver.

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <utility>
 #include <vector>
 
 #include "planner/random.h"
@@ -70,6 +71,43 @@ TEST(RefTree, RunningSumsEqualRecomputationWithLargeRewards) {
   const double v_exact = double(std::log(w_sum / n_root) / eta);
   EXPECT_NEAR(t.history(root).V, v_exact, 1e-6);
   EXPECT_NEAR(t.log_w_from_children(root), t.history(root).log_w, 1e-12);
+}
+
+// soft_backup_visits: a node of few visits backs up near the visit-weighted mean of its
+// actions' Q; past that many visits, exactly as Algorithm 2 (a fixed eta).
+TEST(RefTree, SoftBackupIsTheMeanAtFewVisitsAndAlgorithmTwoPastThem) {
+  const double eta = 0.2;
+  auto run = [&](double soft, int visits_each) {
+    RefTree t(eta, soft);
+    const int root = t.add_history(0);
+    MacroAction lucky, unlucky;
+    lucky.moves = {0};
+    unlucky.moves = {1};
+    const int a = t.add_action(root, lucky, 1.0);
+    const int b = t.add_action(root, unlucky, 1.0);
+    for (int i = 0; i < visits_each; ++i)
+      for (auto [act, value] : {std::pair{a, 300.0}, std::pair{b, -500.0}}) {
+        const int hao = t.child(act, pomdp::ObsKey(0), 1);
+        const auto pending = t.begin_update(act, hao, 0.0);
+        t.finish_update(root, act, hao, pending, t.record_leaf(hao, value));
+      }
+    return t.history(root).V;
+  };
+  // Algorithm 2: log(0.5 e^60 + 0.5 e^-100) / 0.2, the maximum less log 2 / eta.
+  const double soft_max = std::log(0.5 * std::exp(eta * 300) + 0.5 * std::exp(-eta * 500)) / eta;
+  EXPECT_NEAR(run(0, 1), soft_max, 1e-9);
+  EXPECT_NEAR(run(0, 1), 300 - std::log(2.0) / eta, 1e-6);
+  // Two visits against a threshold of 1000: the temperature eta * 2 / 1000, so V is near the
+  // mean, -100 (above it by about eta_h * variance / 2), far below the maximum's 300.
+  const double eta_h = eta * 2 / 1000;
+  const double few = run(1000, 1);
+  EXPECT_NEAR(few, std::log(0.5 * std::exp(eta_h * 300) + 0.5 * std::exp(-eta_h * 500)) / eta_h,
+              1e-6);
+  EXPECT_GT(few, -100.0);
+  EXPECT_LT(few, -50.0);
+  // Past the threshold the backup is Algorithm 2's again (100 visits each, threshold 50).
+  EXPECT_NEAR(run(50, 50), run(0, 50), 1e-9);
+  EXPECT_NEAR(run(50, 50), soft_max, 1e-9);
 }
 
 TEST(RefTree, NoOverflowWhenOneActionDominatesThenCollapses) {
