@@ -90,10 +90,14 @@ double RefTree::record_leaf(int h, double v) {
   return hn.V;
 }
 
-double RefTree::log_policy_weight(int a) const {
+double RefTree::log_weight_at(int a, double eta) const {
   const RefActionNode& an = action(a);
   if (an.n == 0) return -std::numeric_limits<double>::infinity();
-  return std::log(double(an.n)) + eta_ * q(a);
+  return std::log(double(an.n)) + eta * q(a);
+}
+
+double RefTree::log_policy_weight(int a) const {
+  return log_weight_at(a, eta_);
 }
 
 double RefTree::node_eta(int h) const {
@@ -105,12 +109,7 @@ double RefTree::node_eta(int h) const {
 double RefTree::log_w_from_children(int h) const {
   const RefHistoryNode& hn = history(h);
   const double eta_h = node_eta(h);
-  // log N(ha) + eta_h Q(ha): log_policy_weight at the node's own temperature.
-  auto log_weight = [&](int a) {
-    const RefActionNode& an = action(a);
-    if (an.n == 0) return -std::numeric_limits<double>::infinity();
-    return std::log(double(an.n)) + eta_h * q(a);
-  };
+  auto log_weight = [&](int a) { return log_weight_at(a, eta_h); };
   double m = -std::numeric_limits<double>::infinity();
   for (int a : hn.actions) m = std::max(m, log_weight(a));
   if (!std::isfinite(m) || hn.n == 0) return -std::numeric_limits<double>::infinity();

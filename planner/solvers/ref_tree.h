@@ -97,6 +97,8 @@ class RefTree {
   double eta() const { return eta_; }
 
  private:
+  // log N(ha) + eta Q(ha) at a given temperature (-inf for an unvisited action).
+  double log_weight_at(int a, double eta) const;
   double eta_;
   double soft_backup_visits_;
   NodeStore<RefHistoryNode> histories_;
