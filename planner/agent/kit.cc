@@ -80,6 +80,7 @@ solvers::SolverOptions PlannerKit::default_options() const {
       p.extra_or("macro_from_history", o.macro_from_history ? 1 : 0, 0, 1, true) != 0;
   o.contact_macro_prob = p.extra_or("contact_macros", o.contact_macro_prob, 0, 1);
   o.aimed_push_prob = p.extra_or("aimed_pushes", o.aimed_push_prob, 0, 1);
+  o.value_visits = p.extra_or("value_visits", o.value_visits ? 1 : 0, 0, 1, true) != 0;
   return o;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "planner/cpu_clock.h"
@@ -36,6 +37,7 @@ RefSolver::RefSolver(const SolverContext& context, const SolverOptions& options,
                      options_.contact_macro_prob);
   }
   if (!(options_.eta > 0)) throw std::invalid_argument("solver: eta must be positive");
+  ucb_c_ = options_.ucb_c > 0 ? options_.ucb_c : std::abs(context_.model->params().goal_reward) / 4;
 }
 
 double RefSolver::node_entropy(int h) {
@@ -88,6 +90,7 @@ int RefSolver::select_action(int h, const pomdp::State& s) {
     tree_.action(id).ref_weight = 1;
     return id;
   }
+  if (options_.value_visits) return ucb_action(h);
   // At the widening cap: an existing macro action, in proportion to its reference weight.
   double total = 0;
   for (int a : tree_.history(h).actions) total += tree_.action(a).ref_weight;
@@ -95,6 +98,20 @@ int RefSolver::select_action(int h, const pomdp::State& s) {
   for (int a : tree_.history(h).actions)
     if ((u -= tree_.action(a).ref_weight) <= 0) return a;
   return tree_.history(h).actions.back();
+}
+
+int RefSolver::ucb_action(int h) const {
+  const RefHistoryNode& hn = tree_.history(h);
+  const double logn = std::log(double(std::max<std::int64_t>(hn.n, 1)));
+  int best = hn.actions.front();
+  double best_score = -std::numeric_limits<double>::infinity();
+  for (int a : hn.actions) {
+    const RefActionNode& an = tree_.action(a);
+    if (an.n == 0) return a;  // an action not yet simulated is tried first
+    const double score = tree_.q(a) + ucb_c_ * std::sqrt(logn / double(an.n));
+    if (score > best_score) best = a, best_score = score;
+  }
+  return best;
 }
 
 std::optional<MacroAction> RefSolver::aimed_push(int h) {

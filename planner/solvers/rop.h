@@ -7,6 +7,7 @@
 // macro actions are kept (action progressive widening); below the cap the reference policy is
 // sampled afresh (SampleMacroActionSBMP: a new SBMP call) and a proposal equal to an existing
 // child reuses it, at the cap an existing child is drawn in proportion to its reference weight.
+// With SolverOptions::value_visits (the default) the cap's choice is UCB1 on Q instead (ours).
 // The executed macro action maximises pi*(a | b) ∝ N(ha) exp(eta Q(ha)) at the root.
 #pragma once
 
@@ -43,6 +44,8 @@ class RefSolver final : public Solver {
   // An aimed push from history h's belief (SolverOptions::aimed_push_prob), if one narrows it.
   std::optional<MacroAction> aimed_push(int h);
   double node_entropy(int h);
+  // At the widening cap with SolverOptions::value_visits: the UCB1 choice among h's actions.
+  int ucb_action(int h) const;
 
   SolverContext context_;
   SolverOptions options_;
@@ -50,6 +53,7 @@ class RefSolver final : public Solver {
   std::optional<MacroSampler> sampler_;
   RefTree tree_;
   int depth_;
+  double ucb_c_;  // value_visits' exploration constant (SolverOptions::ucb_c, or its default)
   // Per plan() call:
   const pomdp::ParticleBelief* belief_ = nullptr;
   Rng rng_;

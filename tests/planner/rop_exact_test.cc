@@ -295,6 +295,7 @@ TEST(RopExact, AtTheWideningCapChildrenAreDrawnByReferenceWeight) {
   o.widening = true;
   o.pw_beta = 4;
   o.pw_alpha = 0;
+  o.value_visits = false;  // Algorithm 2's visits: as the reference draws
   RefSolver solver(f.context, o, RefSolver::Reference::Sbmp);
   constexpr std::int64_t kSims = 20000;
   const Plan plan = solver.plan(two_cells(), Budget::sims(kSims), 12);

@@ -13,6 +13,7 @@
 #include "planner/pomdp/rules.h"
 #include "planner/scenarios/lightdark_rules.h"
 #include "planner/solvers/lattice_planner.h"
+#include "planner/solvers/rop.h"
 #include "tests/planner/scene_builder.h"
 
 namespace ropras3::planner::solvers {
@@ -146,7 +147,8 @@ TEST(Rop, TreeDeepensAndWideningBoundsRootActions) {
 }
 
 TEST(Rop, LeafEntropyWeightLowersTheValueOfAnUncertainBelief) {
-  // The uniform heuristic ignores entropy, so with one seed both runs grow the same tree and
+  // The uniform heuristic ignores entropy and the visits follow the reference draws, not the
+  // values, so with one seed both runs grow the same tree and
   // differ only in their leaf values: a spread belief is worth less once leaves pay for it.
   const Scene scene = testing::small_maze();
   const agent::PlannerKit kit = make_kit(scene, "uniform");
@@ -155,6 +157,7 @@ TEST(Rop, LeafEntropyWeightLowersTheValueOfAnUncertainBelief) {
   ASSERT_GT(belief.normalized_entropy(kit.model()), 0.05);
   SolverOptions o = kit.default_options();
   o.depth = 1;  // leaves short of the goal (a deep tree here ends at the goal, no leaf values)
+  o.value_visits = false;  // visits as the reference draws, so the tree ignores the values
   const Plan plain = kit.make_solver("rop", o)->plan(belief, Budget::sims(200), 4);
   o.leaf_entropy_weight = 0.5;
   const Plan weighted = kit.make_solver("rop", o)->plan(belief, Budget::sims(200), 4);
@@ -164,10 +167,10 @@ TEST(Rop, LeafEntropyWeightLowersTheValueOfAnUncertainBelief) {
 }
 
 TEST(Rop, LandmarkDetourLeafChargesAnUnsureBeliefForTheWayByALandmark) {
-  // As the leaf entropy weight test: the uniform heuristic grows the same tree either way,
-  // so only the leaf values differ. Split over both spawns the belief is unsure, and its
-  // leaves (none at the landmark: depth 1) are worth the detour by the landmark, less; one
-  // particle's belief is sure, its leaves worth the direct way, as without the option.
+  // As the leaf entropy weight test: the uniform heuristic and the reference's visits grow the
+  // same tree either way, so only the leaf values differ. Split over both spawns the belief is
+  // unsure, and its leaves (none at the landmark: depth 1) are worth the detour by the landmark,
+  // less; one particle's belief is sure, its leaves worth the direct way, as without the option.
   Scene scene = testing::small_maze();
   const agent::PlannerKit plain_kit = make_kit(scene, "uniform");
   scene.params.extra["leaf_landmark_detour"] = 1;
@@ -177,6 +180,7 @@ TEST(Rop, LandmarkDetourLeafChargesAnUnsureBeliefForTheWayByALandmark) {
   const pomdp::ParticleBelief sure = plain_kit.initial_belief(1, rng);
   SolverOptions o = plain_kit.default_options();
   o.depth = 1;
+  o.value_visits = false;  // visits as the reference draws, so the tree ignores the values
   const auto plan = [&](const agent::PlannerKit& kit, const pomdp::ParticleBelief& b) {
     return kit.make_solver("rop", o)->plan(b, Budget::sims(200), 4);
   };
@@ -336,6 +340,42 @@ TEST(Rop, HeadsForTheGoalWhenItsPositionIsKnown) {
                                        << (widening ? " with" : " without") << " widening";
     EXPECT_GT(p.stats.root_value, 0);
   }
+}
+
+TEST(Rop, ValueVisitsSpendTheRootsVisitsOnTheBestAction) {
+  // Known position in the open, one macro level: the root's macro actions differ in value
+  // (some head for the goal, some away). Drawn by reference weight at the widening cap, the
+  // visits spread about evenly over them; with value_visits (UCB1 on Q) the action of the
+  // largest Q takes most of them (at a small exploration constant), and it is the one chosen.
+  const Scene scene = testing::small_maze();
+  const agent::PlannerKit kit = make_kit(scene, "distance");
+  pomdp::State s;
+  s.x[0] = 10;
+  s.x[1] = 18;
+  const pomdp::ParticleBelief belief(std::vector<pomdp::State>(50, s));
+  double share[2] = {0, 0};
+  for (const bool by_value : {false, true}) {
+    SolverOptions o = kit.default_options();
+    o.depth = 0;
+    o.value_visits = by_value;
+    o.ucb_c = 5;  // small against the Q gaps of a few moves, so the test reads the choice rule
+    auto solver = kit.make_solver("rop", o);
+    const Plan p = solver->plan(belief, Budget::sims(2000), 5);
+    const RefTree& tree = dynamic_cast<const RefSolver&>(*solver).tree();
+    const RefHistoryNode& root = tree.history(0);
+    ASSERT_GE(root.actions.size(), 3u);
+    int best = root.actions.front();
+    for (int a : root.actions) {
+      if (tree.q(a) > tree.q(best)) best = a;
+    }
+    share[by_value] = double(tree.action(best).n) / double(root.n);
+    if (by_value) {
+      EXPECT_TRUE(p.action == tree.action(best).action);
+    }
+  }
+  EXPECT_LT(share[0], 0.4) << "reference draws should not favour the best action";
+  EXPECT_GT(share[1], 0.5) << "value visits should favour the best action";
+  EXPECT_GT(share[1], share[0] + 0.2);
 }
 
 TEST(Registry, UnknownNamesListTheValidOnes) {

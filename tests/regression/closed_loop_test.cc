@@ -75,8 +75,11 @@ void run_gate(const Gate& g) {
 // Re-measured 2026-12-17 after the step record's particle sample got its own random stream
 // (issue 16: the agent's stream no longer pays for what is recorded, so every seed's episode
 // changed): 29/30, 89.88.
+// Re-set 2026-12-24 for value visits, now the default (SolverOptions::value_visits: at the
+// widening cap a node's visit goes to the macro action of the largest UCB1 score, not to one
+// drawn by reference weight; planner/README.md): 29/30, 89.85, 35 steps.
 TEST(ClosedLoop, LightDarkRopRas3) {
-  run_gate({"lightdark", 30, 200, 500, 2026, 29, 89.88 - 0.05});
+  run_gate({"lightdark", 30, 200, 500, 2026, 29, 89.85 - 0.05});
 }
 
 // Measured 2026-12-16 on the 2-core AMD EPYC dev machine, on the corridor maze (then
@@ -100,8 +103,13 @@ TEST(ClosedLoop, LightDarkRopRas3) {
 // a regression only when it is large. All ten failures are danger zones.
 // Re-measured 2026-12-23 with re-seeded particles that no longer keep an ended copy's flag
 // (pomdp/belief.cc): 11/20, mean total reward 122.81; 703 s beside two other runs on 2 cores.
+// Re-set 2026-12-24 for value visits, now the default (SolverOptions::value_visits: at the
+// widening cap a node's visit goes to the macro action of the largest UCB1 score, not to one
+// drawn by reference weight; planner/README.md): 10/20, 37.11, 429
+// steps (eight danger zones, two timeouts); paired with the 11/20 above, 4 won only with
+// value visits and 5 only without (exact McNemar p 1.0).
 TEST(ClosedLoop, Maze2dCorridorsRopRas3) {
-  run_gate({"maze2d_corridors", 20, 200, 1000, 2026, 11, 122.81 - 0.05});
+  run_gate({"maze2d_corridors", 20, 200, 1000, 2026, 10, 37.11 - 0.05});
 }
 
 // Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded), on the Figure 1(b) maze
@@ -111,8 +119,13 @@ TEST(ClosedLoop, Maze2dCorridorsRopRas3) {
 //   spawn, 1 of 4 from the southern; failures two danger zones, two timeouts (before the fixes,
 //   the same command: 5/10, 261.5, 585 steps, four timeouts; paper, 1 s per plan: 100 %).
 // Re-measured 2026-12-17 with the record's own random stream (issue 16): 6/10, 265.90.
+// Re-set 2026-12-24 for value visits, now the default (SolverOptions::value_visits: at the
+// widening cap a node's visit goes to the macro action of the largest UCB1 score, not to one
+// drawn by reference weight; planner/README.md): 10/10, 760.68, 393
+// steps. Over 100 episodes of seed 3031 at the same 200 simulations: 73 against 56 (29 won only
+// with value visits, 12 only without, exact McNemar p 0.012).
 TEST(ClosedLoop, Maze2dFigure1bRopRas3) {
-  run_gate({"maze2d", 10, 200, 1000, 2026, 6, 265.90 - 0.05});
+  run_gate({"maze2d", 10, 200, 1000, 2026, 10, 760.68 - 0.05});
 }
 
 // Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded), with the planner-fidelity
@@ -126,8 +139,14 @@ TEST(ClosedLoop, Maze2dFigure1bRopRas3) {
 // (pomdp/belief.cc): 18/20, 611.69 (episodes 4 and 13 now reach the goal, a timeout and a
 // danger zone before; what changed is only that a re-seeded copy of an ended particle, one in a
 // danger zone or at the goal, is no longer refused after a landmark reading no particle explains).
+// Re-set 2026-12-24 for value visits, now the default (SolverOptions::value_visits: at the
+// widening cap a node's visit goes to the macro action of the largest UCB1 score, not to one
+// drawn by reference weight; planner/README.md): 15/20, 445.90, 341
+// steps (three danger zones, two timeouts): one episode won only with value visits, four only
+// without (exact McNemar p 0.375, no difference 20 episodes can show). At the paper's budgets
+// see the README's rows.
 TEST(ClosedLoop, Random3d1RopRas3) {
-  run_gate({"random3d_1", 20, 100, 1000, 1, 18, 611.69 - 0.05});
+  run_gate({"random3d_1", 20, 100, 1000, 1, 15, 445.90 - 0.05});
 }
 
 // Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded): Drone Tag replans when a
@@ -147,8 +166,12 @@ TEST(ClosedLoop, Random3d1RopRas3) {
 // plans. On the paper's target without the last change: 14/20, 328.18 (six lost only then,
 // exact McNemar p 0.031); the old planner on the old target: 14/20, 338.0. The 20 episodes
 // took 20 s on one core.
+// Re-set 2026-12-24 for value visits, now the default (SolverOptions::value_visits: at the
+// widening cap a node's visit goes to the macro action of the largest UCB1 score, not to one
+// drawn by reference weight; planner/README.md): 20/20, 487.25, 128
+// steps.
 TEST(ClosedLoop, DroneTagRopRas3) {
-  run_gate({"dronetag", 20, 1000, 1000, 1, 20, 486.765 - 0.05});
+  run_gate({"dronetag", 20, 1000, 1000, 1, 20, 487.25 - 0.05});
 }
 
 }  // namespace
