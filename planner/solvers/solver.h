@@ -132,13 +132,14 @@ struct SolverOptions {
   // are spread (a split belief) is valued as if the tree knew which one is true. Ours, not in
   // the paper; 0 (the default) is Algorithm 2's fixed eta.
   double soft_backup_visits = 0;
-  // ROP-RaS3 / Ref-Basic, at the widening cap: true spends the visit on the existing macro
-  // action with the largest UCB1 score Q(ha) + c sqrt(log N(h) / N(ha)) (c as ucb_c), as
-  // R-POMCP does, instead of drawing one in proportion to its reference weight. Why: the
-  // reference draws are nearly uniform over the drawn macro actions (most are proposed once),
-  // so without it a node's visits are spread evenly whatever the actions' values, and a good
-  // action's subtree is no deeper than a bad one's. Ours, not in the paper (Algorithm 2 visits
-  // as the reference draws, which false restores). The default since 2026-12-24: on the
+  // ROP-RaS3, at the widening cap: true spends the visit on the existing macro action with the
+  // largest UCB1 score Q(ha) + c sqrt(log N(h) / N(ha)) (c as ucb_c), as R-POMCP does, instead
+  // of drawing one in proportion to its reference weight (Ref-Basic samples its reference at
+  // every visit, so this does not touch it). Why: drawn by reference weight, the visits follow
+  // how often the reference proposed each action, whatever its value, so one action can get a
+  // fifth of the simulations of another proposed more often, and the choice between them rests
+  // on its few draws (planner/README.md's first-plan probe). Ours, not in the paper (Algorithm 2
+  // visits as the reference draws, which false restores). The default since 2026-12-24: on the
   // Figure 1(b) maze 73 of 100 episodes against 56 at 200 simulations (exact McNemar p 0.012),
   // and at 1 s no episode lost that Algorithm 2's visits won (planner/README.md).
   bool value_visits = true;
