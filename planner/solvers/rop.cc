@@ -37,7 +37,7 @@ RefSolver::RefSolver(const SolverContext& context, const SolverOptions& options,
                      options_.contact_macro_prob);
   }
   if (!(options_.eta > 0)) throw std::invalid_argument("solver: eta must be positive");
-  ucb_c_ = options_.ucb_c > 0 ? options_.ucb_c : std::abs(context_.model->params().goal_reward) / 4;
+  ucb_c_ = exploration_constant(options_, *context_.model);
 }
 
 double RefSolver::node_entropy(int h) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -144,6 +145,12 @@ struct SolverOptions {
   // and at 1 s no episode lost that Algorithm 2's visits won (planner/README.md).
   bool value_visits = true;
 };
+
+// The UCB1 exploration constant of R-POMCP, POMCP and ROP-RaS3's value visits: ucb_c, or
+// |goal reward| / 4 when it is 0, so the bonus is on the scale of the task's rewards.
+inline double exploration_constant(const SolverOptions& o, const pomdp::Model& model) {
+  return o.ucb_c > 0 ? o.ucb_c : std::abs(model.params().goal_reward) / 4;
+}
 
 // What a solver plans with: all shared, read-only, and outliving the solver.
 // When a tree node works out its own uncertainty from its particles (ROP-RaS3's rule, the

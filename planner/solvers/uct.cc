@@ -32,7 +32,7 @@ UctSolver::UctSolver(const SolverContext& context, const SolverOptions& options,
       primitive_.push_back(std::move(a));
     }
   }
-  c_ = options_.ucb_c > 0 ? options_.ucb_c : std::abs(model.params().goal_reward) / 4;
+  c_ = exploration_constant(options_, model);
 }
 
 void UctSolver::ActionNode::reset() {
