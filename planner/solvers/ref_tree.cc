@@ -25,6 +25,7 @@ void RefHistoryNode::reset() {
   particles_reached = 0;
   entropy = 0;
   entropy_particles = 0;
+  leaf_visits = 0;
 }
 
 void RefTree::clear() {
@@ -77,9 +78,22 @@ double RefTree::finish_update(int h, int a, int hao, const Pending& p, double v_
   an.D = (double(an.n - 1) * an.D - double(p.n_old) * p.v_old + n_hao * v_hao) / double(an.n);
   RefHistoryNode& hn = history(h);
   hn.n += 1;
-  hn.log_w = log_w_from_children(h);
-  hn.V = hn.log_w / node_eta(h);
+  if (mean_backup_) {
+    hn.V = mean_from_children(h);
+    hn.log_w = eta_ * hn.V;
+  } else {
+    hn.log_w = log_w_from_children(h);
+    hn.V = hn.log_w / node_eta(h);
+  }
   return hn.V;
+}
+
+double RefTree::mean_from_children(int h) const {
+  const RefHistoryNode& hn = history(h);
+  double sum = 0;
+  for (int a : hn.actions)
+    if (action(a).n > 0) sum += double(action(a).n) * q(a);
+  return sum / double(std::max<std::int64_t>(hn.n - hn.leaf_visits, 1));
 }
 
 double RefTree::record_leaf(int h, double v) {
@@ -88,6 +102,11 @@ double RefTree::record_leaf(int h, double v) {
   hn.V += (v - hn.V) / double(hn.n);
   hn.log_w = eta_ * hn.V;
   return hn.V;
+}
+
+double RefTree::record_new_leaf(int h, double v) {
+  history(h).leaf_visits += 1;
+  return record_leaf(h, v);
 }
 
 double RefTree::log_weight_at(int a, double eta) const {
@@ -116,7 +135,7 @@ double RefTree::log_w_from_children(int h) const {
   double s = 0;
   for (int a : hn.actions)
     if (action(a).n > 0) s += std::exp(log_weight(a) - m);
-  return m + std::log(s) - std::log(double(hn.n));
+  return m + std::log(s) - std::log(double(std::max<std::int64_t>(hn.n - hn.leaf_visits, 1)));
 }
 
 }  // namespace ropras3::planner::solvers

@@ -48,6 +48,9 @@ struct RefHistoryNode {
   double entropy = 0;  // uncertainty, inherited from the parent until the node has particles
                        // of its own
   std::size_t entropy_particles = 0;  // particles_reached when `entropy` was last computed
+  // Visits that valued the node as a new leaf before it had actions (SolverOptions::
+  // new_node_leaf): counted in n, left out of the reference estimate N(ha) / N(h) once it has.
+  std::int64_t leaf_visits = 0;
   // As default-constructed, keeping small buffers (NodeStore reuses nodes across plans).
   void reset();
 };
@@ -55,9 +58,11 @@ struct RefHistoryNode {
 class RefTree {
  public:
   // soft_backup_visits > 0: a node visited fewer times backs up with eta * N(h) / that
-  // (SolverOptions::soft_backup_visits); 0: eta everywhere, as Algorithm 2.
-  explicit RefTree(double eta, double soft_backup_visits = 0)
-      : eta_(eta), soft_backup_visits_(soft_backup_visits) {}
+  // (SolverOptions::soft_backup_visits); 0: eta everywhere, as Algorithm 2. mean_backup: V(h)
+  // is the visit-weighted mean of its actions' Q instead (SolverOptions::mean_backup; the
+  // temperature then only enters the root's policy weights).
+  explicit RefTree(double eta, double soft_backup_visits = 0, bool mean_backup = false)
+      : eta_(eta), soft_backup_visits_(soft_backup_visits), mean_backup_(mean_backup) {}
   void clear();
 
   int add_history(int depth, double entropy = 0);
@@ -85,6 +90,9 @@ class RefTree {
   double finish_update(int h, int a, int hao, const Pending& p, double v_hao);
   // A leaf or terminal history node's visit: N += 1 and V becomes the running mean of v.
   double record_leaf(int h, double v);
+  // A new node's first visit under SolverOptions::new_node_leaf: as record_leaf, and once the
+  // node has actions its W(h) is theirs alone (the leaf's estimate is not one of its actions).
+  double record_new_leaf(int h, double v);
 
   // eta * Q(ha) + log N(ha): the log of an action's share in W(h) and in the root policy
   // pi*(a | b) ∝ pi_ref(a | b) exp(eta Q(ha)), pi_ref estimated by N(ha) / N(h).
@@ -99,8 +107,11 @@ class RefTree {
  private:
   // log N(ha) + eta Q(ha) at a given temperature (-inf for an unvisited action).
   double log_weight_at(int a, double eta) const;
+  // V(h) = sum_a N(ha) Q(ha) / (N(h) - leaf visits), the mean_backup rule.
+  double mean_from_children(int h) const;
   double eta_;
   double soft_backup_visits_;
+  bool mean_backup_;
   NodeStore<RefHistoryNode> histories_;
   NodeStore<RefActionNode> actions_;
 };

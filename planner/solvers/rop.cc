@@ -26,7 +26,8 @@ RefSolver::RefSolver(const SolverContext& context, const SolverOptions& options,
     : context_(context),
       options_(options),
       reference_(reference),
-      tree_(options.eta, options.soft_backup_visits),
+      tree_(options.eta, options.soft_backup_visits,
+            reference == Reference::Sbmp && options.mean_backup),
       depth_(reference == Reference::Sbmp ? options.depth : options.primitive_depth) {
   if (!context_.model || !context_.value)
     throw std::invalid_argument("solver: the context needs a model and a value heuristic");
@@ -137,14 +138,14 @@ const pomdp::State& RefSolver::history_particle(int h) {
   return ps[rng_.below(ps.size())];
 }
 
-double RefSolver::leaf(int h, const pomdp::State& s) {
+double RefSolver::leaf(int h, const pomdp::State& s, bool new_node) {
   const auto& particles = tree_.history(h).particles;
   double v = context_.value->reads_uncertainty()
                  ? context_.value->value(s, particles, node_entropy(h), rng_)
                  : context_.value->value(s, particles, rng_);
   if (options_.leaf_entropy_weight > 0)
     v -= options_.leaf_entropy_weight * node_entropy(h) * std::abs(v);
-  return tree_.record_leaf(h, v);
+  return new_node ? tree_.record_new_leaf(h, v) : tree_.record_leaf(h, v);
 }
 
 double RefSolver::simulate(int h) {
@@ -154,6 +155,7 @@ double RefSolver::simulate(int h) {
   stats_.depth_reached = std::max(stats_.depth_reached, depth);
   if (s.terminal) return tree_.record_leaf(h, 0.0);
   if (depth > depth_) return leaf(h, s);
+  if (options_.new_node_leaf && h != 0 && tree_.history(h).n == 0) return leaf(h, s, true);
   const int a = select_action(h, macro_start(h, s));
   if (a < 0) return leaf(h, s);  // past the deadline, at a node with no macro action yet
   const pomdp::MacroStep ms = model.step_macro(s, tree_.action(a).action, rng_);

@@ -35,7 +35,8 @@ class RefSolver final : public Solver {
 
  private:
   double simulate(int h);
-  double leaf(int h, const pomdp::State& s);  // the value heuristic at history node h
+  // The value heuristic at history node h; new_node: a first visit under new_node_leaf.
+  double leaf(int h, const pomdp::State& s, bool new_node = false);
   int select_action(int h, const pomdp::State& s);
   // The state a new macro action is planned from (SolverOptions::macro_from_history).
   const pomdp::State& macro_start(int h, const pomdp::State& s);

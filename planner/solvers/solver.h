@@ -133,6 +133,19 @@ struct SolverOptions {
   // are spread (a split belief) is valued as if the tree knew which one is true. Ours, not in
   // the paper; 0 (the default) is Algorithm 2's fixed eta.
   double soft_backup_visits = 0;
+  // ROP-RaS3: V(h) is the mean of its actions' Q weighted by their visits, sum_a N(ha)
+  // Q(ha) / N(h), as POMCP backs up, instead of Algorithm 2's soft maximum (1 / eta) log sum_a
+  // (N(ha) / N(h)) exp(eta Q(ha)), its eta -> 0 end (soft_backup_visits is then moot). The root
+  // still chooses by log N(ha) + eta Q(ha); Ref-Basic keeps the soft maximum (its visits follow
+  // its uniform reference, whose mean is a random walk's value). Why: with eta Q spanning
+  // tens, the soft maximum is close to a maximum over each action's few simulations, so a node
+  // is worth what its luckiest particle found; with value_visits the visits already go to the
+  // actions of high Q, so their mean follows the best one without that bias. Meant with
+  // value_visits: without them (or without widening) the visits are the reference's draws, and
+  // their mean the reference policy's value; Algorithm 2 as written is value_visits = false,
+  // mean_backup = false. Ours, not in the paper. The default since 2026-12-24 (measured in
+  // planner/README.md).
+  bool mean_backup = true;
   // ROP-RaS3, at the widening cap: true spends the visit on the existing macro action with the
   // largest UCB1 score Q(ha) + c sqrt(log N(h) / N(ha)) (c as ucb_c), as R-POMCP does, instead
   // of drawing one in proportion to its reference weight (Ref-Basic samples its reference at
@@ -144,6 +157,13 @@ struct SolverOptions {
   // Figure 1(b) maze 73 of 100 episodes against 56 at 200 simulations (exact McNemar p 0.012),
   // and at 1 s no episode lost that Algorithm 2's visits won (planner/README.md).
   bool value_visits = true;
+  // ROP-RaS3 / Ref-Basic: a simulation that reaches a history node never visited before values
+  // it with the leaf heuristic and stops there, as POMCP and R-POMCP do, so each simulation adds
+  // one node (and asks the reference policy for at most one macro action below the root).
+  // Algorithm 2 (false, the default) carries every simulation down to depth D, a new node at
+  // each level, and values the state it reaches there: its return then rests on up to D macro
+  // actions drawn for one hidden state, each one SBMP query. Ours, not in the paper.
+  bool new_node_leaf = false;
 };
 
 // The UCB1 exploration constant of R-POMCP, POMCP and ROP-RaS3's value visits: ucb_c, or

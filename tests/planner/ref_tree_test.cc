@@ -110,6 +110,30 @@ TEST(RefTree, SoftBackupIsTheMeanAtFewVisitsAndAlgorithmTwoPastThem) {
   EXPECT_NEAR(run(50, 50), soft_max, 1e-9);
 }
 
+// mean_backup: V(h) is the visit-weighted mean of the actions' Q, whatever eta; the root's
+// policy weights keep eta.
+TEST(RefTree, MeanBackupIsTheVisitWeightedMeanOfQ) {
+  const double eta = 0.2;
+  RefTree t(eta, 0, true);
+  const int root = t.add_history(0);
+  MacroAction m1, m2;
+  m1.moves = {0};
+  m2.moves = {1};
+  const int a = t.add_action(root, m1, 1.0), b = t.add_action(root, m2, 1.0);
+  auto backup = [&](int act, double r, double v) {
+    const int hao = t.child(act, pomdp::ObsKey(0), 1);
+    const auto p = t.begin_update(act, hao, r);
+    return t.finish_update(root, act, hao, p, t.record_leaf(hao, v));
+  };
+  for (int i = 0; i < 3; ++i) backup(a, 0, 300);
+  const double v = backup(b, -10, -490);
+  EXPECT_NEAR(t.q(a), 300, 1e-12);
+  EXPECT_NEAR(t.q(b), -500, 1e-12);
+  EXPECT_NEAR(v, (3 * 300 - 500) / 4.0, 1e-9);
+  EXPECT_NEAR(t.history(root).V, 100, 1e-9);
+  EXPECT_NEAR(t.log_policy_weight(a), std::log(3.0) + eta * 300, 1e-12);
+}
+
 TEST(RefTree, NoOverflowWhenOneActionDominatesThenCollapses) {
   const double eta = 0.2;
   RefTree t(eta);
@@ -134,6 +158,37 @@ TEST(RefTree, NoOverflowWhenOneActionDominatesThenCollapses) {
   const double expected = std::log((2003.0 * std::exp(eta * q_good) + 1.0) / 2004.0) / eta;
   EXPECT_TRUE(std::isfinite(t.history(root).V));
   EXPECT_NEAR(t.history(root).V, expected, 1e-6);
+}
+
+// new_node_leaf: a node first valued as a leaf and then given an action backs up from that
+// action alone; the leaf's visit (in N(h), in no N(ha)) would otherwise weigh its action's share
+// down by N(ha) / N(h), taking log 2 / eta off V(h) at its second visit.
+TEST(RefTree, ANewLeafsVisitIsNotPartOfTheReferenceEstimate) {
+  const double eta = 0.2;
+  for (const bool new_leaf : {false, true}) {
+    RefTree t(eta);
+    const int root = t.add_history(0);
+    MacroAction m;
+    m.moves = {0};
+    const int a = t.add_action(root, m, 1.0);
+    const int h = t.child(a, 0, 1);
+    // First visit: h is valued as a leaf (400).
+    auto p = t.begin_update(a, h, 0.0);
+    t.finish_update(root, a, h, p, new_leaf ? t.record_new_leaf(h, 400) : t.record_leaf(h, 400));
+    EXPECT_NEAR(t.history(h).V, 400, 1e-12);
+    // Second visit: h gets one action whose return is 100.
+    const int b = t.add_action(h, m, 1.0);
+    const int hb = t.child(b, 0, 2);
+    p = t.begin_update(a, h, 0.0);
+    const auto pb = t.begin_update(b, hb, 0.0);
+    const double v_h = t.finish_update(h, b, hb, pb, t.record_leaf(hb, 100));
+    t.finish_update(root, a, h, p, v_h);
+    if (new_leaf)
+      EXPECT_NEAR(v_h, 100, 1e-9);
+    else
+      EXPECT_NEAR(v_h, 100 - std::log(2.0) / eta, 1e-9);
+    EXPECT_EQ(t.history(h).n, 2);
+  }
 }
 
 }  // namespace

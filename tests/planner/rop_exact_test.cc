@@ -211,6 +211,7 @@ TEST(RopExact, RootEstimatesConvergeToTheExactReferenceBackup) {
     o.eta = kEta;
     o.depth = 1;  // depths 0 and 1 are expanded, depth-2 nodes are leaves
     o.widening = widening;
+    o.mean_backup = false;  // Algorithm 2's backup, the soft maximum
     RefSolver solver(f.context, o, RefSolver::Reference::Sbmp);
     const pomdp::ParticleBelief& b = two_cells();
     const Belief& exact_b = kTwoCells;
@@ -249,6 +250,7 @@ TEST(RopExact, TenReferenceActionsWithoutWideningConvergeToTheExactBackup) {
   o.eta = kEta;
   o.depth = 1;
   o.widening = false;
+  o.mean_backup = false;  // Algorithm 2's backup, the soft maximum
   RefSolver solver(f.context, o, RefSolver::Reference::Sbmp);
   constexpr std::int64_t kSims = 30000;
   const Plan plan = solver.plan(two_cells(), Budget::sims(kSims), 8);
@@ -296,6 +298,7 @@ TEST(RopExact, AtTheWideningCapChildrenAreDrawnByReferenceWeight) {
   o.pw_beta = 4;
   o.pw_alpha = 0;
   o.value_visits = false;  // Algorithm 2's visits: as the reference draws
+  o.mean_backup = false;   // and its backup, MaintainExpectation's soft maximum
   RefSolver solver(f.context, o, RefSolver::Reference::Sbmp);
   constexpr std::int64_t kSims = 20000;
   const Plan plan = solver.plan(two_cells(), Budget::sims(kSims), 12);

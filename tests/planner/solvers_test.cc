@@ -378,6 +378,71 @@ TEST(Rop, ValueVisitsSpendTheRootsVisitsOnTheBestAction) {
   EXPECT_GT(share[1], share[0] + 0.2);
 }
 
+TEST(Rop, NewNodeLeafAddsOneHistoryNodeASimulation) {
+  // Algorithm 2 carries each simulation down to depth D (a new node, and a reference query, at
+  // every level it has not reached before); with new_node_leaf a simulation stops at the first
+  // new node, as POMCP's do, so the tree holds at most one history node per simulation and
+  // grows deeper only where it is visited again.
+  const Scene scene = testing::small_maze();
+  const agent::PlannerKit kit = make_kit(scene, "distance");
+  pomdp::State s;
+  s.x[0] = 10;
+  s.x[1] = 18;
+  const pomdp::ParticleBelief belief(std::vector<pomdp::State>(50, s));
+  constexpr int kSims = 300;
+  std::size_t histories[2] = {0, 0};
+  for (const bool one : {false, true}) {
+    SolverOptions o = kit.default_options();
+    o.depth = 6;
+    o.new_node_leaf = one;
+    auto solver = kit.make_solver("rop", o);
+    const Plan p = solver->plan(belief, Budget::sims(kSims), 3);
+    const RefTree& tree = dynamic_cast<const RefSolver&>(*solver).tree();
+    histories[one] = tree.history_count();
+    EXPECT_GE(p.stats.depth_reached, 2) << (one ? "with" : "without") << " new_node_leaf";
+    if (one) {
+      EXPECT_LE(histories[1], std::size_t(kSims) + 1);
+    }
+  }
+  EXPECT_GT(histories[0], 2 * histories[1]);
+}
+
+TEST(Rop, BacksUpTheMeanOfItsActionsAndRefBasicTheSoftMaximum) {
+  // ROP-RaS3's default backup (mean_backup): V(h) is the visit-weighted mean of its actions'
+  // Q. Ref-Basic, the paper's baseline, keeps Algorithm 2's soft maximum whatever the option.
+  const Scene scene = testing::small_maze();
+  const agent::PlannerKit kit = make_kit(scene, "distance");
+  pomdp::State s;
+  s.x[0] = 10;
+  s.x[1] = 18;
+  const pomdp::ParticleBelief belief(std::vector<pomdp::State>(50, s));
+  const SolverOptions o = kit.default_options();
+  ASSERT_TRUE(o.mean_backup);
+  for (const std::string name : {"rop", "refbasic"}) {
+    auto solver = kit.make_solver(name, o);
+    solver->plan(belief, Budget::sims(500), 4);
+    const RefTree& tree = dynamic_cast<const RefSolver&>(*solver).tree();
+    const RefHistoryNode& root = tree.history(0);
+    ASSERT_GE(root.actions.size(), 2u) << name;
+    double mean = 0, w = 0;
+    std::int64_t n = 0;
+    for (int a : root.actions) {
+      if (tree.action(a).n == 0) continue;
+      mean += double(tree.action(a).n) * tree.q(a);
+      w += std::exp(tree.log_policy_weight(a) - std::log(double(root.n)));
+      n += tree.action(a).n;
+    }
+    ASSERT_EQ(n, root.n) << name;
+    mean /= double(n);
+    if (name == "rop") {
+      EXPECT_NEAR(root.V, mean, 1e-6 * (1 + std::abs(mean)));
+    } else {
+      EXPECT_NEAR(root.V, std::log(w) / tree.eta(), 1e-6 * (1 + std::abs(root.V)));
+      EXPECT_GT(root.V, mean + 1e-3) << "the soft maximum lies above the mean";
+    }
+  }
+}
+
 TEST(Registry, UnknownNamesListTheValidOnes) {
   const Scene scene = testing::small_maze();
   const agent::PlannerKit kit = make_kit(scene);

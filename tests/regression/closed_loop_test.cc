@@ -78,8 +78,11 @@ void run_gate(const Gate& g) {
 // Re-set 2026-12-24 for value visits, now the default (SolverOptions::value_visits: at the
 // widening cap a node's visit goes to the macro action of the largest UCB1 score, not to one
 // drawn by reference weight; planner/README.md): 29/30, 89.85, 35 steps.
+// Re-set 2026-12-24 for the mean backup, now the default (SolverOptions::mean_backup: V(h) the
+// visit-weighted mean of its actions' Q instead of Algorithm 2's soft maximum; planner/README.md):
+// 29/30, 89.77, 36 steps.
 TEST(ClosedLoop, LightDarkRopRas3) {
-  run_gate({"lightdark", 30, 200, 500, 2026, 29, 89.85 - 0.05});
+  run_gate({"lightdark", 30, 200, 500, 2026, 29, 89.77 - 0.05});
 }
 
 // Measured 2026-12-16 on the 2-core AMD EPYC dev machine, on the corridor maze (then
@@ -108,8 +111,12 @@ TEST(ClosedLoop, LightDarkRopRas3) {
 // drawn by reference weight; planner/README.md): 10/20, 37.11, 429
 // steps (eight danger zones, two timeouts); paired with the 11/20 above, 4 won only with
 // value visits and 5 only without (exact McNemar p 1.0).
+// Re-set 2026-12-24 for the mean backup, now the default (SolverOptions::mean_backup: V(h) the
+// visit-weighted mean of its actions' Q instead of Algorithm 2's soft maximum; planner/README.md):
+// 14/20, 350.26, 497 steps (four danger zones, two timeouts); paired with the 10/20 above, 6 won
+// only with the mean backup and 2 only without (exact McNemar p 0.29).
 TEST(ClosedLoop, Maze2dCorridorsRopRas3) {
-  run_gate({"maze2d_corridors", 20, 200, 1000, 2026, 10, 37.11 - 0.05});
+  run_gate({"maze2d_corridors", 20, 200, 1000, 2026, 14, 350.26 - 0.05});
 }
 
 // Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded), on the Figure 1(b) maze
@@ -124,8 +131,12 @@ TEST(ClosedLoop, Maze2dCorridorsRopRas3) {
 // drawn by reference weight; planner/README.md): 10/10, 760.68, 393
 // steps. Over 100 episodes of seed 3031 at the same 200 simulations: 73 against 56 (29 won only
 // with value visits, 12 only without, exact McNemar p 0.012).
+// Re-set 2026-12-24 for the mean backup, now the default (SolverOptions::mean_backup: V(h) the
+// visit-weighted mean of its actions' Q instead of Algorithm 2's soft maximum; planner/README.md):
+// 10/10, 767.89, 321 steps. Over 100 episodes of seed 3031 at the same 200 simulations: 88
+// against 73 (24 won only with the mean backup, 9 only without, exact McNemar p 0.014).
 TEST(ClosedLoop, Maze2dFigure1bRopRas3) {
-  run_gate({"maze2d", 10, 200, 1000, 2026, 10, 760.68 - 0.05});
+  run_gate({"maze2d", 10, 200, 1000, 2026, 10, 767.89 - 0.05});
 }
 
 // Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded), with the planner-fidelity
@@ -145,8 +156,12 @@ TEST(ClosedLoop, Maze2dFigure1bRopRas3) {
 // steps (three danger zones, two timeouts): one episode won only with value visits, four only
 // without (exact McNemar p 0.375, no difference 20 episodes can show). At the paper's budgets
 // see the README's rows.
+// Re-set 2026-12-24 for the mean backup, now the default (SolverOptions::mean_backup: V(h) the
+// visit-weighted mean of its actions' Q instead of Algorithm 2's soft maximum; planner/README.md):
+// 18/20, 650.31, 297 steps (one danger zone, one timeout); paired with the 15/20 above, 5 won
+// only with the mean backup, 2 only without (exact McNemar p 0.45).
 TEST(ClosedLoop, Random3d1RopRas3) {
-  run_gate({"random3d_1", 20, 100, 1000, 1, 15, 445.90 - 0.05});
+  run_gate({"random3d_1", 20, 100, 1000, 1, 18, 650.31 - 0.05});
 }
 
 // Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded): Drone Tag replans when a
@@ -170,8 +185,11 @@ TEST(ClosedLoop, Random3d1RopRas3) {
 // widening cap a node's visit goes to the macro action of the largest UCB1 score, not to one
 // drawn by reference weight; planner/README.md): 20/20, 487.25, 128
 // steps.
+// Re-set 2026-12-24 for the mean backup, now the default (SolverOptions::mean_backup: V(h) the
+// visit-weighted mean of its actions' Q instead of Algorithm 2's soft maximum; planner/README.md):
+// 20/20, 491.43, 86 steps.
 TEST(ClosedLoop, DroneTagRopRas3) {
-  run_gate({"dronetag", 20, 1000, 1000, 1, 20, 487.25 - 0.05});
+  run_gate({"dronetag", 20, 1000, 1000, 1, 20, 491.43 - 0.05});
 }
 
 }  // namespace
