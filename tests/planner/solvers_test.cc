@@ -38,6 +38,14 @@ Scene drones() {
   return testing::drone_arena();
 }
 
+// A belief of 50 copies of one state: the robot's position known.
+pomdp::ParticleBelief known_position(double x, double y) {
+  pomdp::State s;
+  s.x[0] = x;
+  s.x[1] = y;
+  return pomdp::ParticleBelief(std::vector<pomdp::State>(50, s));
+}
+
 agent::PlannerKit make_kit(const Scene& scene, const std::string& heuristic = "") {
   const pomdp::FreeSpace free = testing::box_free_space(scene, 0.2);
   agent::KitOptions o;
@@ -349,10 +357,7 @@ TEST(Rop, ValueVisitsSpendTheRootsVisitsOnTheBestAction) {
   // largest Q takes most of them (at a small exploration constant), and it is the one chosen.
   const Scene scene = testing::small_maze();
   const agent::PlannerKit kit = make_kit(scene, "distance");
-  pomdp::State s;
-  s.x[0] = 10;
-  s.x[1] = 18;
-  const pomdp::ParticleBelief belief(std::vector<pomdp::State>(50, s));
+  const pomdp::ParticleBelief belief = known_position(10, 18);
   double share[2] = {0, 0};
   for (const bool by_value : {false, true}) {
     SolverOptions o = kit.default_options();
@@ -385,10 +390,7 @@ TEST(Rop, NewNodeLeafAddsOneHistoryNodeASimulation) {
   // grows deeper only where it is visited again.
   const Scene scene = testing::small_maze();
   const agent::PlannerKit kit = make_kit(scene, "distance");
-  pomdp::State s;
-  s.x[0] = 10;
-  s.x[1] = 18;
-  const pomdp::ParticleBelief belief(std::vector<pomdp::State>(50, s));
+  const pomdp::ParticleBelief belief = known_position(10, 18);
   constexpr int kSims = 300;
   std::size_t histories[2] = {0, 0};
   for (const bool one : {false, true}) {
@@ -412,10 +414,7 @@ TEST(Rop, BacksUpTheMeanOfItsActionsAndRefBasicTheSoftMaximum) {
   // Q. Ref-Basic, the paper's baseline, keeps Algorithm 2's soft maximum whatever the option.
   const Scene scene = testing::small_maze();
   const agent::PlannerKit kit = make_kit(scene, "distance");
-  pomdp::State s;
-  s.x[0] = 10;
-  s.x[1] = 18;
-  const pomdp::ParticleBelief belief(std::vector<pomdp::State>(50, s));
+  const pomdp::ParticleBelief belief = known_position(10, 18);
   const SolverOptions o = kit.default_options();
   ASSERT_TRUE(o.mean_backup);
   for (const std::string name : {"rop", "refbasic"}) {
