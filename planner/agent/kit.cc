@@ -82,6 +82,7 @@ solvers::SolverOptions PlannerKit::default_options() const {
   o.aimed_push_prob = p.extra_or("aimed_pushes", o.aimed_push_prob, 0, 1);
   o.value_visits = p.extra_or("value_visits", o.value_visits ? 1 : 0, 0, 1, true) != 0;
   o.mean_backup = p.extra_or("mean_backup", o.mean_backup ? 1 : 0, 0, 1, true) != 0;
+  o.mean_backup_visits = p.extra_or("mean_backup_visits", o.mean_backup_visits, 0, 1e9);
   o.new_node_leaf = p.extra_or("new_node_leaf", o.new_node_leaf ? 1 : 0, 0, 1, true) != 0;
   return o;
 }

@@ -80,6 +80,9 @@ double RefTree::finish_update(int h, int a, int hao, const Pending& p, double v_
   hn.n += 1;
   if (mean_backup_) {
     hn.V = mean_from_children(h);
+    const double w =
+        mean_backup_visits_ > 0 ? std::min(1.0, double(hn.n) / mean_backup_visits_) : 1.0;
+    if (w < 1) hn.V = w * hn.V + (1 - w) * log_w_from_children(h) / node_eta(h);
     hn.log_w = eta_ * hn.V;
   } else {
     hn.log_w = log_w_from_children(h);

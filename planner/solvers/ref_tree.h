@@ -60,9 +60,15 @@ class RefTree {
   // soft_backup_visits > 0: a node visited fewer times backs up with eta * N(h) / that
   // (SolverOptions::soft_backup_visits); 0: eta everywhere, as Algorithm 2. mean_backup: V(h)
   // is the visit-weighted mean of its actions' Q instead (SolverOptions::mean_backup; the
-  // temperature then only enters the root's policy weights).
-  explicit RefTree(double eta, double soft_backup_visits = 0, bool mean_backup = false)
-      : eta_(eta), soft_backup_visits_(soft_backup_visits), mean_backup_(mean_backup) {}
+  // temperature then only enters the root's policy weights). mean_backup_visits > 0 (with
+  // mean_backup): a node visited N(h) < that many times backs up as w * mean + (1 - w) * soft
+  // maximum, w = N(h) / mean_backup_visits (SolverOptions::mean_backup_visits).
+  explicit RefTree(double eta, double soft_backup_visits = 0, bool mean_backup = false,
+                   double mean_backup_visits = 0)
+      : eta_(eta),
+        soft_backup_visits_(soft_backup_visits),
+        mean_backup_(mean_backup),
+        mean_backup_visits_(mean_backup_visits) {}
   void clear();
 
   int add_history(int depth, double entropy = 0);
@@ -112,6 +118,7 @@ class RefTree {
   double eta_;
   double soft_backup_visits_;
   bool mean_backup_;
+  double mean_backup_visits_;
   NodeStore<RefHistoryNode> histories_;
   NodeStore<RefActionNode> actions_;
 };

@@ -27,7 +27,7 @@ RefSolver::RefSolver(const SolverContext& context, const SolverOptions& options,
       options_(options),
       reference_(reference),
       tree_(options.eta, options.soft_backup_visits,
-            reference == Reference::Sbmp && options.mean_backup),
+            reference == Reference::Sbmp && options.mean_backup, options.mean_backup_visits),
       depth_(reference == Reference::Sbmp ? options.depth : options.primitive_depth) {
   if (!context_.model || !context_.value)
     throw std::invalid_argument("solver: the context needs a model and a value heuristic");

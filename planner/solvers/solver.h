@@ -135,17 +135,27 @@ struct SolverOptions {
   double soft_backup_visits = 0;
   // ROP-RaS3: V(h) is the mean of its actions' Q weighted by their visits, sum_a N(ha)
   // Q(ha) / N(h), as POMCP backs up, instead of Algorithm 2's soft maximum (1 / eta) log sum_a
-  // (N(ha) / N(h)) exp(eta Q(ha)), its eta -> 0 end (soft_backup_visits is then moot). The root
-  // still chooses by log N(ha) + eta Q(ha); Ref-Basic keeps the soft maximum (its visits follow
-  // its uniform reference, whose mean is a random walk's value). Why: with eta Q spanning
-  // tens, the soft maximum is close to a maximum over each action's few simulations, so a node
-  // is worth what its luckiest particle found; with value_visits the visits already go to the
-  // actions of high Q, so their mean follows the best one without that bias. Meant with
-  // value_visits: without them (or without widening) the visits are the reference's draws, and
-  // their mean the reference policy's value; Algorithm 2 as written is value_visits = false,
-  // mean_backup = false. Ours, not in the paper. The default since 2026-12-24 (measured in
-  // planner/README.md).
+  // (N(ha) / N(h)) exp(eta Q(ha)), its eta -> 0 end (soft_backup_visits then only tempers the soft
+  // maximum that mean_backup_visits blends in). The root still chooses by log N(ha) + eta Q(ha);
+  // Ref-Basic keeps the soft maximum (its visits follow its uniform reference, whose mean is a
+  // random walk's value). Why: with eta Q spanning tens, the soft maximum is close to a maximum
+  // over each action's few simulations, so a node is worth what its luckiest particle found; with
+  // value_visits the visits already go to the actions of high Q, so their mean follows the best one
+  // without that bias. Meant with value_visits: without them (or without widening) the visits are
+  // the reference's draws, and their mean the reference policy's value; Algorithm 2 as written is
+  // value_visits = false, mean_backup = false. Ours, not in the paper. The default since 2026-12-24
+  // (measured in planner/README.md).
   bool mean_backup = true;
+  // With mean_backup: a history node visited N(h) < this many times backs up as w * mean +
+  // (1 - w) * Algorithm 2's soft maximum, w = N(h) / this. Why: at a node of few visits the
+  // widening adds a fresh reference draw at almost every visit, so the mean of its actions is
+  // a random continuation's value, and near danger zones under a spread belief every approach
+  // then looks alike (Random3D #2: 9 of 30 with the mean everywhere, the agent circling short of
+  // the goal); once the visits are several times the widening cap (7-9 actions), UCB1 has sent
+  // them to the actions of high Q and their mean follows the best one. Ours, not in the paper;
+  // 0 is the mean everywhere. The default 50 since 2026-12-24 (planner/README.md: Random3D #2
+  // 22 of 30 against 9, the maze 84 of 100 against 88 at 200 simulations).
+  double mean_backup_visits = 50;
   // ROP-RaS3, at the widening cap: true spends the visit on the existing macro action with the
   // largest UCB1 score Q(ha) + c sqrt(log N(h) / N(ha)) (c as ucb_c), as R-POMCP does, instead
   // of drawing one in proportion to its reference weight (Ref-Basic samples its reference at

@@ -134,6 +134,32 @@ TEST(RefTree, MeanBackupIsTheVisitWeightedMeanOfQ) {
   EXPECT_NEAR(t.log_policy_weight(a), std::log(3.0) + eta * 300, 1e-12);
 }
 
+// mean_backup_visits: below that many visits a node's V(h) blends the soft maximum into the
+// mean by w = N(h) / mean_backup_visits; at or past it, the mean alone.
+TEST(RefTree, MeanBackupVisitsBlendsTheSoftMaximumInBelowThem) {
+  const double eta = 0.2;
+  auto run = [&](double blend_visits) {
+    RefTree t(eta, 0, true, blend_visits);
+    const int root = t.add_history(0);
+    MacroAction m1, m2;
+    m1.moves = {0};
+    m2.moves = {1};
+    const int a = t.add_action(root, m1, 1.0), b = t.add_action(root, m2, 1.0);
+    for (auto [act, value] : {std::pair{a, 300.0}, std::pair{b, -500.0}}) {
+      const int hao = t.child(act, pomdp::ObsKey(0), 1);
+      const auto p = t.begin_update(act, hao, 0.0);
+      t.finish_update(root, act, hao, p, t.record_leaf(hao, value));
+    }
+    return t.history(root).V;
+  };
+  const double mean = -100;
+  const double soft_max = std::log(0.5 * std::exp(eta * 300) + 0.5 * std::exp(-eta * 500)) / eta;
+  EXPECT_NEAR(run(0), mean, 1e-9);  // the default: the mean everywhere
+  EXPECT_NEAR(run(2), mean, 1e-9);  // N(h) = 2 visits: w = 1
+  EXPECT_NEAR(run(4), 0.5 * mean + 0.5 * soft_max, 1e-9);
+  EXPECT_NEAR(run(1e9), soft_max, 1e-6);  // w -> 0: Algorithm 2's backup
+}
+
 TEST(RefTree, NoOverflowWhenOneActionDominatesThenCollapses) {
   const double eta = 0.2;
   RefTree t(eta);

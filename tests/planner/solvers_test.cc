@@ -411,12 +411,14 @@ TEST(Rop, NewNodeLeafAddsOneHistoryNodeASimulation) {
 
 TEST(Rop, BacksUpTheMeanOfItsActionsAndRefBasicTheSoftMaximum) {
   // ROP-RaS3's default backup (mean_backup): V(h) is the visit-weighted mean of its actions'
-  // Q. Ref-Basic, the paper's baseline, keeps Algorithm 2's soft maximum whatever the option.
+  // Q, with the soft maximum blended in below mean_backup_visits visits. Ref-Basic, the paper's
+  // baseline, keeps Algorithm 2's soft maximum whatever the option.
   const Scene scene = testing::small_maze();
   const agent::PlannerKit kit = make_kit(scene, "distance");
   const pomdp::ParticleBelief belief = known_position(10, 18);
   const SolverOptions o = kit.default_options();
   ASSERT_TRUE(o.mean_backup);
+  ASSERT_GT(o.mean_backup_visits, 2);
   for (const std::string name : {"rop", "refbasic"}) {
     auto solver = kit.make_solver(name, o);
     solver->plan(belief, Budget::sims(500), 4);
@@ -435,6 +437,21 @@ TEST(Rop, BacksUpTheMeanOfItsActionsAndRefBasicTheSoftMaximum) {
     mean /= double(n);
     if (name == "rop") {
       EXPECT_NEAR(root.V, mean, 1e-6 * (1 + std::abs(mean)));
+      // Below mean_backup_visits a node blends the soft maximum in by w = N(h) / that: check
+      // every such node of two or more visited actions (the option must reach the tree).
+      int checked = 0;
+      for (std::size_t h = 1; h < tree.history_count(); ++h) {
+        const RefHistoryNode& hn = tree.history(int(h));
+        if (hn.n < 2 || double(hn.n) >= o.mean_backup_visits || hn.actions.size() < 2) continue;
+        double m = 0;
+        for (int a : hn.actions) m += double(tree.action(a).n) * tree.q(a);
+        m /= double(hn.n);
+        const double wt = double(hn.n) / o.mean_backup_visits;
+        const double soft = tree.log_w_from_children(int(h)) / tree.eta();
+        EXPECT_NEAR(hn.V, wt * m + (1 - wt) * soft, 1e-6 * (1 + std::abs(hn.V)));
+        ++checked;
+      }
+      EXPECT_GT(checked, 0);
     } else {
       EXPECT_NEAR(root.V, std::log(w) / tree.eta(), 1e-6 * (1 + std::abs(root.V)));
       EXPECT_GT(root.V, mean + 1e-3) << "the soft maximum lies above the mean";

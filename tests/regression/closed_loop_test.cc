@@ -81,8 +81,12 @@ void run_gate(const Gate& g) {
 // Re-set 2026-12-24 for the mean backup, now the default (SolverOptions::mean_backup: V(h) the
 // visit-weighted mean of its actions' Q instead of Algorithm 2's soft maximum; planner/README.md):
 // 29/30, 89.77, 36 steps.
+// Re-set 2026-12-24 for the mean backup's blend below 50 visits, now the default
+// (SolverOptions::mean_backup_visits: a node of fewer visits mixes the soft maximum into the
+// mean by N(h) / 50; planner/README.md): 29/30, 89.89, 34 steps (paired with the
+// 29/30 above: one won only with the blend, one only without).
 TEST(ClosedLoop, LightDarkRopRas3) {
-  run_gate({"lightdark", 30, 200, 500, 2026, 29, 89.77 - 0.05});
+  run_gate({"lightdark", 30, 200, 500, 2026, 29, 89.89 - 0.05});
 }
 
 // Measured 2026-12-16 on the 2-core AMD EPYC dev machine, on the corridor maze (then
@@ -115,8 +119,12 @@ TEST(ClosedLoop, LightDarkRopRas3) {
 // visit-weighted mean of its actions' Q instead of Algorithm 2's soft maximum; planner/README.md):
 // 14/20, 350.26, 497 steps (four danger zones, two timeouts); paired with the 10/20 above, 6 won
 // only with the mean backup and 2 only without (exact McNemar p 0.29).
+// Re-set 2026-12-24 for the mean backup's blend below 50 visits, now the default
+// (SolverOptions::mean_backup_visits: a node of fewer visits mixes the soft maximum into the
+// mean by N(h) / 50; planner/README.md): 13/20, 276.02, 440 steps (five danger zones, two
+// timeouts); paired with the 14/20 above, 4 won only with the blend and 5 only without (p 1.0).
 TEST(ClosedLoop, Maze2dCorridorsRopRas3) {
-  run_gate({"maze2d_corridors", 20, 200, 1000, 2026, 14, 350.26 - 0.05});
+  run_gate({"maze2d_corridors", 20, 200, 1000, 2026, 13, 276.02 - 0.05});
 }
 
 // Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded), on the Figure 1(b) maze
@@ -135,8 +143,13 @@ TEST(ClosedLoop, Maze2dCorridorsRopRas3) {
 // visit-weighted mean of its actions' Q instead of Algorithm 2's soft maximum; planner/README.md):
 // 10/10, 767.89, 321 steps. Over 100 episodes of seed 3031 at the same 200 simulations: 88
 // against 73 (24 won only with the mean backup, 9 only without, exact McNemar p 0.014).
+// Re-set 2026-12-24 for the mean backup's blend below 50 visits, now the default
+// (SolverOptions::mean_backup_visits: a node of fewer visits mixes the soft maximum into the
+// mean by N(h) / 50; planner/README.md): 8/10, 587.61, 524 steps (two timeouts). Over 100
+// episodes of seed 3031 at 200 simulations: 84 against the mean's 88 (9 won only with the
+// blend, 13 only without, exact McNemar p 0.52) and the soft maximum's 73.
 TEST(ClosedLoop, Maze2dFigure1bRopRas3) {
-  run_gate({"maze2d", 10, 200, 1000, 2026, 10, 767.89 - 0.05});
+  run_gate({"maze2d", 10, 200, 1000, 2026, 8, 587.61 - 0.05});
 }
 
 // Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded), with the planner-fidelity
@@ -160,8 +173,12 @@ TEST(ClosedLoop, Maze2dFigure1bRopRas3) {
 // visit-weighted mean of its actions' Q instead of Algorithm 2's soft maximum; planner/README.md):
 // 18/20, 650.31, 297 steps (one danger zone, one timeout); paired with the 15/20 above, 5 won
 // only with the mean backup, 2 only without (exact McNemar p 0.45).
+// Re-set 2026-12-24 for the mean backup's blend below 50 visits, now the default
+// (SolverOptions::mean_backup_visits: a node of fewer visits mixes the soft maximum into the
+// mean by N(h) / 50; planner/README.md): 17/20, 573.35, 266 steps (two danger zones, one
+// timeout); paired with the 18/20 above, 2 won only with the blend, 3 only without (p 1.0).
 TEST(ClosedLoop, Random3d1RopRas3) {
-  run_gate({"random3d_1", 20, 100, 1000, 1, 18, 650.31 - 0.05});
+  run_gate({"random3d_1", 20, 100, 1000, 1, 17, 573.35 - 0.05});
 }
 
 // Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded): Drone Tag replans when a
@@ -188,8 +205,11 @@ TEST(ClosedLoop, Random3d1RopRas3) {
 // Re-set 2026-12-24 for the mean backup, now the default (SolverOptions::mean_backup: V(h) the
 // visit-weighted mean of its actions' Q instead of Algorithm 2's soft maximum; planner/README.md):
 // 20/20, 491.43, 86 steps.
+// Re-set 2026-12-24 for the mean backup's blend below 50 visits, now the default
+// (SolverOptions::mean_backup_visits: a node of fewer visits mixes the soft maximum into the
+// mean by N(h) / 50; planner/README.md): 20/20, 491.02, 90 steps.
 TEST(ClosedLoop, DroneTagRopRas3) {
-  run_gate({"dronetag", 20, 1000, 1000, 1, 20, 491.43 - 0.05});
+  run_gate({"dronetag", 20, 1000, 1000, 1, 20, 491.02 - 0.05});
 }
 
 }  // namespace
