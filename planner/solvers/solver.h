@@ -153,8 +153,9 @@ struct SolverOptions {
   // then looks alike (Random3D #2: 9 of 30 with the mean everywhere, the agent circling short of
   // the goal); once the visits are several times the widening cap (7-9 actions), UCB1 has sent
   // them to the actions of high Q and their mean follows the best one. Ours, not in the paper;
-  // 0 is the mean everywhere. The default 50 since 2026-12-24 (planner/README.md: Random3D #2
-  // 22 of 30 against 9, the maze 84 of 100 against 88 at 200 simulations).
+  // 0 is the mean everywhere. The default 50 since 2026-12-24, a trade measured in
+  // planner/README.md: Random3D #2 at 0.1 s 22 of 30 against 9, the Figure 1(b) maze worse (at
+  // 0.1 s 23 against 26, 84 of 100 against 88 at 200 simulations), even over all paired runs.
   double mean_backup_visits = 50;
   // ROP-RaS3, at the widening cap: true spends the visit on the existing macro action with the
   // largest UCB1 score Q(ha) + c sqrt(log N(h) / N(ha)) (c as ucb_c), as R-POMCP does, instead
