@@ -84,6 +84,8 @@ solvers::SolverOptions PlannerKit::default_options() const {
   o.mean_backup = p.extra_or("mean_backup", o.mean_backup ? 1 : 0, 0, 1, true) != 0;
   o.mean_backup_visits = p.extra_or("mean_backup_visits", o.mean_backup_visits, 0, 1e9);
   o.new_node_leaf = p.extra_or("new_node_leaf", o.new_node_leaf ? 1 : 0, 0, 1, true) != 0;
+  o.action_probes = int(p.extra_or("action_probes", o.action_probes, 0, 10000, true));
+  o.action_probe_visits = p.extra_or("action_probe_visits", o.action_probe_visits, 0, 1e6);
   return o;
 }
 

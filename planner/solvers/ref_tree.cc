@@ -12,6 +12,7 @@ void RefActionNode::reset() {
   n = 0;
   R = D = 0;
   ref_weight = 0;
+  prior_q = prior_n = 0;
   empty_keeping_small(children, kKeepEdges);
 }
 

@@ -32,6 +32,9 @@ struct RefActionNode {
   std::int64_t n = 0;
   double R = 0, D = 0;
   double ref_weight = 0;
+  // A prior on Q(ha) from probes when the action joined the tree (SolverOptions::action_probes):
+  // prior_q the probes' mean, counted as prior_n visits; 0 visits: no prior.
+  double prior_q = 0, prior_n = 0;
   std::vector<std::pair<pomdp::ObsKey, int>> children;  // observation key -> history node
   // As default-constructed, keeping small buffers (NodeStore reuses nodes across plans).
   void reset();
@@ -103,7 +106,14 @@ class RefTree {
   // eta * Q(ha) + log N(ha): the log of an action's share in W(h) and in the root policy
   // pi*(a | b) ∝ pi_ref(a | b) exp(eta Q(ha)), pi_ref estimated by N(ha) / N(h).
   double log_policy_weight(int a) const;
-  double q(int a) const { return action(a).R + action(a).discount_k * action(a).D; }
+  // Q(ha) = R(ha) + gamma^|a| D(ha), averaged with the action's prior (prior_q, counted as
+  // prior_n visits) where it has one.
+  double q(int a) const {
+    const RefActionNode& an = action(a);
+    const double tree_q = an.R + an.discount_k * an.D;
+    if (!(an.prior_n > 0)) return tree_q;
+    return (an.prior_n * an.prior_q + double(an.n) * tree_q) / (an.prior_n + double(an.n));
+  }
   // log W(h) from its children, from scratch, at the node's temperature.
   double log_w_from_children(int h) const;
   // The temperature node h backs up with: eta, or less below soft_backup_visits visits.

@@ -89,6 +89,7 @@ int RefSolver::select_action(int h, const pomdp::State& s) {
     const double gk = std::pow(model.discount(), double(a.steps()));
     const int id = tree_.add_action(h, std::move(a), gk);
     tree_.action(id).ref_weight = 1;
+    if (reference_ == Reference::Sbmp && options_.action_probes > 0) probe_action(h, id);
     return id;
   }
   if (options_.value_visits) return ucb_action(h);
@@ -138,14 +139,46 @@ const pomdp::State& RefSolver::history_particle(int h) {
   return ps[rng_.below(ps.size())];
 }
 
-double RefSolver::leaf(int h, const pomdp::State& s, bool new_node) {
-  const auto& particles = tree_.history(h).particles;
+double RefSolver::leaf_value(const pomdp::State& s, std::span<const pomdp::State> particles,
+                             double uncertainty) {
   double v = context_.value->reads_uncertainty()
-                 ? context_.value->value(s, particles, node_entropy(h), rng_)
+                 ? context_.value->value(s, particles, uncertainty, rng_)
                  : context_.value->value(s, particles, rng_);
   if (options_.leaf_entropy_weight > 0)
-    v -= options_.leaf_entropy_weight * node_entropy(h) * std::abs(v);
+    v -= options_.leaf_entropy_weight * uncertainty * std::abs(v);
+  return v;
+}
+
+double RefSolver::leaf(int h, const pomdp::State& s, bool new_node) {
+  const bool needs_entropy =
+      context_.value->reads_uncertainty() || options_.leaf_entropy_weight > 0;
+  const double v = leaf_value(s, tree_.history(h).particles, needs_entropy ? node_entropy(h) : 0.0);
   return new_node ? tree_.record_new_leaf(h, v) : tree_.record_leaf(h, v);
+}
+
+void RefSolver::probe_action(int h, int a) {
+  const pomdp::Model& model = *context_.model;
+  const bool needs_entropy =
+      context_.value->reads_uncertainty() || options_.leaf_entropy_weight > 0;
+  const double parent_entropy = needs_entropy ? node_entropy(h) : 0.0;
+  double sum = 0;
+  for (int i = 0; i < options_.action_probes; ++i) {
+    const pomdp::State& s = history_particle(h);
+    if (s.terminal) continue;  // worth 0, as Simulate values a terminal history
+    const pomdp::MacroStep ms = model.step_macro(s, tree_.action(a).action, rng_);
+    double v = ms.reward;
+    if (!ms.next.terminal) {
+      // Valued as the child history would be at its first leaf visit: the parent's particles
+      // and uncertainty, none after a reading (simulate's inheritance rule).
+      const double u = ms.last_reading.reading ? 0.0 : parent_entropy;
+      v += tree_.action(a).discount_k * leaf_value(ms.next, tree_.history(h).particles, u);
+    }
+    sum += v;
+  }
+  RefActionNode& an = tree_.action(a);
+  an.prior_q = sum / double(options_.action_probes);
+  an.prior_n = options_.action_probe_visits > 0 ? options_.action_probe_visits
+                                                : double(options_.action_probes);
 }
 
 double RefSolver::simulate(int h) {

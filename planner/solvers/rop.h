@@ -13,6 +13,7 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "planner/solvers/macro_sampler.h"
@@ -37,6 +38,11 @@ class RefSolver final : public Solver {
   double simulate(int h);
   // The value heuristic at history node h; new_node: a first visit under new_node_leaf.
   double leaf(int h, const pomdp::State& s, bool new_node = false);
+  // The leaf heuristic of a state whose history has these particles and this uncertainty.
+  double leaf_value(const pomdp::State& s, std::span<const pomdp::State> particles,
+                    double uncertainty);
+  // Scores new action a of node h on SolverOptions::action_probes draws of h's belief.
+  void probe_action(int h, int a);
   int select_action(int h, const pomdp::State& s);
   // The state a new macro action is planned from (SolverOptions::macro_from_history).
   const pomdp::State& macro_start(int h, const pomdp::State& s);

@@ -175,6 +175,22 @@ struct SolverOptions {
   // each level, and values the state it reaches there: its return then rests on up to D macro
   // actions drawn for one hidden state, each one SBMP query. Ours, not in the paper.
   bool new_node_leaf = false;
+  // ROP-RaS3: when a new macro action joins a node, it is first scored on this many draws of the
+  // node's belief (the root's weighted particles, a node's kept ones): each draw goes through the
+  // macro action in the model (slips, walls, danger zones) and is valued by the leaf heuristic
+  // where it ends, and the draws' mean becomes a prior on Q(ha) counted as action_probe_visits
+  // visits (RefActionNode::prior_q). Why: without it an action's first estimate is one
+  // simulation from one particle, with a macro action fitted to that particle, so at a node of
+  // few visits the choice between actions rests on which particle each drew. The probes cost a
+  // macro step and a leaf value each, not an SBMP query, but in Random3D that is much of a
+  // simulation (sims/plan at 0.1 s: #1 1,399 against 2,549). Ours, not in the paper; 0 (the
+  // default) is none. Measured 2026-12-24 with 4 probes counted as 1 visit (planner/README.md):
+  // the Figure 1(b) maze at 0.1 s 55 of 60 against 46 (two runs, p 0.064), no gain elsewhere
+  // (Random3D #1-#4 at 0.1 s 95 of 120 against 94, the maze at 200 simulations 82 of 100
+  // against 84), so not the default; counted as 4 visits, worse on Random3D #2 (16 of 30).
+  int action_probes = 0;
+  // The visits the probes' mean counts as in Q(ha); 0: as many as action_probes.
+  double action_probe_visits = 0;
 };
 
 // The UCB1 exploration constant of R-POMCP, POMCP and ROP-RaS3's value visits: ucb_c, or

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -158,6 +159,28 @@ TEST(RefTree, MeanBackupVisitsBlendsTheSoftMaximumInBelowThem) {
   EXPECT_NEAR(run(2), mean, 1e-9);  // N(h) = 2 visits: w = 1
   EXPECT_NEAR(run(4), 0.5 * mean + 0.5 * soft_max, 1e-9);
   EXPECT_NEAR(run(1e9), soft_max, 1e-6);  // w -> 0: Algorithm 2's backup
+}
+
+// An action's prior (SolverOptions::action_probes) counts as prior_n visits in Q(ha), and so in
+// the mean backup: Q = (prior_n * prior_q + N(ha) * (R + gamma^|a| D)) / (prior_n + N(ha)).
+TEST(RefTree, AnActionsPriorCountsAsItsVisitsInQ) {
+  RefTree t(0.2, 0, true);
+  const int root = t.add_history(0);
+  MacroAction m1, m2;
+  m1.moves = {0};
+  m2.moves = {1};
+  const int a = t.add_action(root, m1, 0.5), b = t.add_action(root, m2, 0.5);
+  t.action(a).prior_q = 100;
+  t.action(a).prior_n = 3;
+  EXPECT_NEAR(t.q(a), 100, 1e-12);  // no visit yet: the prior alone
+  for (auto [act, r, v] : {std::tuple{a, -10.0, 300.0}, std::tuple{b, -10.0, 300.0}}) {
+    const int hao = t.child(act, pomdp::ObsKey(0), 1);
+    const auto p = t.begin_update(act, hao, r);
+    t.finish_update(root, act, hao, p, t.record_leaf(hao, v));
+  }
+  EXPECT_NEAR(t.q(b), -10 + 0.5 * 300, 1e-12);  // no prior: the tree's estimate
+  EXPECT_NEAR(t.q(a), (3 * 100 + 1 * 140) / 4.0, 1e-12);
+  EXPECT_NEAR(t.history(root).V, (t.q(a) + t.q(b)) / 2, 1e-9);
 }
 
 TEST(RefTree, NoOverflowWhenOneActionDominatesThenCollapses) {

@@ -459,6 +459,70 @@ TEST(Rop, BacksUpTheMeanOfItsActionsAndRefBasicTheSoftMaximum) {
   }
 }
 
+TEST(Rop, ActionProbesScoreANewActionOnTheNodesBelief) {
+  // SolverOptions::action_probes: a new macro action's prior is the mean over that many draws
+  // of its node's belief of (macro reward + gamma^|a| leaf value where the draw ends). Without
+  // slips each draw's outcome is its particle's alone, so with the belief split over two
+  // positions the prior is a mix of the two outcomes, not the one particle's the action was
+  // planned for.
+  Scene scene = testing::small_maze();
+  scene.params.slip_prob = 0;
+  const agent::PlannerKit kit = make_kit(scene, "distance");
+  const pomdp::Model& model = kit.model();
+  const heuristics::ValueHeuristic& value = *kit.context().value;
+  const pomdp::State lo = testing::at(12, 3), hi = testing::at(12, 12);
+  std::vector<pomdp::State> particles(25, lo);
+  particles.insert(particles.end(), 25, hi);
+  const pomdp::ParticleBelief belief(particles);
+  SolverOptions o = kit.default_options();
+  ASSERT_EQ(o.action_probes, 0);  // the default: no probes, no prior
+  {
+    auto solver = kit.make_solver("rop", o);
+    solver->plan(belief, Budget::sims(20), 5);
+    const RefTree& tree = dynamic_cast<const RefSolver&>(*solver).tree();
+    for (std::size_t a = 0; a < tree.action_count(); ++a) EXPECT_EQ(tree.action(int(a)).prior_n, 0);
+  }
+  o.action_probes = 32;
+  auto solver = kit.make_solver("rop", o);
+  solver->plan(belief, Budget::sims(20), 5);
+  const RefTree& tree = dynamic_cast<const RefSolver&>(*solver).tree();
+  for (std::size_t a = 0; a < tree.action_count(); ++a) EXPECT_EQ(tree.action(int(a)).prior_n, 32);
+  Rng rng(1);
+  auto outcome = [&](const pomdp::State& s, const RefActionNode& an) {
+    const pomdp::MacroStep ms = model.step_macro(s, an.action, rng);
+    return ms.reward + (ms.next.terminal ? 0.0 : an.discount_k * value.value(ms.next, rng));
+  };
+  int mixed = 0;
+  for (int a : tree.history(0).actions) {
+    const RefActionNode& an = tree.action(a);
+    const double v_lo = outcome(lo, an), v_hi = outcome(hi, an);
+    EXPECT_GE(an.prior_q, std::min(v_lo, v_hi) - 1e-9);
+    EXPECT_LE(an.prior_q, std::max(v_lo, v_hi) + 1e-9);
+    if (std::abs(v_lo - v_hi) > 1e-6) {
+      // 32 draws of two equal modes: both are among them.
+      EXPECT_GT(an.prior_q, std::min(v_lo, v_hi) + 1e-6);
+      EXPECT_LT(an.prior_q, std::max(v_lo, v_hi) - 1e-6);
+      ++mixed;
+    }
+    const double tree_q = an.R + an.discount_k * an.D;
+    EXPECT_NEAR(tree.q(a), (32 * an.prior_q + double(an.n) * tree_q) / (32 + double(an.n)),
+                1e-9 * (1 + std::abs(tree_q)));
+  }
+  EXPECT_GT(mixed, 0) << "no root action whose outcome differs between the two positions";
+  // action_probe_visits: the probes' mean counts as that many visits instead.
+  o.action_probe_visits = 1;
+  auto one = kit.make_solver("rop", o);
+  one->plan(belief, Budget::sims(20), 5);
+  const RefTree& t1 = dynamic_cast<const RefSolver&>(*one).tree();
+  for (int a : t1.history(0).actions) {
+    const RefActionNode& an = t1.action(a);
+    EXPECT_EQ(an.prior_n, 1);
+    const double tree_q = an.R + an.discount_k * an.D;
+    EXPECT_NEAR(t1.q(a), (an.prior_q + double(an.n) * tree_q) / (1 + double(an.n)),
+                1e-9 * (1 + std::abs(tree_q)));
+  }
+}
+
 TEST(Registry, UnknownNamesListTheValidOnes) {
   const Scene scene = testing::small_maze();
   const agent::PlannerKit kit = make_kit(scene);
