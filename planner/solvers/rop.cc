@@ -149,18 +149,19 @@ double RefSolver::leaf_value(const pomdp::State& s, std::span<const pomdp::State
   return v;
 }
 
+double RefSolver::leaf_uncertainty(int h) {
+  const bool read = context_.value->reads_uncertainty() || options_.leaf_entropy_weight > 0;
+  return read ? node_entropy(h) : 0.0;
+}
+
 double RefSolver::leaf(int h, const pomdp::State& s, bool new_node) {
-  const bool needs_entropy =
-      context_.value->reads_uncertainty() || options_.leaf_entropy_weight > 0;
-  const double v = leaf_value(s, tree_.history(h).particles, needs_entropy ? node_entropy(h) : 0.0);
+  const double v = leaf_value(s, tree_.history(h).particles, leaf_uncertainty(h));
   return new_node ? tree_.record_new_leaf(h, v) : tree_.record_leaf(h, v);
 }
 
 void RefSolver::probe_action(int h, int a) {
   const pomdp::Model& model = *context_.model;
-  const bool needs_entropy =
-      context_.value->reads_uncertainty() || options_.leaf_entropy_weight > 0;
-  const double parent_entropy = needs_entropy ? node_entropy(h) : 0.0;
+  const double parent_entropy = leaf_uncertainty(h);
   double sum = 0;
   for (int i = 0; i < options_.action_probes; ++i) {
     const pomdp::State& s = history_particle(h);

@@ -41,6 +41,8 @@ class RefSolver final : public Solver {
   // The leaf heuristic of a state whose history has these particles and this uncertainty.
   double leaf_value(const pomdp::State& s, std::span<const pomdp::State> particles,
                     double uncertainty);
+  // Node h's uncertainty if the leaf value reads it (or leaf_entropy_weight does), else 0.
+  double leaf_uncertainty(int h);
   // Scores new action a of node h on SolverOptions::action_probes draws of h's belief.
   void probe_action(int h, int a);
   int select_action(int h, const pomdp::State& s);
