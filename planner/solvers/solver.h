@@ -183,15 +183,16 @@ struct SolverOptions {
   // simulation from one particle, with a macro action fitted to that particle, so at a node of
   // few visits the choice between actions rests on which particle each drew. The probes cost a
   // macro step and a leaf value each, not an SBMP query, but in Random3D that is much of a
-  // simulation (sims/plan at 0.1 s: #1 1,399 against 2,549). Ours, not in the paper; 0 (the
-  // default) is none. Measured 2026-12-24 with 4 probes counted as 1 visit (planner/README.md):
-  // at 1 s the Figure 1(b) maze 30 of 30 against 28 and Random3D #2 (uniform) 24 of 30 against
-  // 16 (p 0.039); at 0.1 s the maze 55 of 60 against 46 (two runs, p 0.064) but Random3D even
-  // (95 of 120 against 94) and at 200 simulations the maze 82 of 100 against 84; not the
-  // default yet (the gates are set for it off). Counted as 4 visits: worse on Random3D #2.
-  int action_probes = 0;
+  // simulation (sims/plan at 0.1 s: #1 1,399 against 2,549). Ours, not in the paper; 0 is none
+  // (`--set action_probes=0` gives the planner of before). The default since 2026-12-24, 4
+  // probes counted as 1 visit (planner/README.md): at the paper's 1 s the Figure 1(b) maze 30 of
+  // 30 against 28 and Random3D #2 (uniform) 24 of 30 against 16 (p 0.039), the targets the
+  // planner without them missed; at 0.1 s the maze 55 of 60 against 46 (two runs, p 0.064) but
+  // Random3D even (95 of 120 against 94) and at 200 simulations the maze 82 of 100 against 84.
+  // Counted as 4 visits: worse on Random3D #2.
+  int action_probes = 4;
   // The visits the probes' mean counts as in Q(ha); 0: as many as action_probes.
-  double action_probe_visits = 0;
+  double action_probe_visits = 1;
 };
 
 // The UCB1 exploration constant of R-POMCP, POMCP and ROP-RaS3's value visits: ucb_c, or

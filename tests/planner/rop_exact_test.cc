@@ -212,6 +212,7 @@ TEST(RopExact, RootEstimatesConvergeToTheExactReferenceBackup) {
     o.depth = 1;  // depths 0 and 1 are expanded, depth-2 nodes are leaves
     o.widening = widening;
     o.mean_backup = false;  // Algorithm 2's backup, the soft maximum
+    o.action_probes = 0;    // and no probes: Q from the visits alone
     RefSolver solver(f.context, o, RefSolver::Reference::Sbmp);
     const pomdp::ParticleBelief& b = two_cells();
     const Belief& exact_b = kTwoCells;
@@ -251,6 +252,7 @@ TEST(RopExact, TenReferenceActionsWithoutWideningConvergeToTheExactBackup) {
   o.depth = 1;
   o.widening = false;
   o.mean_backup = false;  // Algorithm 2's backup, the soft maximum
+  o.action_probes = 0;    // and no probes: Q from the visits alone
   RefSolver solver(f.context, o, RefSolver::Reference::Sbmp);
   constexpr std::int64_t kSims = 30000;
   const Plan plan = solver.plan(two_cells(), Budget::sims(kSims), 8);
@@ -299,6 +301,7 @@ TEST(RopExact, AtTheWideningCapChildrenAreDrawnByReferenceWeight) {
   o.pw_alpha = 0;
   o.value_visits = false;  // Algorithm 2's visits: as the reference draws
   o.mean_backup = false;   // and its backup, MaintainExpectation's soft maximum
+  o.action_probes = 0;     // and no probes: Q from the visits alone
   RefSolver solver(f.context, o, RefSolver::Reference::Sbmp);
   constexpr std::int64_t kSims = 20000;
   const Plan plan = solver.plan(two_cells(), Budget::sims(kSims), 12);

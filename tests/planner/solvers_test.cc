@@ -307,6 +307,7 @@ TEST(Rop, MacroFromHistoryPlansFromAnotherParticleThanTheSimulations) {
     o.depth = 0;
     o.widening = false;
     o.macro_from_history = from_history;
+    o.action_probes = 0;  // probes value leaves of their own; here each leaf pairs with a query
     make_solver("rop", c, o)->plan(split, Budget::sims(300), 3);
     // Leaves come one per simulation that did not end in a terminal state; each follows the
     // simulation's one SBMP query, so the two lists pair up while no simulation ended early.
@@ -475,7 +476,9 @@ TEST(Rop, ActionProbesScoreANewActionOnTheNodesBelief) {
   particles.insert(particles.end(), 25, hi);
   const pomdp::ParticleBelief belief(particles);
   SolverOptions o = kit.default_options();
-  ASSERT_EQ(o.action_probes, 0);  // the default: no probes, no prior
+  ASSERT_EQ(o.action_probes, 4);  // the default: 4 probes counted as one visit
+  ASSERT_EQ(o.action_probe_visits, 1);
+  o.action_probes = 0;  // none: no prior
   {
     auto solver = kit.make_solver("rop", o);
     solver->plan(belief, Budget::sims(20), 5);
@@ -483,6 +486,7 @@ TEST(Rop, ActionProbesScoreANewActionOnTheNodesBelief) {
     for (std::size_t a = 0; a < tree.action_count(); ++a) EXPECT_EQ(tree.action(int(a)).prior_n, 0);
   }
   o.action_probes = 32;
+  o.action_probe_visits = 0;  // as many visits as probes
   auto solver = kit.make_solver("rop", o);
   solver->plan(belief, Budget::sims(20), 5);
   const RefTree& tree = dynamic_cast<const RefSolver&>(*solver).tree();
