@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <unordered_map>
@@ -61,9 +63,13 @@ UpdateReport ParticleBelief::update(const Model& model, std::span<const Move> jo
   report.max_log_likelihood = best;
   set_log_weights(logw);
 
-  if (o.reading && best <= Model::kImpossibleLogLikelihood + 1e-9) {
-    // No particle explains the reading: re-seed a share of them around it. A particle is
-    // copied, conditioned, and its uncertain position moved to the reading plus noise.
+  const bool unexplained = best <= Model::kImpossibleLogLikelihood + 1e-9;
+  const bool collapsed = o.reading && model.noise_free_motion() &&
+                         distinct_effective_size(model) < collapse_ess * double(n);
+  if (o.reading && (unexplained || collapsed)) {
+    // No particle explains the reading, or too few to ever spread again: re-seed a share of
+    // them around it. A particle is copied, conditioned, and its uncertain position moved to
+    // the reading plus noise.
     resample(rng);
     const std::size_t k = std::size_t(reinvigorate_fraction * double(n));
     for (std::size_t j = 0; j < k; ++j) {
@@ -101,6 +107,26 @@ void ParticleBelief::resample(Rng& rng) {
   particles_.swap(out);
   weights_.assign(n, step);
   rebuild_cdf();
+}
+
+double ParticleBelief::distinct_effective_size(const Model& model) const {
+  // Copies of one state count once: their weights are summed before the squares. Keyed on
+  // the bits of the state's coordinates, exact duplicates being what resampling makes.
+  std::unordered_map<std::uint64_t, double> mass;
+  mass.reserve(particles_.size());
+  const int dims = model.state_dims();
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    std::uint64_t h = particles_[i].terminal ? 0x9e3779b97f4a7c15ULL : 0x2545f4914f6cdd1dULL;
+    for (int a = 0; a < dims; ++a) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &particles_[i].x[std::size_t(a)], sizeof bits);
+      h = (h ^ bits) * 0x100000001b3ULL + (h >> 29);
+    }
+    mass[h] += weights_[i];
+  }
+  double s2 = 0;
+  for (const auto& [key, w] : mass) s2 += w * w;
+  return s2 > 0 ? 1.0 / s2 : 0.0;
 }
 
 double ParticleBelief::effective_sample_size() const {

@@ -8,7 +8,14 @@
 //  2. weights live in log space and are normalised by their maximum (no underflow);
 //  3. when the best particle's log-likelihood is at that floor and the observation carries a
 //     reading, a share `reinvigorate_fraction` of the particles is replaced by states centred
-//     on the reading (the model's condition() plus reading noise, kept only where free);
+//     on the reading (the model's condition() plus reading noise, kept only where free); so it
+//     is when the motion is noise-free (Model::noise_free_motion) and the reading leaves fewer
+//     than `collapse_ess` of the particle count as the effective number of distinct states
+//     (distinct_effective_size; a thousand copies of one point are one): there the copies of the
+//     one or two particles that explained it would never spread again, and the belief would sit for
+//     the rest of the episode on a point a few reading deviations from the truth (a Light-Dark
+//     episode whose start lay 3.9 deviations out believed itself at the goal, 0.7 m off, and
+//     timed out);
 //  4. systematic resampling whenever the effective sample size drops below `resample_ess`
 //     of the particle count.
 #pragma once
@@ -63,6 +70,9 @@ class ParticleBelief {
   // Systematic resampling to the same size, equal weights.
   void resample(Rng& rng);
   double effective_sample_size() const;
+  // The effective sample size with the copies of one state counted as one particle (their
+  // weights summed): how many different states the belief really holds.
+  double distinct_effective_size(const Model& model) const;
   // Entropy of the histogram of uncertain_position over cells of `cell` (default: the step
   // size), divided by its largest possible value log(min(n, cells)): 0 when the belief sits
   // in one cell, 1 when every particle has a cell of its own.
@@ -71,6 +81,7 @@ class ParticleBelief {
 
   double resample_ess = 0.5;
   double reinvigorate_fraction = 0.5;
+  double collapse_ess = 0.01;  // of the particle count, in distinct states; noise-free motion only
 
  private:
   void set_log_weights(std::span<const double> logw);

@@ -102,6 +102,11 @@ class Model {
   // Moves s's uncertain position onto the reading o carries, plus reading noise (the belief's
   // depletion remedy). The default treats v[0 .. n) as a reading of x[0 .. n).
   virtual void reseed(State& s, const Observation& o, Rng& rng) const;
+  // Whether the transition is noise-free (Light-Dark's moves). Then the copies of one particle
+  // stay one point for good, so a reading that leaves the belief on a handful of particles
+  // re-seeds it around the reading (ParticleBelief::collapse_ess); slips (navigation) and the
+  // target's random flight (Drone Tag) spread copies again by themselves.
+  virtual bool noise_free_motion() const { return false; }
   // A draw from the initial belief (also the environment's true start where it has none).
   virtual State sample_initial(Rng& rng) const = 0;
   // The tree's label for one observation: equal for observations the planner treats as the

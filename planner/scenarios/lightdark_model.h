@@ -38,6 +38,7 @@ class LightDarkModel final : public Model {
   double log_likelihood(const Observation& o, const State& next) const override;
   // Per axis N(start mean, start_sigma) inside the bounds (rules::draw_lightdark_start).
   State sample_initial(Rng& rng) const override;
+  bool noise_free_motion() const override { return true; }
 
   bool lit(const Eigen::Vector3d& p) const { return rules::in_any(lights_, p, true); }
   const rules::LightDarkEpisode& episode() const { return episode_; }

@@ -45,6 +45,7 @@ TEST(ParticleBelief, MatchesExactBayesFilterOnDiscretisedLightDark) {
   }
   ParticleBelief b(std::move(ps));
   b.resample_ess = 0;  // compare weights, not a resampled set
+  b.collapse_ess = 0;  // the grid is the prior itself: no re-seeding off it
   // The robot was at (lx - 0.5, 3.5) and moved east into the light: a reading near (lx, 3.5).
   Observation o;
   o.reading = true;
@@ -83,6 +84,51 @@ TEST(ParticleBelief, NullObservationRulesOutTheLitCells) {
   // The first particle moved into the light and would have had a reading.
   EXPECT_LT(b.weight(0), 1e-12);
   EXPECT_NEAR(b.weight(1), 1.0, 1e-12);
+}
+
+// Light-Dark's moves are noise-free: a reading explained by one state of the belief, 2.5
+// reading deviations from it, must re-seed the belief around the reading rather than leave
+// a thousand copies of that one point, which no later move would spread (a 0.1 s episode,
+// seed 2026 episode 11, then believed itself at the goal 0.7 m from the truth and timed out).
+// The state is held by 100 copies (as resampling leaves them), so the plain effective sample
+// size, 100, does not show the collapse; the count of distinct states does.
+TEST(ParticleBelief, ReseedsAroundAReadingThatOneParticleExplainsWhenMotionIsNoiseFree) {
+  const Scene scene = testing::lightdark(5);
+  const LightDarkModel m(scene);
+  ASSERT_TRUE(m.noise_free_motion());
+  const double lx = m.episode().light_x;
+  // One particle steps east into the light at (lx, 3); the rest stay in the dark.
+  std::vector<State> ps(900, at(lx - 1.5, 3));
+  ps.insert(ps.end(), 100, at(lx - 0.5, 3));
+  ParticleBelief b(std::move(ps));
+  EXPECT_NEAR(b.distinct_effective_size(m), 1 / (0.9 * 0.9 + 0.1 * 0.1), 1e-9);
+  Observation o;
+  o.reading = true;
+  o.n = 2;
+  o.v[0] = lx + 0.03;
+  o.v[1] = 3.25;
+  ASSERT_GT(m.log_likelihood(o, at(lx, 3)), Model::kImpossibleLogLikelihood + 1)
+      << "the one lit particle explains the reading";
+  Rng rng(5);
+  const Move east = 0;
+  const UpdateReport r = b.update(m, std::span<const Move>(&east, 1), o, rng);
+  EXPECT_TRUE(r.reinvigorated);
+  int near = 0, at_old = 0;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    const double dx = b.particle(i).x[0] - o.v[0], dy = b.particle(i).x[1] - o.v[1];
+    near += std::hypot(dx, dy) < 0.3 && std::abs(b.particle(i).x[1] - 3) > 1e-9;
+    at_old += std::abs(b.particle(i).x[0] - lx) < 1e-12 && std::abs(b.particle(i).x[1] - 3) < 1e-12;
+  }
+  EXPECT_GT(near, 300) << "particles drawn about the reading";
+  EXPECT_GT(at_old, 300) << "the explaining particle is kept too";
+  // The same set with collapse_ess 0 keeps only copies of the one particle (as before).
+  std::vector<State> ps2(900, at(lx - 1.5, 3));
+  ps2.insert(ps2.end(), 100, at(lx - 0.5, 3));
+  ParticleBelief off(std::move(ps2));
+  off.collapse_ess = 0;
+  EXPECT_FALSE(off.update(m, std::span<const Move>(&east, 1), o, rng).reinvigorated);
+  off.resample(rng);
+  for (std::size_t i = 0; i < off.size(); ++i) EXPECT_NEAR(off.particle(i).x[1], 3, 1e-12);
 }
 
 TEST(ParticleBelief, ReinvigoratesWhenNoParticleExplainsTheReading) {

@@ -89,8 +89,13 @@ void run_gate(const Gate& g) {
 // macro action is first scored on 4 draws of its node's belief, their mean a prior on its Q
 // counted as one visit; planner/README.md): 29/30, 90.02, 33 steps (the one
 // failure a timeout, as before); 5.8 planning calls an episode.
+// Re-set 2026-12-24 for the belief's re-seeding when a reading leaves it on a handful of
+// distinct states under noise-free motion (ParticleBelief::collapse_ess, pomdp/belief.h):
+// 30/30, 96.72, 33 steps. The one failure above (episode 24) had its belief collapse onto a
+// point 0.57 m from a reading, for good (copies of a point never spread without motion noise),
+// and timed out short of the goal.
 TEST(ClosedLoop, LightDarkRopRas3) {
-  run_gate({"lightdark", 30, 200, 500, 2026, 29, 90.02 - 0.05});
+  run_gate({"lightdark", 30, 200, 500, 2026, 30, 96.72 - 0.05});
 }
 
 // Measured 2026-12-16 on the 2-core AMD EPYC dev machine, on the corridor maze (then
@@ -130,7 +135,8 @@ TEST(ClosedLoop, LightDarkRopRas3) {
 // Re-set 2026-12-24 for action probes, now the default (SolverOptions::action_probes: a new
 // macro action is first scored on 4 draws of its node's belief, their mean a prior on its Q
 // counted as one visit; planner/README.md): 10/20, 2.32, 377 steps (nine
-// danger zones, one timeout); against the 13/20 above. 14 minutes
+// danger zones, one timeout); paired with the 13/20 above, 4 won only with the probes, 7
+// only without (exact McNemar p 0.55). 14 minutes
 // of wall time on one core beside another run.
 TEST(ClosedLoop, Maze2dCorridorsRopRas3) {
   run_gate({"maze2d_corridors", 20, 200, 1000, 2026, 10, 2.32 - 0.05});
