@@ -14,7 +14,7 @@
 //     (distinct_effective_size; a thousand copies of one point are one): there the copies of the
 //     one or two particles that explained it would never spread again, and the belief would sit for
 //     the rest of the episode on a point a few reading deviations from the truth (a Light-Dark
-//     episode whose start lay 3.9 deviations out believed itself at the goal, 0.7 m off, and
+//     episode whose start lay 3.3 deviations out believed itself at the goal, 0.7 m off, and
 //     timed out);
 //  4. systematic resampling whenever the effective sample size drops below `resample_ess`
 //     of the particle count.
