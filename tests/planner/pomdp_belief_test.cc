@@ -97,7 +97,7 @@ TEST(ParticleBelief, ReseedsAroundAReadingThatOneParticleExplainsWhenMotionIsNoi
   const LightDarkModel m(scene);
   ASSERT_TRUE(m.noise_free_motion());
   const double lx = m.episode().light_x;
-  // One particle steps east into the light at (lx, 3); the rest stay in the dark.
+  // One state (100 copies) steps east into the light at (lx, 3); the rest stay in the dark.
   std::vector<State> ps(900, at(lx - 1.5, 3));
   ps.insert(ps.end(), 100, at(lx - 0.5, 3));
   ParticleBelief b(std::move(ps));
@@ -121,7 +121,7 @@ TEST(ParticleBelief, ReseedsAroundAReadingThatOneParticleExplainsWhenMotionIsNoi
   }
   EXPECT_GT(near, 300) << "particles drawn about the reading";
   EXPECT_GT(at_old, 300) << "the explaining particle is kept too";
-  // The same set with collapse_ess 0 keeps only copies of the one particle (as before).
+  // The same set with collapse_ess 0 keeps only copies of the one state (as before).
   std::vector<State> ps2(900, at(lx - 1.5, 3));
   ps2.insert(ps2.end(), 100, at(lx - 0.5, 3));
   ParticleBelief off(std::move(ps2));
