@@ -217,6 +217,9 @@ struct CheckRow {
   double simd_state = 0, nobp_state = 0, scalar_state = 0, tree_state = 0;
   double simd_motion = 0, nobp_motion = 0, scalar_motion = 0, tree_motion = 0;
   double valid_states = 0, valid_motions = 0;
+  double batch_state = 0, valid_batch = 0;               // valid_many over the same states
+  double grid_scalar = 0, grid_one = 0, grid_batch = 0;  // a grid's nodes in rows
+  std::array<double, 3> grid_valid{};                    // valid shares of each of those
 };
 
 CheckRow run_checks(const ProblemSet& set) {
@@ -268,12 +271,70 @@ CheckRow run_checks(const ProblemSet& set) {
     if (mode == 2) return scalar.valid(states[i]);
     return (mode == 0 ? simd : mode == 1 ? nobp : tree).valid(states[i]);
   };
-  std::array<std::vector<double>, 8> t;  // states 0-3, motions 4-7: SIMD, no bp, scalar, tree
+  // The same states in one batch (valid_many: kLanes states a round, one per lane), and the
+  // nodes of a regular grid over the map in rows (as the move lattice checks its nodes): 64 x 64
+  // in 2-D, 16 x 16 x 16 in 3-D.
+  std::vector<double> xs, ys, zs;
+  for (const auto& c : states) {
+    xs.push_back(c.x());
+    ys.push_back(c.y());
+    zs.push_back(c.z());
+  }
+  std::vector<Eigen::Vector3d> grid;
+  {
+    const int side = s.robot.dims == 2 ? 64 : 16;
+    const Eigen::Vector3d lo = s.bounds.lo, step = (s.bounds.hi - s.bounds.lo) / side;
+    for (int k = 0; k < (s.robot.dims == 2 ? 1 : side); ++k)
+      for (int j = 0; j < side; ++j)
+        for (int i = 0; i < side; ++i)
+          grid.push_back(
+              s.robot.dims == 2
+                  ? Eigen::Vector3d(lo.x() + (i + 0.5) * step.x(), lo.y() + (j + 0.5) * step.y(), z)
+                  : lo + Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5).cwiseProduct(step));
+  }
+  std::vector<double> gx, gy, gz;
+  for (const auto& c : grid) {
+    gx.push_back(c.x());
+    gy.push_back(c.y());
+    gz.push_back(c.z());
+  }
+  std::unique_ptr<bool[]> verdicts(new bool[std::max(states.size(), grid.size())]);
+  // states 0-3, motions 4-7: SIMD, no bp, scalar, tree; 8: the states in one batch; 9-11: the
+  // grid's nodes, scalar, SIMD one call a node, SIMD in one batch
+  std::array<std::vector<double>, 12> t;
   CheckRow row;
   for (int pass = 0; pass < 5; ++pass)
     for (int mode : {0, 1, 3, 2}) {  // modes 0 grid (the default), 1 none, 2 scalar, 3 tree
       int valid = 0;
       double t0 = cpu_now();
+      if (mode == 0) {
+        for (int rep = 0; rep < 5; ++rep) {
+          simd.valid_many(xs.data(), ys.data(), zs.data(), states.size(), verdicts.get());
+          for (int i = 0; i < kChecks; ++i) valid += verdicts[std::size_t(i)];
+        }
+        t[8].push_back((cpu_now() - t0) / (5.0 * kChecks));
+        row.valid_batch = valid / (5.0 * kChecks);
+        // The grid: scalar, one call a node, one batch.
+        const double n = 5.0 * double(grid.size());
+        int g[3] = {0, 0, 0};
+        t0 = cpu_now();
+        for (int rep = 0; rep < 5; ++rep)
+          for (const auto& c : grid) g[0] += scalar.valid(c);
+        t[9].push_back((cpu_now() - t0) / n);
+        t0 = cpu_now();
+        for (int rep = 0; rep < 5; ++rep)
+          for (const auto& c : grid) g[1] += simd.valid(c);
+        t[10].push_back((cpu_now() - t0) / n);
+        t0 = cpu_now();
+        for (int rep = 0; rep < 5; ++rep) {
+          simd.valid_many(gx.data(), gy.data(), gz.data(), grid.size(), verdicts.get());
+          for (std::size_t i = 0; i < grid.size(); ++i) g[2] += verdicts[i];
+        }
+        t[11].push_back((cpu_now() - t0) / n);
+        row.grid_valid = {g[0] / n, g[1] / n, g[2] / n};
+        valid = 0;
+        t0 = cpu_now();
+      }
       for (int rep = 0; rep < 5; ++rep)
         for (int i = 0; i < kChecks; ++i) valid += state(mode, i);
       t[std::size_t(mode)].push_back((cpu_now() - t0) / (5.0 * kChecks));
@@ -292,6 +353,10 @@ CheckRow run_checks(const ProblemSet& set) {
   row.nobp_motion = quantile(t[5], 0.5);
   row.scalar_motion = quantile(t[6], 0.5);
   row.tree_motion = quantile(t[7], 0.5);
+  row.batch_state = quantile(t[8], 0.5);
+  row.grid_scalar = quantile(t[9], 0.5);
+  row.grid_one = quantile(t[10], 0.5);
+  row.grid_batch = quantile(t[11], 0.5);
   return row;
 }
 
@@ -456,6 +521,31 @@ int main(int argc, char** argv) {
           c.scalar_state / c.nobp_state, us(c.simd_motion).c_str(), us(c.tree_motion).c_str(),
           us(c.nobp_motion).c_str(), us(c.scalar_motion).c_str(), c.scalar_motion / c.simd_motion,
           c.nobp_motion / c.simd_motion, 100 * c.valid_states, 100 * c.valid_motions);
+    }
+    std::printf(
+        "\n## Single states one call each and in one batch (the same states and passes as above; "
+        "`batch`: SimdChecker::valid_many over all of them, kLanes states a round; `grid`: the "
+        "nodes of a regular grid over the map in rows, 64 x 64 or 16 x 16 x 16)\n\n"
+        "| problem | scalar | SIMD, one call a state | SIMD, batch | scalar / one call | "
+        "scalar / batch | batch / one call | grid: scalar | grid: one call | grid: batch | "
+        "grid: scalar / one call | grid: scalar / batch | grid: valid |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    for (const Done& d : done) {
+      const CheckRow& c = d.checks;
+      if (c.valid_batch != c.valid_states || c.grid_valid[1] != c.grid_valid[0] ||
+          c.grid_valid[2] != c.grid_valid[0]) {
+        std::fprintf(stderr, "%s: the checkers disagree on the share of valid states\n",
+                     d.name.c_str());
+        return 1;
+      }
+      std::printf(
+          "| %s | %s | %s | %s | %.1f× | %.1f× | %.1f× | %s | %s | %s | %.1f× | %.1f× | %.0f %% "
+          "|\n",
+          d.name.c_str(), us(c.scalar_state).c_str(), us(c.simd_state).c_str(),
+          us(c.batch_state).c_str(), c.scalar_state / c.simd_state, c.scalar_state / c.batch_state,
+          c.simd_state / c.batch_state, us(c.grid_scalar).c_str(), us(c.grid_one).c_str(),
+          us(c.grid_batch).c_str(), c.grid_scalar / c.grid_one, c.grid_scalar / c.grid_batch,
+          100 * c.grid_valid[0]);
     }
   }
   std::printf("\nload average at end: %s\n", loadavg().c_str());

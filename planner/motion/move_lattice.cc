@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace ropras3::planner::motion {
 
@@ -31,8 +32,18 @@ MoveLattice::MoveLattice(const SimdChecker& checker, const Scene& scene, double 
   if (dims_ == 2) origin_.z() = fixed_z_;
   if (count > double(kMaxNodes)) return;
   const int total = int(count);
-  std::vector<char> free(std::size_t(total), 0);
-  for (int v = 0; v < total; ++v) free[std::size_t(v)] = checker.valid(position(v));
+  // Every node's state at once: the nodes in order are rows of neighbours, which the checker's
+  // batches take a round of lanes at a time.
+  std::unique_ptr<bool[]> free(new bool[std::size_t(total)]);
+  {
+    const std::size_t n = std::size_t(total);
+    std::vector<double> xyz(3 * n);  // x of every node, then y, then z
+    for (int v = 0; v < total; ++v) {
+      const Eigen::Vector3d p = position(v);
+      for (std::size_t a = 0; a < 3; ++a) xyz[a * n + std::size_t(v)] = p[int(a)];
+    }
+    checker.valid_many(xyz.data(), xyz.data() + n, xyz.data() + 2 * n, n, free.get());
+  }
   moves_.assign(std::size_t(total), 0);
   for (int v = 0; v < total; ++v) {
     if (!free[std::size_t(v)]) continue;

@@ -755,10 +755,78 @@ bool SimdChecker::valid(const Vector3d& c) const {
   return stdx::none_of(invalid(P{Lanes(c.x()), Lanes(c.y()), Lanes(c.z())}, cand, true));
 }
 
+// kLanes states a round, one per lane: the obstacles that may touch any of them (all of them in
+// a scene of at most kBatchAll, else the broad phase's answer for the box around the round's
+// states) tested against every lane at once, with the kernels motions use. A round whose box
+// would meet more than kBatchPerState obstacles for each of its states (states spread over a
+// crowded map) takes valid() state by state instead, which then beats testing them all.
 void SimdChecker::valid_many(const double* xs, const double* ys, const double* zs, std::size_t n,
                              bool* out) const {
-  // States spread over the map share few obstacles, so each takes its own tree query.
-  for (std::size_t i = 0; i < n; ++i) out[i] = valid(Vector3d(xs[i], ys[i], zs[i]));
+  const bool test_all = !broad_phase_ || std::size_t(dense_first_[kKinds]) <= kBatchAll;
+  Candidates cand;
+  if (test_all)
+    for (int k = 0; k < kKinds; ++k) cand.all[std::size_t(k)] = kind_size(k) > 0;
+  const int dims = robot_.dims == 2 ? 2 : 3;
+  const Lanes inf(std::numeric_limits<double>::infinity());
+  for (std::size_t at = 0; at < n; at += std::size_t(kLanes)) {
+    const int m = int(std::min<std::size_t>(std::size_t(kLanes), n - at));
+    P p;
+    if (m == kLanes) {
+      p = {Lanes(xs + at, stdx::element_aligned), Lanes(ys + at, stdx::element_aligned),
+           Lanes(zs + at, stdx::element_aligned)};
+    } else {  // the last round: the spare lanes repeat its first state
+      for (int l = 0; l < kLanes; ++l) {
+        const std::size_t i = at + std::size_t(l < m ? l : 0);
+        p.x[l] = xs[i];
+        p.y[l] = ys[i];
+        p.z[l] = zs[i];
+      }
+    }
+    // Non-finite lanes are invalid; they are tested at a finite point instead.
+    const LaneMask finite = stdx::isfinite(p.x) && stdx::isfinite(p.y) && stdx::isfinite(p.z);
+    stdx::where(!finite, p.x) = bounds_.lo.x();
+    stdx::where(!finite, p.y) = bounds_.lo.y();
+    stdx::where(!finite, p.z) = bounds_.lo.z();
+    if (test_all) {
+      const LaneMask bad = !finite || invalid(p, cand, false);
+      for (int l = 0; l < m; ++l) out[at + std::size_t(l)] = !bad[l];
+      continue;
+    }
+    LaneMask bad = !finite || out_of_bounds(p);
+    if (!stdx::all_of(bad)) {
+      // The box of the round's live states, and the obstacles it can expect were they spread
+      // evenly over the bounds: too many, and each state takes its own query.
+      alignas(64) std::array<double, kLanes> bx, by, bz;
+      kernel::select(bad, inf, p.x).copy_to(bx.data(), stdx::vector_aligned);
+      kernel::select(bad, inf, p.y).copy_to(by.data(), stdx::vector_aligned);
+      kernel::select(bad, inf, p.z).copy_to(bz.data(), stdx::vector_aligned);
+      Vector3d lo = Vector3d::Constant(inf[0]), hi = -lo;
+      for (int l = 0; l < kLanes; ++l) {
+        if (bx[std::size_t(l)] == inf[0]) continue;
+        const Vector3d c(bx[std::size_t(l)], by[std::size_t(l)], bz[std::size_t(l)]);
+        lo = lo.cwiseMin(c);
+        hi = hi.cwiseMax(c);
+      }
+      const int live = kLanes - stdx::popcount(bad);
+      double share = 1;
+      for (int a = 0; a < dims; ++a)
+        share *= (hi[a] - lo[a] + 2 * extent_[a]) / std::max(bounds_.hi[a] - bounds_.lo[a], 1e-9);
+      bool one_by_one = share * double(dense_first_[kKinds]) > double(kBatchPerState * live);
+      if (!one_by_one) {
+        gather_box(lo, hi, cand, 0);
+        one_by_one = cand.any_all() || cand.count() > kBatchPerState * live;
+      }
+      if (one_by_one) {
+        for (int l = 0; l < m; ++l) {
+          const std::size_t i = at + std::size_t(l);
+          out[i] = valid(Vector3d(xs[i], ys[i], zs[i]));
+        }
+        continue;
+      }
+      if (cand.count() > 0) bad = bad || invalid(p, cand, false);
+    }
+    for (int l = 0; l < m; ++l) out[at + std::size_t(l)] = !bad[l];
+  }
 }
 
 SimdChecker::P SimdChecker::samples(const Vector3d& a, const Vector3d& b, int n, const Lanes& idx) {

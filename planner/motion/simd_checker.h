@@ -45,9 +45,16 @@ class SimdChecker {
   // One robot centred at c (2-D robots: c.z() = robot.fixed_z), as ScalarChecker::valid.
   // Non-finite coordinates are invalid.
   bool valid(const Eigen::Vector3d& c) const;
-  // Checks n centres given as coordinate arrays; out[i] = valid(centre i).
+  // Checks n centres given as coordinate arrays; out[i] = valid(centre i). kLanes centres a
+  // round, one per lane (see the .cc), so neighbouring centres (a lattice's rows, a particle
+  // cloud) are cheapest; centres spread over a crowded map fall back to valid() one by one.
   void valid_many(const double* xs, const double* ys, const double* zs, std::size_t n,
                   bool* out) const;
+  // valid_many tests every obstacle at once in scenes of at most kBatchAll obstacles, and in
+  // larger ones the broad phase's obstacles of a round's box when at most kBatchPerState per
+  // state of the round.
+  static constexpr std::size_t kBatchAll = 64;
+  static constexpr int kBatchPerState = 2;
   // The straight motion a -> b at the scalar checker's sample points (ends included), checked
   // kLanes points at a time: the lanes start spread along the edge and step back together, so
   // a collision anywhere on the edge is usually found in the first rounds. Adds the number of

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "planner/motion/scalar_checker.h"
@@ -211,6 +213,70 @@ TEST(SimdChecker, EveryBroadPhaseAgreesOnACrowdedScene) {
     EXPECT_GT(valid_motions, kMotions / sp.count / 200) << sp.name;
     EXPECT_LT(valid_motions, kMotions / sp.count * 199 / 200) << sp.name;
   }
+}
+
+// valid_many takes kLanes states a round: all obstacles at once in small scenes, the broad
+// phase's obstacles of the round's box when its states are neighbours in a crowded scene, and
+// valid() state by state when they are spread. Every way gives the scalar checker's verdicts,
+// for batches of any length (partial last rounds), with non-finite and out-of-bounds states
+// among them, for every broad phase and robot.
+TEST(SimdChecker, BatchesOfStatesAgreeWithTheScalarChecker) {
+  using BP = SimdChecker::BroadPhase;
+  int rounds_near = 0;
+  for (const Space& sp : kSpaces) {
+    if (sp.count != 1) continue;
+    for (int obstacles : {12, 150}) {
+      Rng rng(4000 + sp.dims * 10 + int(sp.shape) + obstacles);
+      const Scene scene = mixed_scene(rng, sp.shape, sp.dims, 1, obstacles);
+      const ScalarChecker scalar(scene);
+      const SimdChecker grid(scene), tree(scene, BP::Tree), none(scene, BP::None);
+      ASSERT_EQ(grid.broad_phase(), obstacles > 100 ? BP::Grid : BP::Tree) << sp.name;
+      int mismatches = 0, valid = 0, states = 0;
+      for (int batch = 0; batch < 600; ++batch) {
+        const int n = 1 + int(rng.below(37));
+        // Neighbours (within a metre or two of one centre, many on obstacle surfaces) or
+        // spread over the map.
+        const bool near = batch % 3 != 0;
+        const Vector3d anchor = tricky_centre(rng, scene);
+        std::vector<double> xs, ys, zs;
+        for (int i = 0; i < n; ++i) {
+          Vector3d c = tricky_centre(rng, scene);
+          for (int tries = 0; near && (c - anchor).norm() > 2 && tries < 30; ++tries)
+            c = tricky_centre(rng, scene);
+          if (near && (c - anchor).norm() > 2)
+            c = anchor + Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+          if (sp.dims == 2) c.z() = scene.robot.fixed_z;
+          // (A 2-D robot's z is its fixed height, never read.)
+          const int odd = int(rng.below(40)), axis = int(rng.below(std::uint64_t(sp.dims)));
+          if (odd == 0) c[axis] = std::nan("");
+          if (odd == 1) c[axis] = -std::numeric_limits<double>::infinity();
+          if (odd == 2) c.x() = scene.bounds.hi.x() + 1;
+          xs.push_back(c.x());
+          ys.push_back(c.y());
+          zs.push_back(c.z());
+        }
+        rounds_near += near;
+        for (const SimdChecker* simd : {&grid, &tree, &none}) {
+          std::vector<char> out(std::size_t(n), 2);
+          simd->valid_many(xs.data(), ys.data(), zs.data(), std::size_t(n),
+                           reinterpret_cast<bool*>(out.data()));
+          for (int i = 0; i < n; ++i) {
+            const bool ref = scalar.valid(Vector3d(xs[i], ys[i], zs[i]));
+            valid += ref;
+            ++states;
+            if (out[std::size_t(i)] != char(ref) && ++mismatches <= 5)
+              ADD_FAILURE() << sp.name << ", " << obstacles << " obstacles, broad phase "
+                            << int(simd->broad_phase()) << ": state " << i << " of " << n << " ("
+                            << xs[i] << ", " << ys[i] << ", " << zs[i] << "), scalar " << ref;
+          }
+        }
+      }
+      EXPECT_EQ(mismatches, 0) << sp.name << ", " << obstacles << " obstacles";
+      EXPECT_GT(valid, states / 20) << sp.name;
+      EXPECT_LT(valid, states - states / 20) << sp.name;
+    }
+  }
+  EXPECT_GT(rounds_near, 0);
 }
 
 TEST(SimdChecker, BroadPhaseOverflowStillChecksEveryObstacle) {
