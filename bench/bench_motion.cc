@@ -52,6 +52,18 @@ constexpr int kChecks = 4000;    // states and motions per checker measurement
 double cpu_now() {
   return ropras3::planner::thread_cpu_seconds();
 }
+// What an empty interval of that clock measures (median of 2000): every plan's total includes
+// it once, for every pairing alike; the tables' last column sets the medians apart without it.
+double clock_overhead() {
+  std::vector<double> v;
+  for (int i = 0; i < 2000; ++i) {
+    const double a = cpu_now();
+    v.push_back(cpu_now() - a);
+  }
+  std::nth_element(v.begin(), v.begin() + 1000, v.end());
+  return v[1000];
+}
+double g_clock = 0;  // clock_overhead() at the start
 double wall_now() {
   return pm::now_seconds(pm::PhaseClock::Wall);
 }
@@ -419,6 +431,9 @@ int main(int argc, char** argv) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(12345);
   std::printf("load average at start: %s; worlds from %s\n", loadavg().c_str(), world_dir.c_str());
+  g_clock = clock_overhead();
+  std::printf("thread CPU clock: an empty interval measures %.0f ns (median of 2000)\n",
+              1e9 * g_clock);
 
   std::vector<ProblemSet> sets;
   std::vector<std::string> worlds;
@@ -477,11 +492,14 @@ int main(int argc, char** argv) {
         kind ? "Trivial (straight-line)" : "Non-trivial");
     std::printf(
         "| problem | pairing | runs | solved | median | p95 | search | simplify | macro | "
-        "iterations | tree nodes | cost before | cost after | vs ours (median) "
-        "|\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+        "iterations | tree nodes | cost before | cost after | vs ours (median) | less the clock | "
+        "search + simplify "
+        "|\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for (const Done& d : done) {
       auto it = d.stats.find("ours");
       const double ours_med = it == d.stats.end() ? std::nan("") : it->second[kind].total_q(0.5);
+      auto phases = [](const Run& r) { return r.search + r.simplify; };
+      const double ours_phases = it == d.stats.end() ? std::nan("") : it->second[kind].med(phases);
       for (const std::string& p : kPairings) {
         auto f = d.stats.find(p);
         if (f == d.stats.end() || f->second[kind].runs.empty()) continue;
@@ -489,7 +507,8 @@ int main(int argc, char** argv) {
         const double med = st.total_q(0.5);
         const bool ompl = p.rfind("ompl", 0) == 0;
         std::printf(
-            "| %s | %s | %zu | %.0f %% | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+            "| %s | %s | %zu | %.0f %% | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s "
+            "|\n",
             d.name.c_str(), p.c_str(), st.runs.size(), st.solved(), us(med).c_str(),
             us(st.total_q(0.95)).c_str(), us(st.med([](const Run& r) { return r.search; })).c_str(),
             us(st.med([](const Run& r) { return r.simplify; })).c_str(),
@@ -498,7 +517,10 @@ int main(int argc, char** argv) {
             num(st.med([](const Run& r) { return r.nodes; })).c_str(),
             num(st.med([](const Run& r) { return r.raw_cost; }), "%.1f").c_str(),
             num(st.med([](const Run& r) { return r.cost; }), "%.1f").c_str(),
-            p == "ours" ? "1×" : (num(med / ours_med, "%.1f") + "×").c_str());
+            p == "ours" ? "1×" : (num(med / ours_med, "%.1f") + "×").c_str(),
+            p == "ours" ? "1×"
+                        : (num((med - g_clock) / (ours_med - g_clock), "%.1f") + "×").c_str(),
+            p == "ours" ? "1×" : (num(st.med(phases) / ours_phases, "%.1f") + "×").c_str());
       }
     }
   }
