@@ -36,13 +36,17 @@ MoveLattice::MoveLattice(const SimdChecker& checker, const Scene& scene, double 
   // batches take a round of lanes at a time.
   std::unique_ptr<bool[]> free(new bool[std::size_t(total)]);
   {
-    const std::size_t n = std::size_t(total);
-    std::vector<double> xyz(3 * n);  // x of every node, then y, then z
-    for (int v = 0; v < total; ++v) {
-      const Eigen::Vector3d p = position(v);
-      for (std::size_t a = 0; a < 3; ++a) xyz[a * n + std::size_t(v)] = p[int(a)];
+    constexpr int kChunk = 1024;
+    std::vector<double> xyz(3 * kChunk);  // a chunk's x, then its y, then its z
+    for (int v0 = 0; v0 < total; v0 += kChunk) {
+      const int n = std::min(kChunk, total - v0);
+      for (int i = 0; i < n; ++i) {
+        const Eigen::Vector3d p = position(v0 + i);
+        for (int a = 0; a < 3; ++a) xyz[std::size_t(a * kChunk + i)] = p[a];
+      }
+      checker.valid_many(xyz.data(), xyz.data() + kChunk, xyz.data() + 2 * kChunk, std::size_t(n),
+                         free.get() + v0);
     }
-    checker.valid_many(xyz.data(), xyz.data() + n, xyz.data() + 2 * n, n, free.get());
   }
   moves_.assign(std::size_t(total), 0);
   for (int v = 0; v < total; ++v) {
