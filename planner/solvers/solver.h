@@ -61,7 +61,7 @@ struct PlanStats {
   std::int64_t sbmp_calls = 0;
   std::int64_t sbmp_failures = 0;
   std::int64_t sbmp_stopped = 0;  // SBMP calls the plan's deadline stopped (also failures)
-  double sbmp_seconds = 0;        // CPU seconds inside SBMP calls
+  double sbmp_seconds = 0;        // wall (steady-clock) seconds inside SBMP calls
   double total_seconds = 0;       // CPU seconds of the planning call (what the budget limits)
   double wall_seconds = 0;        // wall time of the planning call
   double root_value = 0;          // the solver's value estimate of the belief

@@ -148,10 +148,11 @@ TEST(Rop, TreeDeepensAndWideningBoundsRootActions) {
   // At most ceil(6 * N^0.05) macro actions at the root, N < 400 when the last one was added.
   EXPECT_LE(p.stats.root_actions, int(std::ceil(6 * std::pow(400.0, 0.05))));
   EXPECT_GE(p.stats.root_actions, 2);
-  // The statistics count every SBMP query and the CPU time spent in them.
+  // The statistics count every SBMP query and the time spent in them (wall time, which is
+  // never less than the CPU time each query burns).
   EXPECT_EQ(p.stats.sbmp_calls, queries);
   EXPECT_GE(p.stats.sbmp_seconds, kBurn * double(queries));
-  EXPECT_GE(p.stats.total_seconds, p.stats.sbmp_seconds);
+  EXPECT_GE(p.stats.wall_seconds, p.stats.sbmp_seconds);
 }
 
 TEST(Rop, LeafEntropyWeightLowersTheValueOfAnUncertainBelief) {
