@@ -82,13 +82,20 @@ Outcome navigation_outcome(const std::vector<const Region*>& goals,
                            const std::vector<const Region*>& dangers, const Eigen::Vector3d& p,
                            bool planar, const TaskParams& params, int steps_after,
                            double horizon_reward) {
+  return navigation_outcome(RegionSet(goals, planar), RegionSet(dangers, planar), p, params,
+                            steps_after, horizon_reward);
+}
+
+Outcome navigation_outcome(const RegionSet& goals, const RegionSet& dangers,
+                           const Eigen::Vector3d& p, const TaskParams& params, int steps_after,
+                           double horizon_reward) {
   Outcome out;
   out.reward = params.step_reward;
   // Danger is checked first: a point in both is a loss (the conservative reading).
-  if (in_any(dangers, p, planar)) {
+  if (dangers.contains(p)) {
     out.reward += params.danger_reward;
     out.terminal = out.danger = true;
-  } else if (in_any(goals, p, planar)) {
+  } else if (goals.contains(p)) {
     out.reward += params.goal_reward;
     out.terminal = out.goal = true;
   } else if (steps_after >= params.max_steps) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "planner/moves.h"
+#include "planner/pomdp/region_set.h"
 #include "planner/random.h"
 #include "planner/scene.h"
 
@@ -54,6 +55,10 @@ struct Outcome {
   bool goal = false;
   bool danger = false;
 };
+Outcome navigation_outcome(const RegionSet& goals, const RegionSet& dangers,
+                           const Eigen::Vector3d& p, const TaskParams& params, int steps_after,
+                           double horizon_reward);
+// The same for region lists (each set planar or not).
 Outcome navigation_outcome(const std::vector<const Region*>& goals,
                            const std::vector<const Region*>& dangers, const Eigen::Vector3d& p,
                            bool planar, const TaskParams& params, int steps_after,

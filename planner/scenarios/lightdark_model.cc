@@ -12,6 +12,8 @@ LightDarkModel::LightDarkModel(const Scene& scene)
   goals_ = scene_.regions_of(RegionKind::Goal);
   if (lights_.empty()) throw std::invalid_argument("lightdark: the scene has no light* region");
   if (goals_.empty()) throw std::invalid_argument("lightdark: the scene has no goal* region");
+  light_set_ = pomdp::RegionSet(lights_, true);
+  goal_set_ = pomdp::RegionSet(goals_, true);
 }
 
 Eigen::Vector3d LightDarkModel::robot_position(const State& s, int) const {
@@ -33,7 +35,7 @@ Step LightDarkModel::step(const State& s, std::span<const Move> joint, Rng& rng)
 Step LightDarkModel::arrive(const State& next, Rng& rng) const {
   Step st;
   st.next = next;
-  const auto out = rules::navigation_outcome(goals_, {}, robot_position(next, 0), true,
+  const auto out = rules::navigation_outcome(goal_set_, pomdp::RegionSet(), robot_position(next, 0),
                                              scene_.params, next.t, rules_.timeout_reward);
   st.reward = out.reward;
   st.next.terminal = out.terminal;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planner/pomdp/model.h"
+#include "planner/pomdp/region_set.h"
 #include "planner/scenarios/lightdark_rules.h"
 
 namespace ropras3::planner::scenarios {
@@ -40,7 +41,7 @@ class LightDarkModel final : public Model {
   State sample_initial(Rng& rng) const override;
   bool noise_free_motion() const override { return true; }
 
-  bool lit(const Eigen::Vector3d& p) const { return rules::in_any(lights_, p, true); }
+  bool lit(const Eigen::Vector3d& p) const { return light_set_.contains(p); }
   const rules::LightDarkEpisode& episode() const { return episode_; }
   double horizon_reward() const { return rules_.timeout_reward; }
 
@@ -48,6 +49,7 @@ class LightDarkModel final : public Model {
   rules::LightDarkEpisode episode_;
   rules::LightDarkRules rules_;  // read once from the scene's params
   std::vector<const Region*> lights_, goals_;
+  pomdp::RegionSet light_set_, goal_set_;  // the same, for the step's tests
 };
 
 }  // namespace ropras3::planner::scenarios

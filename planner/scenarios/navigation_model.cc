@@ -23,6 +23,9 @@ NavigationModel::NavigationModel(const Scene& scene, FreeSpace free)
   spawns_ = scene_.regions_of(RegionKind::Spawn);
   if (goals_.empty()) throw std::invalid_argument("navigation: the scene has no goal* region");
   if (spawns_.empty()) throw std::invalid_argument("navigation: the scene has no spawn* region");
+  goal_set_ = pomdp::RegionSet(goals_, planar_);
+  danger_set_ = pomdp::RegionSet(dangers_, planar_);
+  landmark_set_ = pomdp::RegionSet(landmarks_, planar_);
 }
 
 Eigen::Vector3d NavigationModel::robot_position(const State& s, int) const {
@@ -34,7 +37,7 @@ void NavigationModel::set_position(State& s, const Eigen::Vector3d& p) const {
 }
 
 bool NavigationModel::in_landmark(const Eigen::Vector3d& p) const {
-  return rules::in_any(landmarks_, p, planar_);
+  return landmark_set_.contains(p);
 }
 
 State NavigationModel::apply(const State& s, Move actual) const {
@@ -48,7 +51,7 @@ State NavigationModel::apply(const State& s, Move actual) const {
 
 State NavigationModel::transition(const State& s, std::span<const Move> joint, Rng& rng) const {
   State n = apply(s, rules::draw_slip(joint[0], robot_dims(), scene_.params.slip_prob, rng));
-  const auto out = rules::navigation_outcome(goals_, dangers_, robot_position(n, 0), planar_,
+  const auto out = rules::navigation_outcome(goal_set_, danger_set_, robot_position(n, 0),
                                              scene_.params, n.t, 0.0);
   n.terminal = out.terminal;
   return n;
@@ -69,7 +72,7 @@ Observation NavigationModel::observe(const State& s, Rng& rng) const {
 Step NavigationModel::arrive(const State& next, Rng& rng) const {
   Step st;
   st.next = next;
-  const auto out = rules::navigation_outcome(goals_, dangers_, robot_position(next, 0), planar_,
+  const auto out = rules::navigation_outcome(goal_set_, danger_set_, robot_position(next, 0),
                                              scene_.params, next.t, 0.0);
   st.reward = out.reward;
   st.next.terminal = out.terminal;

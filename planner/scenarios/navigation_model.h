@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "planner/pomdp/model.h"
+#include "planner/pomdp/region_set.h"
 
 namespace ropras3::planner::scenarios {
 
@@ -54,6 +55,7 @@ class NavigationModel final : public Model {
   FreeSpace free_;
   bool planar_;
   std::vector<const Region*> goals_, dangers_, landmarks_, spawns_;
+  pomdp::RegionSet goal_set_, danger_set_, landmark_set_;  // the same, for the step's tests
 };
 
 }  // namespace ropras3::planner::scenarios

@@ -1,0 +1,33 @@
+// RegionSet: whether a point lies in any of a list of regions, asked once or more per simulated
+// step (danger zones, goals, landmarks). A world has tens of them (Random3D #1: 16 danger zones
+// and 24 landmarks), and testing each exactly (a rotation into its frame) was a quarter of a
+// plan's time there. So each region's world-axis bounding box, grown by more than rounding can
+// move the exact test, is tested first, and only a box that holds the point runs the exact
+// Region::contains. The answers are rules::in_any's.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "planner/scene.h"
+
+namespace ropras3::planner::pomdp {
+
+class RegionSet {
+ public:
+  RegionSet() = default;
+  // planar: test in the plane, as rules::in_any (the point moved to each region's own height).
+  // The regions must outlive the set.
+  RegionSet(std::vector<const Region*> regions, bool planar);
+
+  bool contains(const Eigen::Vector3d& p) const;
+  bool empty() const { return regions_.empty(); }
+  const std::vector<const Region*>& regions() const { return regions_; }
+
+ private:
+  std::vector<const Region*> regions_;
+  std::vector<Eigen::Vector3d> lo_, hi_;  // each region's grown world bounding box
+  bool planar_ = false;
+};
+
+}  // namespace ropras3::planner::pomdp
