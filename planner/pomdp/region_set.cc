@@ -1,38 +1,55 @@
 #include "planner/pomdp/region_set.h"
 
+#include <cmath>
+#include <limits>
 #include <utility>
 
 namespace ropras3::planner::pomdp {
 
+namespace stdx = std::experimental;
+
 RegionSet::RegionSet(std::vector<const Region*> regions, bool planar)
     : regions_(std::move(regions)), planar_(planar) {
-  for (const Region* r : regions_) {
+  const std::size_t n = (regions_.size() + kW - 1) / kW * kW;
+  const float inf = std::numeric_limits<float>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    lo_[a].assign(n, inf);
+    hi_[a].assign(n, -inf);
+  }
+  for (std::size_t i = 0; i < regions_.size(); ++i) {
+    const Region& r = *regions_[i];
     // The region in its own frame lies in [-e, e] (a sphere's and a cylinder's radius on both
-    // radial axes); its world box is |rot| e about the centre.
-    Eigen::Vector3d e = r->half;
-    if (r->shape == RegionShape::Sphere) e = Eigen::Vector3d::Constant(r->half.x());
-    if (r->shape == RegionShape::Cylinder) e = {r->half.x(), r->half.x(), r->half.z()};
-    Eigen::Vector3d reach = r->rot.cwiseAbs() * e;
-    // Far more than the exact test's rounding (a few ulps of the coordinates involved).
-    const double slack = 1e-9 * (1 + r->center.cwiseAbs().maxCoeff() + e.maxCoeff());
-    reach.array() += slack;
-    lo_.push_back(r->center - reach);
-    hi_.push_back(r->center + reach);
+    // radial axes); its world box is |rot| e about the centre, grown by far more than the exact
+    // test's rounding, then rounded outwards to floats (rounding is monotone, so a point inside
+    // the double box rounds to a float inside the float box).
+    Eigen::Vector3d e = r.half;
+    if (r.shape == RegionShape::Sphere) e = Eigen::Vector3d::Constant(r.half.x());
+    if (r.shape == RegionShape::Cylinder) e = {r.half.x(), r.half.x(), r.half.z()};
+    Eigen::Vector3d reach = r.rot.cwiseAbs() * e;
+    reach.array() += 1e-9 * (1 + r.center.cwiseAbs().maxCoeff() + e.maxCoeff());
+    for (int a = 0; a < 3; ++a) {
+      lo_[a][i] = std::nextafter(float(r.center[a] - reach[a]), -inf);
+      hi_[a][i] = std::nextafter(float(r.center[a] + reach[a]), inf);
+    }
   }
 }
 
 bool RegionSet::contains(const Eigen::Vector3d& p) const {
-  for (std::size_t i = 0; i < regions_.size(); ++i) {
-    const Region& r = *regions_[i];
-    Eigen::Vector3d q = p;
-    if (planar_) q.z() = r.center.z();
-    const Eigen::Vector3d& lo = lo_[i];
-    const Eigen::Vector3d& hi = hi_[i];
-    // Written as the comparisons that hold, so a NaN coordinate is never inside.
-    if (!(q.x() >= lo.x() && q.x() <= hi.x() && q.y() >= lo.y() && q.y() <= hi.y() &&
-          q.z() >= lo.z() && q.z() <= hi.z()))
-      continue;
-    if (r.contains(q)) return true;
+  const float x = float(p.x()), y = float(p.y()), z = float(p.z());
+  for (std::size_t j = 0; j < lo_[0].size(); j += kW) {
+    auto load = [&](const std::vector<float>& v) { return FLanes(&v[j], stdx::element_aligned); };
+    // Comparisons that hold, so a NaN coordinate is in no box. In the plane a point takes each
+    // region's own height, which its box always holds.
+    auto in = load(lo_[0]) <= x && load(hi_[0]) >= x && load(lo_[1]) <= y && load(hi_[1]) >= y;
+    if (!planar_) in = in && load(lo_[2]) <= z && load(hi_[2]) >= z;
+    if (stdx::none_of(in)) continue;
+    for (int k = 0; k < kW; ++k) {
+      if (!in[k]) continue;
+      const Region& r = *regions_[j + std::size_t(k)];
+      Eigen::Vector3d q = p;
+      if (planar_) q.z() = r.center.z();
+      if (r.contains(q)) return true;
+    }
   }
   return false;
 }

@@ -1,12 +1,15 @@
 // RegionSet: whether a point lies in any of a list of regions, asked once or more per simulated
 // step (danger zones, goals, landmarks). A world has tens of them (Random3D #1: 16 danger zones
 // and 24 landmarks), and testing each exactly (a rotation into its frame) was a quarter of a
-// plan's time there. So each region's world-axis bounding box, grown by more than rounding can
-// move the exact test, is tested first, and only a box that holds the point runs the exact
-// Region::contains. The answers are rules::in_any's.
+// plan's time there. So the regions' world-axis bounding boxes are tested first, a SIMD vector
+// of float boxes at a time (rounded outwards: a point inside a region is inside its float box),
+// and only a box that holds the point runs the exact Region::contains. The answers are
+// rules::in_any's.
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <experimental/simd>
 #include <vector>
 
 #include "planner/scene.h"
@@ -25,8 +28,12 @@ class RegionSet {
   const std::vector<const Region*>& regions() const { return regions_; }
 
  private:
+  using FLanes = std::experimental::native_simd<float>;
+  static constexpr int kW = int(FLanes::size());
   std::vector<const Region*> regions_;
-  std::vector<Eigen::Vector3d> lo_, hi_;  // each region's grown world bounding box
+  // The boxes' lower and upper corners, coordinate by coordinate, padded to whole vectors
+  // with empty boxes (lo > hi).
+  std::array<std::vector<float>, 3> lo_, hi_;
   bool planar_ = false;
 };
 
