@@ -39,15 +39,12 @@ double config_distance(std::span<const double> a, std::span<const double> b) {
   return std::sqrt(s);
 }
 
-int motion_segments(double length, double resolution, const char* who) {
+void throw_bad_segments(double length, double resolution, const char* who) {
   if (!(resolution > 0))
     throw std::invalid_argument(fmt::format("{}: resolution = {} must be > 0", who, resolution));
-  const double n = std::ceil(length / resolution);
-  if (!(n <= double(1 << 30)))
-    throw std::invalid_argument(
-        fmt::format("{}: a motion of length {} at resolution {} needs more than 2^30 samples", who,
-                    length, resolution));
-  return int(n);
+  throw std::invalid_argument(
+      fmt::format("{}: a motion of length {} at resolution {} needs more than 2^30 samples", who,
+                  length, resolution));
 }
 
 bool all_finite(std::span<const double> q) {

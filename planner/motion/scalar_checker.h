@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -17,11 +18,19 @@ void validate_robot(const Robot& robot);
 void check_team_size(std::size_t size, int count);
 // Euclidean distance between two configurations of equal length.
 double config_distance(std::span<const double> a, std::span<const double> b);
+// motion_segments' error (out of line: it formats the message).
+[[noreturn]] void throw_bad_segments(double length, double resolution, const char* who);
 // The number of resolution steps of a motion of the given length: ceil(length / resolution).
 // Throws std::invalid_argument naming `who` when resolution is not > 0, or when the motion would
 // need more than 2^30 steps (a resolution far too fine for the scene). Both checkers call it
 // only once the motion's ends are known finite and inside the bounds, so they sample alike.
-int motion_segments(double length, double resolution, const char* who);
+inline int motion_segments(double length, double resolution, const char* who) {
+  // Inline: every motion check asks it, and most checks take tens of nanoseconds.
+  const double n = resolution > 0 ? std::ceil(length / resolution) : 0;
+  if (!(resolution > 0) || !(n <= double(1 << 30))) [[unlikely]]
+    throw_bad_segments(length, resolution, who);
+  return int(n);
+}
 // Whether every coordinate is finite (NaN and infinite configurations are invalid).
 bool all_finite(std::span<const double> q);
 

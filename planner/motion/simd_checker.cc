@@ -132,6 +132,12 @@ SimdChecker::SimdChecker(const Scene& scene, BroadPhase broad_phase)
   validate_robot(robot_);
   const bool box_robot = robot_.shape == RobotShape::Box;
   extent_ = box_robot ? robot_.half : Vector3d::Constant(robot_.radius);
+  for (int i = 0; i < 3; ++i) {
+    const double lo = std::abs(bounds_.lo[i]), hi = std::abs(bounds_.hi[i]);
+    const double s = 1e-9 + 1e-12 * (std::max(lo, hi) + extent_[i] + lo + hi);
+    inner_lo_[i] = bounds_.lo[i] + extent_[i] + 2 * s;
+    inner_hi_[i] = bounds_.hi[i] - extent_[i] - 2 * s;
+  }
   for (const Box& b : scene.boxes) {
     if (b.axis_aligned) {
       aabbs_.push_back({b.center, box_robot ? Vector3d(robot_.half + b.half) : b.half});
@@ -586,15 +592,13 @@ bool SimdChecker::in_bounds(const Vector3d& c) const {
   return true;
 }
 
-// Inside the bounds by more than rounding of a sample point between two such ends could undo.
+// Inside the bounds by more than rounding of a sample point between two such ends could undo:
+// inside [inner_lo_, inner_hi_], the bounds shrunk by twice the largest such slack any centre in
+// the bounds needs (1e-9 + 1e-12 (|c| + extent + |lo| + |hi|), with |c| <= max(|lo|, |hi|)).
 bool SimdChecker::inside_by_slack(const Vector3d& c) const {
   const int n = robot_.dims == 2 ? 2 : 3;
-  for (int i = 0; i < n; ++i) {
-    const double s = 1e-9 + 1e-12 * (std::abs(c[i]) + extent_[i] + std::abs(bounds_.lo[i]) +
-                                     std::abs(bounds_.hi[i]));
-    if (!(c[i] - extent_[i] - bounds_.lo[i] > s) || !(bounds_.hi[i] - c[i] - extent_[i] > s))
-      return false;
-  }
+  for (int i = 0; i < n; ++i)
+    if (!(c[i] > inner_lo_[i]) || !(c[i] < inner_hi_[i])) return false;
   return true;
 }
 

@@ -210,7 +210,8 @@ class SimdChecker {
   Bounds bounds_;
   BroadPhase mode_;
   bool broad_phase_;
-  Eigen::Vector3d extent_;  // robot half-extents (sphere: radius on every axis)
+  Eigen::Vector3d extent_;               // robot half-extents (sphere: radius on every axis)
+  Eigen::Vector3d inner_lo_, inner_hi_;  // centres inside these are inside_by_slack
   std::vector<AabbObs> aabbs_;
   std::vector<kernel::ObbAxes> obb_axes_;  // box robot against rotated boxes
   std::vector<Box> obbs_;                  // sphere robot against rotated boxes
