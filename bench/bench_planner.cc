@@ -83,6 +83,8 @@ void BM_Plan(benchmark::State& state, std::string world, std::string solver_name
   state.counters["root_actions"] = roots / n;
   state.counters["sbmp_calls"] = calls / n;
   state.counters["sbmp_fail_pct"] = calls > 0 ? 100 * failures / calls : 0;
+  // The queries' wall time over the plans' CPU time: the same on an idle machine, an
+  // overestimate on a loaded one (sbmp_seconds is steady-clock time, see PlanStats).
   state.counters["sbmp_time_pct"] = 100 * sbmp_seconds / seconds;
 }
 
