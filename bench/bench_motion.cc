@@ -4,8 +4,9 @@
 //   ompl+simd   OMPL 1.5 RRTConnect with our SimdChecker as its state and motion validator
 //   ompl+fcl    OMPL 1.5 RRTConnect with FCL 0.7 and OMPL's discrete motion validator
 // plus "reference", our planner as the reference policy runs it (4000 iterations, then the move
-// lattice's path). All use the same configuration box, range (derived from the scene) and
-// collision resolution, and the same 2 s cap. Times are the planning thread's CPU time.
+// lattice's path), and on request (--pairings) "ours+balance", ours growing the smaller tree each
+// iteration (RrtSettings::balance). All use the same configuration box, range (derived from the
+// scene) and collision resolution, and the same 2 s cap. Times are the planning thread's CPU time.
 // Then the checkers alone: single states and planner-like motions, SIMD (tree broad phase),
 // SIMD without the broad phase, and the scalar reference.
 //
@@ -108,12 +109,13 @@ struct Stats {
   }
 };
 
-const std::vector<std::string> kPairings = {"ours", "ompl+simd", "ompl+fcl", "reference"};
+const std::vector<std::string> kPairings = {"ours", "ompl+simd", "ompl+fcl", "reference",
+                                            "ours+balance"};
 
 // The planners of one problem set, every pairing.
 struct Planners {
-  std::vector<std::unique_ptr<pm::MotionPlanner>> ours, reference;
-  std::vector<std::unique_ptr<pm::MotionPlanner::Workspace>> ours_ws, reference_ws;
+  std::vector<std::unique_ptr<pm::MotionPlanner>> ours, reference, bal;
+  std::vector<std::unique_ptr<pm::MotionPlanner::Workspace>> ours_ws, reference_ws, bal_ws;
   std::vector<std::unique_ptr<OmplSetup>> simd, fcl;
 
   Planners(const ProblemSet& set, const std::set<std::string>& pairings) {
@@ -125,10 +127,13 @@ struct Planners {
       alone.max_seconds = kCap;
       pm::RrtSettings ref = set.settings;
       auto make = [&](const pm::RrtSettings& rs) { return set.make(s, rs); };
+      pm::RrtSettings with_bal = alone;
+      with_bal.balance = true;
       ours.push_back(make(alone));
       reference.push_back(make(ref));
-      for (auto* v : {&ours, &reference}) {
-        auto& ws = v == &ours ? ours_ws : reference_ws;
+      bal.push_back(make(with_bal));
+      for (auto* v : {&ours, &reference, &bal}) {
+        auto& ws = v == &ours ? ours_ws : v == &bal ? bal_ws : reference_ws;
         ws.push_back(v->back()->make_workspace());
         ws.back()->clock = pm::PhaseClock::Wall;  // the phases (see cpu_now)
       }
@@ -215,6 +220,7 @@ std::map<std::string, std::array<Stats, 2>> run_pairings(const ProblemSet& set,
           if (name == "ours") r = run_ours(*pl.ours[q.scene], *pl.ours_ws[q.scene], q, seed);
           if (name == "reference")
             r = run_ours(*pl.reference[q.scene], *pl.reference_ws[q.scene], q, seed);
+          if (name == "ours+balance") r = run_ours(*pl.bal[q.scene], *pl.bal_ws[q.scene], q, seed);
           if (name == "ompl+simd") r = run_ompl(*pl.simd[q.scene], q);
           if (name == "ompl+fcl") r = run_ompl(*pl.fcl[q.scene], q);
           out[name][kind].runs.push_back(r);
@@ -397,7 +403,8 @@ std::string num(double v, const char* f = "%.0f") {
 int main(int argc, char** argv) {
   using namespace bench;
   std::vector<std::string> filters;
-  std::set<std::string> pairings(kPairings.begin(), kPairings.end());
+  // Every pairing but ours+balance, which is asked for by name.
+  std::set<std::string> pairings(kPairings.begin(), kPairings.end() - 1);
   bool checks = true;
   std::string world_dir = ropras3::sim::world::source_tree() + "/worlds";
   for (int i = 1; i < argc; ++i) {

@@ -290,7 +290,7 @@ typename RrtConnect<D>::Outcome RrtConnect<D>::plan(const double* start, const d
         }
       }
     }
-    grow_from = 1 - grow_from;
+    grow_from = settings_.balance ? (ws.trees[0].size <= ws.trees[1].size ? 0 : 1) : 1 - grow_from;
   }
   out.status = PlanStatus::IterationCap;
   stop_search();

@@ -89,6 +89,7 @@ RrtSettings reference_settings(const Scene& scene) {
   s.max_iterations = int(p.extra_or("rrt_max_iterations", s.max_iterations, 1, 1e7, true));
   s.range = p.extra_or("rrt_range", s.range, 0, std::numeric_limits<double>::infinity());
   s.extend_to_collision = p.extra_or("rrt_extend", s.extend_to_collision ? 1 : 0, 0, 1, true) != 0;
+  s.balance = p.extra_or("rrt_balance", s.balance ? 1 : 0, 0, 1, true) != 0;
   return s;
 }
 

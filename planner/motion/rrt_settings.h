@@ -27,6 +27,10 @@ struct RrtSettings {
   // range / 8 out). Measured slower on the maze (more iterations), so off by default: only whole
   // steps are added, as in OMPL's RRTConnect.
   bool extend_to_collision = false;
+  // Each iteration grows the smaller tree towards the sample (VAMP's balanced RRT-Connect)
+  // instead of the two trees in turn (Kuffner and LaValle's, and OMPL's). Measured faster on the
+  // Figure 1(b) maze and Random3D (bench/README.md), not yet closed loop, so off by default.
+  bool balance = false;
   int max_nodes = 0;  // node capacity per tree; 0: 4 x max_iterations + 64, at most 100000
   // One robot (2-D or 3-D): a query whose start and goal lie in different components of the
   // move lattice fails at once (Unreachable), and one RRT-Connect gives up on (a cap) takes
@@ -47,8 +51,9 @@ double free_space_scale(const Scene& scene, double resolution);
 
 // The reference policy's settings for a scene: no clock cap (an iteration cap instead, so a
 // seed replans alike on a busy machine), kReferenceIterations iterations, the derived range,
-// the lattice fallback; a world's optional <custom> entries rrt_max_iterations, rrt_range (m)
-// and rrt_extend (1: a blocked extension keeps its free part) override them. Throws
+// the lattice fallback; a world's optional <custom> entries rrt_max_iterations, rrt_range (m),
+// rrt_extend (1: a blocked extension keeps its free part) and rrt_balance (1: grow the smaller
+// tree) override them. Throws
 // std::invalid_argument naming an entry out of range.
 RrtSettings reference_settings(const Scene& scene);
 

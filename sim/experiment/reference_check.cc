@@ -108,7 +108,7 @@ ReferenceCheck check_reference_policy(const world::World& world, int count, std:
   out.free_space_scale = planner::motion::free_space_scale(keepout, checker->settings().resolution);
   out.runs.push_back(measure("world", keepout, reference_rrt_settings(world), queries, seed));
   planner::Scene plain = s;  // the same world without its rrt_* entries
-  for (const char* name : {"rrt_max_iterations", "rrt_range", "rrt_extend"})
+  for (const char* name : {"rrt_max_iterations", "rrt_range", "rrt_extend", "rrt_balance"})
     plain.params.extra.erase(name);
   out.runs.push_back(
       measure("defaults", keepout, planner::motion::reference_settings(plain), queries, seed));

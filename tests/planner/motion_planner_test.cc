@@ -92,6 +92,33 @@ TEST(MotionPlanner, MazePathsAndMacroActionsAreValid) {
   }
 }
 
+// RrtSettings::balance (grow the smaller tree) searches differently and still gives valid
+// paths and macro actions, the same for the same seed.
+TEST(MotionPlanner, BalancedTreesGiveValidPathsAndSearchDifferently) {
+  int differ = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const Problem p = maze_problem(seed);
+    RrtSettings settings;
+    settings.max_seconds = 0;
+    auto plain = MotionPlanner::create(p.scene, settings);
+    settings.balance = true;
+    auto balanced = MotionPlanner::create(p.scene, settings);
+    Rng r1(seed), r2(seed), r3(seed);
+    const PlanResult a = balanced->plan(p.start, p.goal, r1, 400);
+    const PlanResult b = balanced->plan(p.start, p.goal, r2, 400);
+    const PlanResult c = plain->plan(p.start, p.goal, r3, 400);
+    const double res = balanced->settings().resolution;
+    expect_path_valid(a, p.scene, p.start, p.goal, res);
+    expect_macro_valid(a, p.scene, p.start, res, 400);
+    EXPECT_EQ(a.iterations, b.iterations);
+    ASSERT_EQ(a.waypoints(), b.waypoints());
+    for (int i = 0; i < a.waypoints(); ++i)
+      for (int k = 0; k < a.dims; ++k) EXPECT_EQ(a.waypoint(i)[k], b.waypoint(i)[k]);
+    differ += a.iterations != c.iterations;
+  }
+  EXPECT_GT(differ, 0);
+}
+
 TEST(MotionPlanner, GrownRobotMakesEdgesValidAtFinerResolution) {
   int solved = 0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {

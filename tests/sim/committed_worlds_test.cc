@@ -135,8 +135,8 @@ INSTANTIATE_TEST_SUITE_P(Both, MazeWorld, ::testing::Values("maze2d", "maze2d_co
 // from the scene) must do.
 TEST(FigureMaze, HasNoPlannerTuning) {
   const World w = World::load(testing::world_path("maze2d"));
-  for (const char* name : {"rrt_range", "rrt_extend", "rrt_max_iterations", "tree_depth",
-                           "max_macro_steps", "leaf_entropy_weight", "max_plans"})
+  for (const char* name : {"rrt_range", "rrt_extend", "rrt_balance", "rrt_max_iterations",
+                           "tree_depth", "max_macro_steps", "leaf_entropy_weight", "max_plans"})
     EXPECT_EQ(w.scene().params.extra.count(name), 0u) << name;
 }
 
