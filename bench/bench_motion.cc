@@ -54,7 +54,8 @@ double cpu_now() {
   return ropras3::planner::thread_cpu_seconds();
 }
 // What an empty interval of that clock measures (median of 2000): every plan's total includes
-// it once, for every pairing alike; the tables' last column sets the medians apart without it.
+// it once, for every pairing alike; the tables' `less the clock` column compares the medians
+// without it.
 double clock_overhead() {
   std::vector<double> v;
   for (int i = 0; i < 2000; ++i) {
