@@ -32,8 +32,8 @@ MoveLattice::MoveLattice(const SimdChecker& checker, const Scene& scene, double 
   if (dims_ == 2) origin_.z() = fixed_z_;
   if (count > double(kMaxNodes)) return;
   const int total = int(count);
-  // Every node's state at once: the nodes in order are rows of neighbours, which the checker's
-  // batches take a round of lanes at a time.
+  // The nodes' states a chunk at a time: in order they are rows of neighbours, which the
+  // checker's batches take a round of lanes at a time.
   std::unique_ptr<bool[]> free(new bool[std::size_t(total)]);
   {
     constexpr int kChunk = 1024;

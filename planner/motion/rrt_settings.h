@@ -28,8 +28,9 @@ struct RrtSettings {
   // steps are added, as in OMPL's RRTConnect.
   bool extend_to_collision = false;
   // Each iteration grows the smaller tree towards the sample (VAMP's balanced RRT-Connect)
-  // instead of the two trees in turn (Kuffner and LaValle's, and OMPL's). Measured faster on the
-  // Figure 1(b) maze and Random3D (bench/README.md), not yet closed loop, so off by default.
+  // instead of the two trees in turn (Kuffner and LaValle's, and OMPL's). Its queries measured
+  // faster on the Figure 1(b) maze and Random3D, but closed loop at 0.1 s no better
+  // (bench/README.md), so off by default.
   bool balance = false;
   int max_nodes = 0;  // node capacity per tree; 0: 4 x max_iterations + 64, at most 100000
   // One robot (2-D or 3-D): a query whose start and goal lie in different components of the
