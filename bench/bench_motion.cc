@@ -128,15 +128,19 @@ struct Planners {
       alone.max_seconds = kCap;
       pm::RrtSettings ref = set.settings;
       auto make = [&](const pm::RrtSettings& rs) { return set.make(s, rs); };
-      pm::RrtSettings with_bal = alone;
-      with_bal.balance = true;
-      ours.push_back(make(alone));
-      reference.push_back(make(ref));
-      bal.push_back(make(with_bal));
-      for (auto* v : {&ours, &reference, &bal}) {
-        auto& ws = v == &ours ? ours_ws : v == &bal ? bal_ws : reference_ws;
-        ws.push_back(v->back()->make_workspace());
-        ws.back()->clock = pm::PhaseClock::Wall;  // the phases (see cpu_now)
+      auto add = [&](std::vector<std::unique_ptr<pm::MotionPlanner>>& planners,
+                     std::vector<std::unique_ptr<pm::MotionPlanner::Workspace>>& workspaces,
+                     const pm::RrtSettings& rs) {
+        planners.push_back(make(rs));
+        workspaces.push_back(planners.back()->make_workspace());
+        workspaces.back()->clock = pm::PhaseClock::Wall;  // the phases (see cpu_now)
+      };
+      add(ours, ours_ws, alone);
+      add(reference, reference_ws, ref);
+      if (pairings.count("ours+balance")) {  // its planners (and move lattices) only when asked
+        pm::RrtSettings with_bal = alone;
+        with_bal.balance = true;
+        add(bal, bal_ws, with_bal);
       }
       const int d = ours.back()->dims();
       if (pairings.count("ompl+simd"))
