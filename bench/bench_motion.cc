@@ -45,6 +45,7 @@ int g_min_runs = 100;       // runs per problem and kind (queries repeat with ne
 constexpr int kSims = 150;  // simulations of the recording plans
 constexpr int kMacroSteps = 10;  // the POMDP's macro-action length
 constexpr int kChecks = 4000;    // states and motions per checker measurement
+constexpr int kBatchReps = 50;   // passes over them in one batch measurement (short otherwise)
 
 // The planning thread's CPU clock, the one the planner's budgets use: read twice per plan, at
 // its ends. It is a system call, about 3 µs a reading on this VM (measured), so the phases
@@ -294,7 +295,8 @@ CheckRow run_checks(const ProblemSet& set) {
     if (mode == 2) return scalar.valid(states[i]);
     return (mode == 0 ? simd : mode == 1 ? nobp : tree).valid(states[i]);
   };
-  // The same states in one batch (valid_many: kLanes states a round, one per lane), and the
+  // The same states in one batch (valid_many: kLanes states a round, one per lane, or twice as
+  // many in float lanes; kBatchReps passes, as one pass takes only microseconds), and the
   // nodes of a regular grid over the map in rows (as the move lattice checks its nodes): 64 x 64
   // in 2-D, 16 x 16 x 16 in 3-D.
   std::vector<double> xs, ys, zs;
@@ -331,12 +333,12 @@ CheckRow run_checks(const ProblemSet& set) {
       int valid = 0;
       double t0 = cpu_now();
       if (mode == 0) {
-        for (int rep = 0; rep < 5; ++rep) {
+        for (int rep = 0; rep < kBatchReps; ++rep) {
           simd.valid_many(xs.data(), ys.data(), zs.data(), states.size(), verdicts.get());
-          for (int i = 0; i < kChecks; ++i) valid += verdicts[std::size_t(i)];
+          valid += int(std::count(verdicts.get(), verdicts.get() + kChecks, true));
         }
-        t[8].push_back((cpu_now() - t0) / (5.0 * kChecks));
-        row.valid_batch = valid / (5.0 * kChecks);
+        t[8].push_back((cpu_now() - t0) / (double(kBatchReps) * kChecks));
+        row.valid_batch = valid / (double(kBatchReps) * kChecks);
         // The grid: scalar, one call a node, one batch.
         const double n = 5.0 * double(grid.size());
         int g[3] = {0, 0, 0};
@@ -349,12 +351,12 @@ CheckRow run_checks(const ProblemSet& set) {
           for (const auto& c : grid) g[1] += simd.valid(c);
         t[10].push_back((cpu_now() - t0) / n);
         t0 = cpu_now();
-        for (int rep = 0; rep < 5; ++rep) {
+        for (int rep = 0; rep < kBatchReps; ++rep) {
           simd.valid_many(gx.data(), gy.data(), gz.data(), grid.size(), verdicts.get());
-          for (std::size_t i = 0; i < grid.size(); ++i) g[2] += verdicts[i];
+          g[2] += int(std::count(verdicts.get(), verdicts.get() + grid.size(), true));
         }
-        t[11].push_back((cpu_now() - t0) / n);
-        row.grid_valid = {g[0] / n, g[1] / n, g[2] / n};
+        t[11].push_back((cpu_now() - t0) / (double(kBatchReps) * double(grid.size())));
+        row.grid_valid = {g[0] / n, g[1] / n, g[2] / (double(kBatchReps) * double(grid.size()))};
         valid = 0;
         t0 = cpu_now();
       }
@@ -558,8 +560,9 @@ int main(int argc, char** argv) {
     }
     std::printf(
         "\n## Single states one call each and in one batch (the same states and passes as above; "
-        "`batch`: SimdChecker::valid_many over all of them, kLanes states a round; `grid`: the "
-        "nodes of a regular grid over the map in rows, 64 x 64 or 16 x 16 x 16)\n\n"
+        "`batch`: SimdChecker::valid_many over all of them, in 50 passes (kLanes states a round, "
+        "twice as many in float lanes in small scenes of boxes, spheres and aligned cylinders); "
+        "`grid`: the nodes of a regular grid over the map in rows, 64 x 64 or 16 x 16 x 16)\n\n"
         "| problem | scalar | SIMD, one call a state | SIMD, batch | scalar / one call | "
         "scalar / batch | batch / one call | grid: scalar | grid: one call | grid: batch | "
         "grid: scalar / one call | grid: scalar / batch | grid: valid |\n"

@@ -30,6 +30,7 @@ namespace kernel {
 // root that stdx::sqrt expands to as uninitialised; it is not.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
 inline double vabs(double x) {
   return std::abs(x);
@@ -54,6 +55,22 @@ inline double vsqrt(double x) {
 }
 inline Lanes vsqrt(const Lanes& x) {
   return stdx::sqrt(x);
+}
+inline stdx::native_simd<float> vsqrt(const stdx::native_simd<float>& x) {
+  return stdx::sqrt(x);
+}
+// kLanes doubles from `from` rounded to nearest floats into `to` (one vector conversion).
+inline void round_to_floats(const double* from, float* to) {
+  stdx::static_simd_cast<stdx::rebind_simd_t<float, Lanes>>(Lanes(from, stdx::element_aligned))
+      .copy_to(to, stdx::element_aligned);
+}
+// The lanes of m as bytes, 1 where set and 0 elsewhere (bools' representation), stored at `to`
+// in one vector store.
+inline void store_flags(const stdx::native_simd_mask<float>& m, unsigned char* to) {
+  stdx::native_simd<float> v(0.0f);
+  stdx::where(m, v) = 1.0f;
+  stdx::static_simd_cast<stdx::rebind_simd_t<unsigned char, stdx::native_simd<float>>>(v).copy_to(
+      to, stdx::element_aligned);
 }
 inline double select(bool m, double a, double b) {
   return m ? a : b;

@@ -195,6 +195,143 @@ SimdChecker::SimdChecker(const Scene& scene, BroadPhase broad_phase)
     flat_margin_ = float(64 * scale * std::ldexp(1.0, -24) + 1e-6);
     first_kind_ = kAabb + 1;
   }
+  build_float_batch();
+}
+
+void SimdChecker::build_float_batch() {
+  FloatBatch& fb = batch_;
+  fb.usable = false;
+  const bool box_robot = robot_.shape == RobotShape::Box;
+  if (kind_size(kCapsule) > 0) return;
+  std::size_t reachable_count = 0;
+  for (int k = 0; k < kKinds; ++k)
+    for (std::size_t i = 0; i < kind_size(k); ++i) reachable_count += reachable(k, i);
+  if (reachable_count > kBatchAll) return;
+  fb.obstacles.clear();
+  fb.sat.clear();
+  // The largest magnitude any value of a surely-decided lane reaches: coordinates inside the
+  // bounds (grown by the robot), obstacle centres and limits.
+  const int dims = robot_.dims == 2 ? 2 : 3;
+  double scale = 1;
+  for (int a = 0; a < 3; ++a)
+    scale = std::max({scale, std::abs(bounds_.lo[a]) + extent_[a] + 1,
+                      std::abs(bounds_.hi[a]) + extent_[a] + 1});
+  const double z_lo = bounds_.lo.z() - extent_.z() - 1, z_hi = bounds_.hi.z() + extent_.z() + 1;
+  auto add = [&](const Vector3d& c, const Vector3d& l, int axis, double rho) {
+    FloatObstacle o;
+    for (int a = 0; a < 3; ++a) {
+      o.c[std::size_t(a)] = float(c[a]);
+      o.l[std::size_t(a)] = float(l[a]);
+      scale = std::max(scale, std::abs(c[a]) + l[a] + rho);
+    }
+    o.axis = axis;
+    o.rho = float(rho);
+    fb.obstacles.push_back(o);
+  };
+  for (std::size_t i = 0; i < aabbs_.size(); ++i)
+    if (reachable(kAabb, i))
+      add(aabbs_[i].center, aabbs_[i].limit, -1, box_robot ? 0.0 : robot_.radius);
+  for (std::size_t i = 0; i < obb_axes_.size(); ++i)
+    if (reachable(kObb, i)) {  // a box robot's: the separating axes of aabb_obb_overlap
+      const kernel::ObbAxes& k = obb_axes_[i];
+      FloatSat t;
+      std::array<Vector3d, 15> axes;
+      std::array<double, 15> limits;
+      for (int a = 0; a < 3; ++a) {
+        axes[std::size_t(a)] = Vector3d::Unit(a);
+        limits[std::size_t(a)] = k.face_a[a];
+        axes[std::size_t(3 + a)] = k.rot.col(a);
+        limits[std::size_t(3 + a)] = k.face_b[a];
+      }
+      for (int a = 0; a < 3; ++a) {
+        const int a1 = (a + 1) % 3, a2 = (a + 2) % 3;
+        for (int j = 0; j < 3; ++j) {
+          Vector3d v = Vector3d::Zero();  // t[a2] r(a1, j) - t[a1] r(a2, j)
+          v[a2] = k.rot(a1, j);
+          v[a1] = -k.rot(a2, j);
+          axes[std::size_t(6 + 3 * a + j)] = v;
+          limits[std::size_t(6 + 3 * a + j)] = k.cross(a, j);
+        }
+      }
+      // The largest offset p - c of a centre inside the bounds, along each axis.
+      Vector3d reach;
+      for (int a = 0; a < 3; ++a)
+        reach[a] = a < dims ? std::max(std::abs(bounds_.hi[a] + extent_[a] - k.center[a]),
+                                       std::abs(bounds_.lo[a] - extent_[a] - k.center[a]))
+                            : std::max(std::abs(z_hi - k.center[a]), std::abs(z_lo - k.center[a]));
+      for (int r = 0; r < 15; ++r) {
+        const Vector3d& v = axes[std::size_t(r)];
+        // An axis along which no such centre's projection (rounding included) reaches the
+        // limit never separates: dropped.
+        if (v.cwiseAbs().dot(reach) * (1 + 1e-9) < limits[std::size_t(r)]) continue;
+        for (int a = 0; a < 3; ++a) t.axis[std::size_t(t.axes)][std::size_t(a)] = float(v[a]);
+        t.limit[std::size_t(t.axes)] = float(limits[std::size_t(r)]);
+        scale = std::max(scale, limits[std::size_t(r)]);
+        ++t.axes;
+      }
+      for (int a = 0; a < 3; ++a) {
+        t.c[std::size_t(a)] = float(k.center[a]);
+        scale = std::max(scale, std::abs(k.center[a]));
+      }
+      fb.sat.push_back(t);
+    }
+  for (std::size_t i = 0; i < obbs_.size(); ++i)
+    if (reachable(kObb, i)) {  // a sphere robot's
+      add(obbs_[i].center, obbs_[i].half, -1, robot_.radius);
+      fb.obstacles.back().rotated = true;
+      for (int k = 0; k < 9; ++k) fb.obstacles.back().rot[std::size_t(k)] = float(obbs_[i].rot(k));
+    }
+  for (std::size_t i = 0; i < spheres_.size(); ++i)
+    if (reachable(kSphere, i)) {
+      const Sphere& sp = spheres_[i];
+      if (box_robot)
+        add(sp.center, robot_.half, -1, sp.radius);
+      else
+        add(sp.center, Vector3d::Zero(), -1, robot_.radius + sp.radius);
+    }
+  for (std::size_t i = 0; i < cylinders_.size(); ++i) {
+    if (!reachable(kCylinder, i)) continue;
+    const int k = cylinders_[i].aligned_axis;
+    if (k < 0) return;  // a tilted cylinder (GJK for a box robot): the double rounds
+    const Cylinder& c = cylinders_[i].cyl;
+    if (box_robot) {
+      Vector3d l = robot_.half;
+      l[k] += c.half_length;
+      add(c.center, l, k, c.radius);
+      fb.obstacles.back().box_robot = true;
+    } else {
+      Vector3d l = Vector3d::Constant(c.radius);
+      l[k] = c.half_length;
+      add(c.center, l, k, robot_.radius);
+    }
+  }
+  // Rounding a coordinate, a centre or a limit to float, and each float operation (the
+  // subtractions, the radial square root, the sums of squares), moves an excess by a few float
+  // ulps of `scale` and a sum by a few ulps of itself; 64 ulps of the scale (as the flat scan
+  // takes) is ample, and the thresholds are rounded outwards from double.
+  const double e = 64 * scale * std::ldexp(1.0, -24) + 1e-6;
+  fb.margin = float(e);
+  // A sum of squares is the squared length of the vector of max(0, g): with each g off by at
+  // most e, that length is off by at most sqrt(3) e, so its square is compared with
+  // (rho -/+ 2 e)^2 (the spare 0.27 e covers the sum's own rounding).
+  for (FloatObstacle& o : fb.obstacles) {
+    const double rho = double(o.rho);
+    o.hit_below = rho > 2 * e ? float_below((rho - 2 * e) * (rho - 2 * e)) : -1.0f;
+    o.miss_above = float_above((rho + 2 * e) * (rho + 2 * e));
+  }
+  // Bounds: a coordinate rounds to float by at most half an ulp of `scale` inside them.
+  const double d = 4 * scale * std::ldexp(1.0, -24);
+  for (int a = 0; a < 3; ++a) {
+    const double s = inner_lo_[a] - bounds_.lo[a] - extent_[a];  // inside_by_slack's 2 slacks
+    fb.in_lo[std::size_t(a)] = float_above(inner_lo_[a] + d);
+    fb.in_hi[std::size_t(a)] = float_below(inner_hi_[a] - d);
+    fb.out_lo[std::size_t(a)] = float_below(bounds_.lo[a] + extent_[a] - s - d);
+    fb.out_hi[std::size_t(a)] = float_above(bounds_.hi[a] - extent_[a] + s + d);
+  }
+  const double big = std::numeric_limits<float>::max();
+  fb.z_lo = dims == 2 ? float_above(z_lo) : float(-big);
+  fb.z_hi = dims == 2 ? float_below(z_hi) : float(big);
+  fb.usable = true;
 }
 
 void SimdChecker::build_bvh() {
@@ -766,6 +903,7 @@ bool SimdChecker::valid(const Vector3d& c) const {
 // crowded map) takes valid() state by state instead, which then beats testing them all.
 void SimdChecker::valid_many(const double* xs, const double* ys, const double* zs, std::size_t n,
                              bool* out) const {
+  if (batch_.usable && broad_phase_) return valid_many_float(xs, ys, zs, n, out);
   const bool test_all = !broad_phase_ || std::size_t(dense_first_[kKinds]) <= kBatchAll;
   Candidates cand;
   if (test_all)
@@ -830,6 +968,125 @@ void SimdChecker::valid_many(const double* xs, const double* ys, const double* z
       if (cand.count() > 0) bad = bad || invalid(p, cand, false);
     }
     for (int l = 0; l < m; ++l) out[at + std::size_t(l)] = !bad[l];
+  }
+}
+
+// FLanes::size() states a round, classified in floats (see FloatBatch); the lanes too close to
+// tell are decided by valid(), one by one.
+void SimdChecker::valid_many_float(const double* xs, const double* ys, const double* zs,
+                                   std::size_t n, bool* out) const {
+  constexpr int W = int(FLanes::size());
+  const FloatBatch& fb = batch_;
+  const int dims = robot_.dims == 2 ? 2 : 3;
+  const float e = fb.margin;
+  const FLanes zero(0.0f);
+  auto sq = [](const FLanes& v) { return v * v; };
+  // The states rounded to floats a chunk at a time, before any round reads them: a vector
+  // loaded right after the two half-width stores that wrote it would stall store forwarding.
+  constexpr std::size_t kChunk = 256;
+  alignas(64) std::array<std::array<float, kChunk>, 3> f;
+  for (std::size_t at = 0; at < n; at += std::size_t(W)) {
+    const std::size_t in_chunk = at % kChunk;
+    if (in_chunk == 0) {
+      const std::size_t c = std::min(kChunk, n - at), whole = c / std::size_t(kLanes) * kLanes;
+      for (std::size_t j = 0; j < whole; j += std::size_t(kLanes)) {
+        kernel::round_to_floats(xs + at + j, &f[0][j]);
+        kernel::round_to_floats(ys + at + j, &f[1][j]);
+        kernel::round_to_floats(zs + at + j, &f[2][j]);
+      }
+      // The rest, and spare lanes of the last round repeating the chunk's first state.
+      for (std::size_t j = whole; j < (c + W - 1) / W * W; ++j) {
+        const std::size_t i = at + (j < c ? j : 0);
+        f[0][j] = float(xs[i]);
+        f[1][j] = float(ys[i]);
+        f[2][j] = float(zs[i]);
+      }
+    }
+    const int m = int(std::min<std::size_t>(std::size_t(W), n - at));
+    const std::array<FLanes, 3> p{loadf(&f[0][in_chunk]), loadf(&f[1][in_chunk]),
+                                  loadf(&f[2][in_chunk])};
+    // Written as the comparisons that hold, so that NaN is never surely in, always surely out
+    // (a 2-D robot's z, unbounded, is left to valid() beyond the floats' trusted range).
+    FMask in = p[2] >= fb.z_lo && p[2] <= fb.z_hi, inside_out = p[0] >= fb.out_lo[0];
+    for (int a = 0; a < dims; ++a) {
+      in = in && p[std::size_t(a)] >= fb.in_lo[std::size_t(a)] &&
+           p[std::size_t(a)] <= fb.in_hi[std::size_t(a)];
+      inside_out = inside_out && p[std::size_t(a)] >= fb.out_lo[std::size_t(a)] &&
+                   p[std::size_t(a)] <= fb.out_hi[std::size_t(a)];
+    }
+    // Obstacles decide only lanes whose coordinates are all within the margin's scale.
+    const FMask trusted = inside_out && p[2] >= fb.z_lo && p[2] <= fb.z_hi;
+    FMask bad = !inside_out, unsure = inside_out && !in;
+    for (const FloatObstacle& o : fb.obstacles) {
+      if (stdx::all_of(bad)) break;
+      std::array<FLanes, 3> g{zero, zero, zero};
+      if (o.rotated) {  // the offset in the box's frame (a rotation: entries at most 1)
+        const FLanes dx = p[0] - o.c[0], dy = p[1] - o.c[1], dz = p[2] - o.c[2];
+        for (int a = 0; a < 3; ++a) {
+          const float* col = &o.rot[std::size_t(3 * a)];
+          g[std::size_t(a)] =
+              stdx::abs(FLanes(dx * col[0] + dy * col[1] + dz * col[2])) - o.l[std::size_t(a)];
+        }
+      } else {
+        for (int a = 0; a < 3; ++a)
+          g[std::size_t(a)] =
+              stdx::abs(p[std::size_t(a)] - o.c[std::size_t(a)]) - o.l[std::size_t(a)];
+      }
+      if (o.box_robot) {  // a cylinder against a box robot: axially apart, or radially
+        const FLanes& axial = g[std::size_t(o.axis)];
+        const int i = (o.axis + 1) % 3, j = (o.axis + 2) % 3;
+        const FLanes radial =
+            sq(stdx::max(zero, g[std::size_t(i)])) + sq(stdx::max(zero, g[std::size_t(j)]));
+        const FMask surely = axial < -e && radial < o.hit_below;
+        bad = bad || (surely && trusted);
+        unsure = unsure || (axial <= e && radial <= o.miss_above && !surely);
+        continue;
+      }
+      if (o.axis >= 0) {  // a cylinder: its radial excess in place of the other two axes
+        const int i = (o.axis + 1) % 3, j = (o.axis + 2) % 3;
+        const FLanes di = p[std::size_t(i)] - o.c[std::size_t(i)];
+        const FLanes dj = p[std::size_t(j)] - o.c[std::size_t(j)];
+        g[std::size_t(i)] = kernel::vsqrt(FLanes(di * di + dj * dj)) - o.l[std::size_t(i)];
+        g[std::size_t(j)] = zero;
+      }
+      FMask surely, maybe;
+      if (o.rho == 0) {  // a box robot against a box
+        const FLanes worst = stdx::max(g[0], stdx::max(g[1], g[2]));
+        surely = worst < -e;
+        maybe = worst <= e;
+      } else {
+        const FLanes d2 =
+            sq(stdx::max(zero, g[0])) + sq(stdx::max(zero, g[1])) + sq(stdx::max(zero, g[2]));
+        surely = d2 < o.hit_below;
+        maybe = d2 <= o.miss_above;
+      }
+      bad = bad || (surely && trusted);
+      unsure = unsure || (maybe && !surely);
+    }
+    for (const FloatSat& t : fb.sat) {
+      if (stdx::all_of(bad)) break;
+      const FLanes dx = p[0] - t.c[0], dy = p[1] - t.c[1], dz = p[2] - t.c[2];
+      FMask apart(false), overlap(true);
+      for (int r = 0; r < t.axes; ++r) {
+        const auto& ax = t.axis[std::size_t(r)];
+        const FLanes v = stdx::abs(FLanes(dx * ax[0] + dy * ax[1] + dz * ax[2]));
+        apart = apart || v > t.limit[std::size_t(r)] + e;
+        overlap = overlap && v < t.limit[std::size_t(r)] - e;
+      }
+      bad = bad || (overlap && trusted);
+      unsure = unsure || (!apart && !overlap);
+    }
+    if (m == W)
+      kernel::store_flags(!bad, reinterpret_cast<unsigned char*>(out + at));
+    else
+      for (int l = 0; l < m; ++l) out[at + std::size_t(l)] = !bad[l];
+    FMask ask = unsure && !bad;  // the lanes too close to tell
+    while (stdx::any_of(ask)) {
+      const int l = stdx::find_first_set(ask);
+      ask[l] = false;
+      const std::size_t i = at + std::size_t(l);
+      if (l < m) out[i] = valid(Vector3d(xs[i], ys[i], zs[i]));
+    }
   }
 }
 

@@ -50,9 +50,10 @@ class SimdChecker {
   // cloud) are cheapest; centres spread over a crowded map fall back to valid() one by one.
   void valid_many(const double* xs, const double* ys, const double* zs, std::size_t n,
                   bool* out) const;
-  // valid_many tests every obstacle at once in scenes of at most kBatchAll obstacles, and in
-  // larger ones the broad phase's obstacles of a round's box when at most kBatchPerState per
-  // state of the round.
+  // valid_many tests every obstacle at once in scenes of at most kBatchAll obstacles (in float
+  // lanes, twice kLanes states a round, when every obstacle is a box, a sphere or an
+  // axis-aligned cylinder: FloatBatch below), and in larger ones the broad phase's obstacles of
+  // a round's box when at most kBatchPerState per state of the round.
   static constexpr std::size_t kBatchAll = 64;
   static constexpr int kBatchPerState = 2;
   // The straight motion a -> b at the scalar checker's sample points (ends included), checked
@@ -229,6 +230,54 @@ class SimdChecker {
   float flat_margin_ = 0;
   int first_kind_ = 0;  // valid()'s tree queries skip the kinds below (scanned flat)
   bool others_ = true;  // obstacles of a kind other than axis-aligned boxes exist
+
+  // valid_many's float rounds, in scenes of at most kBatchAll reachable obstacles that are all
+  // boxes, spheres or axis-aligned cylinders: FLanes::size()
+  // states a round (twice kLanes), each classified in floats, with a margin beyond what their
+  // rounding can move the answer, as surely valid, surely invalid, or too close to tell, which
+  // valid() then decides; the answers are valid()'s. Every such obstacle is one shape to floats:
+  // the excesses g = |p - c| - l along its three axes (a cylinder's two radial ones replaced by
+  // the distance from its axis less its radius; a rotated box's measured in its own frame)
+  // overlap the robot when the sum of max(0, g)^2 is at most rho^2 (rho = 0, a box robot
+  // against a box: when every g <= 0). A box robot against a cylinder overlaps when the axial
+  // excess is at most 0 and the two radial box excesses' squares sum to at most rho^2; against
+  // a rotated box, when none of the 15 separating axes separates them (FloatSat).
+  struct FloatObstacle {
+    std::array<float, 3> c, l;   // centre; limits (a cylinder: l[axis] its half-length)
+    int axis = -1;               // -1: a box or sphere; k: a cylinder along world axis k
+    bool rotated = false;        // a rotated box: its frame's axes are the columns of rot
+    bool box_robot = false;      // a cylinder against a box robot (l: the robot's half-extents,
+                                 // l[axis] plus the half-length; rho the radius)
+    std::array<float, 9> rot{};  // column-major
+    float rho = 0;
+    float hit_below = 0;   // float_below((rho - 2 margin)^2): sums under it surely overlap
+    float miss_above = 0;  // float_above((rho + 2 margin)^2): sums over it surely do not
+  };
+  // A box robot against a rotated box (kernel::aabb_obb_overlap): separated along axis k when
+  // |axis[k] . (p - c)| > limit[k]. Only the `axes` of the 15 that can separate a robot inside
+  // the bounds are kept (a box turned about z has cross axes of length 0 or of rounding noise,
+  // whose tiny limits floats could never tell from 0).
+  struct FloatSat {
+    std::array<float, 3> c;
+    std::array<std::array<float, 3>, 15> axis;
+    std::array<float, 15> limit;
+    int axes = 0;
+  };
+  struct FloatBatch {
+    bool usable = false;
+    std::array<float, 3> in_lo{}, in_hi{};    // every coordinate inside: surely in bounds
+    std::array<float, 3> out_lo{}, out_hi{};  // any coordinate outside (or NaN): surely out
+    // A 2-D robot's z (not bounded) is trusted to floats in [z_lo, z_hi], the bounds' z range
+    // grown by the robot's extent and a metre, and left to valid() outside it.
+    float z_lo = 0, z_hi = 0;
+    float margin = 0;
+    std::vector<FloatObstacle> obstacles;
+    std::vector<FloatSat> sat;  // a box robot's rotated boxes
+  };
+  void build_float_batch();
+  void valid_many_float(const double* xs, const double* ys, const double* zs, std::size_t n,
+                        bool* out) const;
+  FloatBatch batch_;
 };
 
 }  // namespace ropras3::planner::motion

@@ -279,6 +279,112 @@ TEST(SimdChecker, BatchesOfStatesAgreeWithTheScalarChecker) {
   EXPECT_GT(rounds_near, 0);
 }
 
+// Scenes of few boxes (axis-aligned or rotated), spheres and axis-aligned cylinders, or none
+// at all, take valid_many's float rounds (twice the lanes, a margin beyond float
+// rounding, valid() for the lanes too close to tell): their verdicts are the scalar checker's
+// for states exactly on, just inside and just outside every surface and the bounds (nudges far
+// below the margin and just beyond it), states far out, NaN and infinite coordinates.
+TEST(SimdChecker, FloatBatchesAgreeWithTheScalarChecker) {
+  struct Case {
+    const char* name;
+    RobotShape shape;
+    int dims;
+    int boxes, rotated, spheres, cylinders;
+  };
+  const Case cases[] = {
+      {"3-D sphere, boxes + rotated + spheres + cylinders", RobotShape::Sphere, 3, 16, 6, 8, 9},
+      {"3-D box, boxes + rotated + spheres + cylinders", RobotShape::Box, 3, 20, 5, 8, 9},
+      {"2-D sphere, boxes + rotated + cylinders", RobotShape::Sphere, 2, 12, 5, 0, 6},
+      {"2-D box, boxes + rotated + cylinders", RobotShape::Box, 2, 16, 4, 0, 7},
+      {"2-D box, boxes", RobotShape::Box, 2, 30, 0, 0, 0},
+      {"2-D sphere, no obstacles", RobotShape::Sphere, 2, 0, 0, 0, 0},
+      {"3-D sphere, no obstacles", RobotShape::Sphere, 3, 0, 0, 0, 0}};
+  for (const Case& cs : cases) {
+    Rng rng(9100 + 7 * cs.boxes + 5 * cs.rotated + cs.spheres + 3 * cs.cylinders + cs.dims);
+    Scene scene;
+    scene.bounds = {{-3, 2, 0}, {27, 31, cs.dims == 2 ? 2.0 : 6.0}};
+    scene.robot.shape = cs.shape;
+    scene.robot.dims = cs.dims;
+    scene.robot.half = {0.3, 0.2, 0.25};
+    scene.robot.radius = 0.35;
+    scene.robot.fixed_z = 1.0;
+    const Vector3d lo = scene.bounds.lo, hi = scene.bounds.hi;
+    for (int i = 0; i < cs.boxes + cs.rotated; ++i) {
+      Box b;
+      b.center = testing::uniform_in(rng, lo, hi);
+      b.half = {rng.uniform(0.1, 2), rng.uniform(0.1, 2), rng.uniform(0.1, 2)};
+      if (i >= cs.boxes) {  // a 2-D world's turn about z, a 3-D world's about any axis
+        const Vector3d axis = cs.dims == 2 ? Vector3d::UnitZ() : testing::unit_vector(rng);
+        b.rot = Eigen::AngleAxisd(rng.uniform(0.1, 3), axis).toRotationMatrix();
+        b.axis_aligned = false;
+      }
+      scene.boxes.push_back(b);
+    }
+    for (int i = 0; i < cs.spheres; ++i)
+      scene.spheres.push_back({testing::uniform_in(rng, lo, hi), rng.uniform(0.2, 1.5), ""});
+    for (int i = 0; i < cs.cylinders; ++i) {
+      Cylinder c;
+      c.center = testing::uniform_in(rng, lo, hi);
+      c.axis = Vector3d::Unit(cs.dims == 2 ? 2 : i % 3);
+      c.half_length = rng.uniform(0.3, 3);
+      c.radius = rng.uniform(0.2, 1.2);
+      scene.cylinders.push_back(c);
+    }
+    const ScalarChecker scalar(scene);
+    const SimdChecker simd(scene);
+    const double ext = cs.shape == RobotShape::Box ? 0.0 : scene.robot.radius;
+    std::vector<double> xs, ys, zs;
+    for (int i = 0; i < 60'000; ++i) {
+      Vector3d c = tricky_centre(rng, scene);
+      const int pick = int(rng.below(12));
+      if (pick == 0) {  // just beyond the float test's margin from a bound, either side
+        const int axis = int(rng.below(std::uint64_t(cs.dims)));
+        const double e = rng.uniform(1e-4, 1e-3) * (rng.bernoulli(0.5) ? 1 : -1);
+        const double edge = cs.shape == RobotShape::Box ? scene.robot.half[axis] : ext;
+        c[axis] = (rng.bernoulli(0.5) ? lo[axis] + edge : hi[axis] - edge) + e;
+      } else if (pick == 1 && !scene.spheres.empty()) {  // a sphere's surface, a little off
+        const Sphere& sp = scene.spheres[rng.below(scene.spheres.size())];
+        const double reach = sp.radius + (cs.shape == RobotShape::Box ? 0.0 : ext);
+        c = sp.center + (reach + rng.uniform(-1e-3, 1e-3)) * testing::unit_vector(rng);
+      } else if (pick == 2) {  // far out, or not a number (a 2-D robot's z is its fixed height)
+        const int axis = int(rng.below(std::uint64_t(cs.dims)));
+        const double odd[] = {std::nan(""),
+                              std::numeric_limits<double>::infinity(),
+                              -std::numeric_limits<double>::infinity(),
+                              1e300,
+                              -1e39,
+                              5e38};
+        c[axis] = odd[rng.below(6)];
+      }
+      if (cs.dims == 2) c.z() = scene.robot.fixed_z;
+      xs.push_back(c.x());
+      ys.push_back(c.y());
+      zs.push_back(c.z());
+    }
+    std::vector<char> out(xs.size(), 2);
+    // Batches of every length up to a few rounds, so that partial last rounds occur.
+    for (std::size_t at = 0; at < xs.size();) {
+      const std::size_t n = std::min<std::size_t>(1 + rng.below(70), xs.size() - at);
+      simd.valid_many(&xs[at], &ys[at], &zs[at], n, reinterpret_cast<bool*>(&out[at]));
+      at += n;
+    }
+    int mismatches = 0, valid = 0;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      const Vector3d c(xs[i], ys[i], zs[i]);
+      const bool ref = scalar.valid(c);
+      valid += ref;
+      if (out[i] != char(ref) && ++mismatches <= 5)
+        ADD_FAILURE() << cs.name << ": state " << i << " (" << c.transpose() << "), scalar " << ref
+                      << ", batch " << int(out[i]);
+      if (simd.valid(c) != ref && ++mismatches <= 5)
+        ADD_FAILURE() << cs.name << ": valid(" << c.transpose() << ") != scalar " << ref;
+    }
+    EXPECT_EQ(mismatches, 0) << cs.name;
+    EXPECT_GT(valid, int(xs.size()) / 20) << cs.name;
+    EXPECT_LT(valid, int(xs.size()) - int(xs.size()) / 20) << cs.name;
+  }
+}
+
 TEST(SimdChecker, BroadPhaseOverflowStillChecksEveryObstacle) {
   // More candidates than the list holds: the kind falls back to testing all of them.
   Scene s;
