@@ -74,13 +74,14 @@ struct Segment {
         if (hi[i] < blo[i] || lo[i] > bhi[i]) return false;
         continue;
       }
-      double ta = (blo[i] - a[i]) * inv[i], tb = (bhi[i] - a[i]) * inv[i];
-      if (ta > tb) std::swap(ta, tb);
-      if (ta > t0) t0 = ta;
-      if (tb < t1) t1 = tb;
-      if (t0 > t1) return false;
+      // Without branches (their outcomes are a coin toss per box). std::min and std::max
+      // return their first argument when the comparison fails, so a NaN parameter leaves t0
+      // and t1 as they were.
+      const double ta = (blo[i] - a[i]) * inv[i], tb = (bhi[i] - a[i]) * inv[i];
+      t0 = std::max(t0, std::min(ta, tb));
+      t1 = std::min(t1, std::max(ta, tb));
     }
-    return true;
+    return t0 <= t1;
   }
   bool meets(const Vector3d& blo, const Vector3d& bhi) const {
     double t0, t1;
@@ -441,8 +442,8 @@ int SimdChecker::Grid::coord(double v, int axis) const {
   // Rounding makes t a monotone function of v, and so is the clamp: a point inside a box is
   // never outside the cells of the box's corners. NaN maps to 0 (callers pass finite points).
   const double t = (v - origin[axis]) * inv[axis];
-  if (!(t > 0)) return 0;
-  return t >= double(n[axis] - 1) ? n[axis] - 1 : int(t);
+  // Branch-free clamps to [0, n - 1] (std::max(0.0, NaN) is 0).
+  return int(std::min(std::max(0.0, t), double(n[axis] - 1)));
 }
 
 // Cubic cells over the bounds (one layer for 2-D robots, whose
