@@ -551,8 +551,12 @@ bool SimdChecker::grid_collect(const Vector3d& lo, const Vector3d& hi, HitMask h
           const BvhNode& block = g.blocks[std::size_t(b)];
           const FMask m = hit_mask(block);
           if (stdx::none_of(m)) continue;
-          for (int k = 0; k < kFanout; ++k) {
-            if (!m[k]) continue;
+          // The accepted slots as bits, visited lowest first (as the slots' order).
+          std::uint32_t bits = 0;
+          for (int k = 0; k < kFanout; ++k) bits |= std::uint32_t(m[k]) << k;
+          while (bits) {
+            const int k = __builtin_ctz(bits);
+            bits &= bits - 1;
             const std::uint32_t item = std::uint32_t(~block.child[std::size_t(k)]);
             const int kind = int(item >> kKindShift);
             const std::uint32_t index = item & ((1u << kKindShift) - 1);
