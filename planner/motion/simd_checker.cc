@@ -51,9 +51,8 @@ bool finite3(const Vector3d& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
 }
 
-// The segment a + t (b - a), t in [0, 1], for slab tests against boxes: whether it meets
-// [lo, hi], and over which parameters [t0, t1]. A NaN parameter (a direction so tiny that its
-// inverse overflows, against a zero) never rejects a box.
+// The segment a + t (b - a), t in [0, 1], as the broad phase's float slab tests take it: its
+// box and its inverse direction (0 along an axis it does not move on, where the box decides).
 struct Segment {
   Vector3d a, inv, lo, hi;   // lo, hi: the segment's own box
   std::array<bool, 3> flat;  // no (or a denormal) extent along the axis: tested by the box
@@ -65,27 +64,6 @@ struct Segment {
       flat[i] = !std::isfinite(inv[i]);
       if (flat[i]) inv[i] = 0;
     }
-  }
-  bool meets(const Vector3d& blo, const Vector3d& bhi, double& t0, double& t1) const {
-    t0 = 0;
-    t1 = 1;
-    for (int i = 0; i < 3; ++i) {
-      if (flat[i]) {
-        if (hi[i] < blo[i] || lo[i] > bhi[i]) return false;
-        continue;
-      }
-      // Without branches (their outcomes are a coin toss per box). std::min and std::max
-      // return their first argument when the comparison fails, so a NaN parameter leaves t0
-      // and t1 as they were.
-      const double ta = (blo[i] - a[i]) * inv[i], tb = (bhi[i] - a[i]) * inv[i];
-      t0 = std::max(t0, std::min(ta, tb));
-      t1 = std::min(t1, std::max(ta, tb));
-    }
-    return t0 <= t1;
-  }
-  bool meets(const Vector3d& blo, const Vector3d& bhi) const {
-    double t0, t1;
-    return meets(blo, bhi, t0, t1);
   }
 };
 
@@ -438,10 +416,10 @@ int SimdChecker::build_node(std::vector<std::uint32_t>& items, int lo, int hi) {
   return id;
 }
 
-int SimdChecker::Grid::coord(double v, int axis) const {
+int SimdChecker::Grid::coord(double v, int axis, double offset) const {
   // Rounding makes t a monotone function of v, and so is the clamp: a point inside a box is
   // never outside the cells of the box's corners. NaN maps to 0 (callers pass finite points).
-  const double t = (v - origin[axis]) * inv[axis];
+  const double t = (v - origin[axis]) * inv[axis] + offset;
   // Branch-free clamps to [0, n - 1] (std::max(0.0, NaN) is 0).
   return int(std::min(std::max(0.0, t), double(n[axis] - 1)));
 }
@@ -470,6 +448,9 @@ bool SimdChecker::build_grid() {
   for (int a = 0; a < 3; ++a) {
     g.n[a] = a < dims ? std::clamp(int(std::ceil(span[a] / side)), 1, 256) : 1;
     g.inv[a] = a < dims ? double(g.n[a]) / span[a] : 0.0;
+    // slack() of any point of the grid's box, in cells, rounded up generously.
+    const double m = std::max(std::abs(bounds_.lo[a]), std::abs(bounds_.hi[a]));
+    g.pad[a] = 2 * (1e-9 + 1e-12 * m) * g.inv[a] + 1e-9;
     cells *= g.n[a];
   }
   if (cells > kGridCells) return false;
@@ -527,14 +508,14 @@ void SimdChecker::group_by_kind(const std::array<std::uint32_t, Candidates::kCap
 
 template <class HitMask, class Keep>
 bool SimdChecker::grid_collect(const Vector3d& lo, const Vector3d& hi, HitMask hit_mask, Keep keep,
-                               Candidates& out, int first_kind) const {
+                               Candidates& out, int first_kind, bool grow) const {
   for (int k = 0; k <= kKinds; ++k) out.begin[k] = 0;
   out.all.fill(false);
   const Grid& g = grid_;
   std::array<int, 3> c0, c1;
   for (int a = 0; a < 3; ++a) {
-    c0[a] = g.coord(lo[a], a);
-    c1[a] = g.coord(hi[a], a);
+    c0[a] = g.coord(lo[a], a, grow ? -g.pad[a] : 0.0);
+    c1[a] = g.coord(hi[a], a, grow ? g.pad[a] : 0.0);
   }
   const bool one_cell = c0 == c1;
   // Obstacles listed in several cells are kept once: a bit per obstacle, cleared as used.
@@ -567,7 +548,7 @@ bool SimdChecker::grid_collect(const Vector3d& lo, const Vector3d& hi, HitMask h
               if (w >> (d % 64) & 1) continue;
               w |= std::uint64_t(1) << (d % 64);
             }
-            const Take take = keep(kind, index);
+            const Take take = keep(kind, index, k);
             if (take == Take::Stop) return true;
             if (take == Take::Drop) continue;
             if (n == Candidates::kCapacity) {  // too many to list: every obstacle of every kind
@@ -623,7 +604,7 @@ bool SimdChecker::traverse(HitMask hit_mask, Keep keep, Candidates& out, int fir
       const int kind = int(item >> kKindShift);
       const std::uint32_t index = item & ((1u << kKindShift) - 1);
       if (kind < first_kind) continue;  // tested elsewhere (valid's flat float scan)
-      const Take take = keep(kind, index);
+      const Take take = keep(kind, index, k);
       if (take == Take::Stop) return true;
       if (take == Take::Drop) continue;
       if (n == Candidates::kCapacity) {
@@ -664,7 +645,7 @@ void SimdChecker::gather_box(const Vector3d& lo, const Vector3d& hi, Candidates&
           loadf(node.hi[std::size_t(a)].data()) >= flo[std::size_t(a)];
     return m;
   };
-  auto keep = [&](int kind, std::uint32_t i) {
+  auto keep = [&](int kind, std::uint32_t i, int) {
     return boxes_meet(cull_[kind].lo[i], cull_[kind].hi[i], lo, hi) ? Take::Keep : Take::Drop;
   };
   if (mode_ == BroadPhase::Grid)
@@ -695,6 +676,8 @@ bool SimdChecker::collect_segment(const Vector3d& a, const Vector3d& b, int n, C
   const bool flat_f[3] = {seg.flat[0] || !std::isfinite(finv[0]),
                           seg.flat[1] || !std::isfinite(finv[1]),
                           seg.flat[2] || !std::isfinite(finv[2])};
+  // The slab test's parameters of the last node's slots, for the probe of a slot it accepted.
+  FLanes last_t0(0.0f), last_t1(1.0f);
   auto hit_mask = [&](const BvhNode& node) {
     FLanes t0(0.0f), t1(1.0f);
     const FLanes lo0 = loadf(node.lo[0].data()), hi0 = loadf(node.hi[0].data());
@@ -711,17 +694,22 @@ bool SimdChecker::collect_segment(const Vector3d& a, const Vector3d& b, int n, C
       t0 = stdx::max(t0, stdx::min(ta, tb));
       t1 = stdx::min(t1, stdx::max(ta, tb));
     }
+    last_t0 = t0;
+    last_t1 = t1;
     return FMask(m && t0 <= t1);
   };
-  auto keep = [&](int kind, std::uint32_t i) {
-    double t0, t1;
-    if (!seg.meets(cull_[kind].lo[i], cull_[kind].hi[i], t0, t1)) return Take::Drop;
-    if (n >= 0 && probe_one(a, b, n, kind, i, t0, t1, states)) return Take::Stop;
+  // The float test accepts every obstacle whose grown box the segment meets (and, within its
+  // rounding margin, a few it only passes near: kept too, which costs their kernels at the
+  // samples and never changes an answer). With n >= 0 each is probed first, at the sample its
+  // float parameters put nearest the middle of its stretch: no exact slab test in double sits
+  // on the path from a motion to its first hit.
+  auto keep = [&](int kind, std::uint32_t i, int slot) {
+    if (n >= 0 && probe_one(a, b, n, kind, i, double(last_t0[slot]), double(last_t1[slot]), states))
+      return Take::Stop;
     return Take::Keep;
   };
   // The cells of the segment's box, grown by more than a sample point's rounding can leave it.
-  if (mode_ == BroadPhase::Grid)
-    return grid_collect(seg.lo - slack(seg.lo), seg.hi + slack(seg.hi), hit_mask, keep, out, 0);
+  if (mode_ == BroadPhase::Grid) return grid_collect(seg.lo, seg.hi, hit_mask, keep, out, 0, true);
   return traverse(hit_mask, keep, out, 0);
 }
 

@@ -138,7 +138,10 @@ class SimdChecker {
     std::array<int, 3> n{1, 1, 1};
     std::vector<int> first;  // cell c's blocks: [first[c], first[c + 1]), c = x + n0 (y + n1 z)
     std::vector<BvhNode> blocks;  // kFanout obstacles each (empty slots: lo > hi)
-    int coord(double v, int axis) const;
+    // Cells of slack: more than slack() of any point in the grid, in cell units (a segment's
+    // query box grown by it after the transform, off the critical path of the arithmetic).
+    Eigen::Vector3d pad = Eigen::Vector3d::Zero();
+    int coord(double v, int axis, double offset = 0) const;
   };
   void build_bvh();
   bool build_grid();
@@ -149,9 +152,10 @@ class SimdChecker {
   // it, or stop (the query is decided: a probe hit).
   enum class Take { Drop, Keep, Stop };
   // Both return true when keep stopped them (`out` is then incomplete).
+  // `grow`: the cells of [lo, hi] grown by slack() on every side (Grid::pad).
   template <class HitMask, class Keep>
   bool grid_collect(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, HitMask hit_mask,
-                    Keep keep, Candidates& out, int first_kind) const;
+                    Keep keep, Candidates& out, int first_kind, bool grow = false) const;
   int build_node(std::vector<std::uint32_t>& items, int lo, int hi);
   void set_slot(std::vector<BvhNode>& nodes, int id, int k, std::int32_t child, int a, int b,
                 const std::vector<std::uint32_t>& items) const;
