@@ -26,8 +26,9 @@ inline constexpr int kLanes = int(Lanes::size());
 
 namespace kernel {
 
-// GCC 12 reports the deliberately undefined pass-through operand of the masked AVX-512 square
-// root that stdx::sqrt expands to as uninitialised; it is not.
+// GCC 12 reports the deliberately undefined pass-through operand of the masked AVX-512
+// instructions that stdx::sqrt and the float conversions below expand to as (maybe)
+// uninitialised; it is not. (Their callers use these wrappers, so that the warning stays on.)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"

@@ -74,6 +74,9 @@ bool ScalarChecker::in_bounds(const Eigen::Vector3d& c) const {
   const Eigen::Vector3d ext =
       robot_.shape == RobotShape::Box ? robot_.half : Eigen::Vector3d::Constant(robot_.radius);
   const int n = robot_.dims == 2 ? 2 : 3;
+  // A 2-D robot's z is not bounded, but a NaN or infinite one is no configuration (as for
+  // SimdChecker, which rejects every non-finite coordinate).
+  if (n == 2 && !std::isfinite(c.z())) return false;
   // Written as the comparisons that hold inside, so NaN coordinates are out (and infinite
   // ones fail a comparison).
   for (int i = 0; i < n; ++i)

@@ -43,7 +43,8 @@ class ScalarChecker {
   // scene.robot (an axis-aligned box of half-extents robot.half, or a sphere of robot.radius)
   // centred at c: true when it lies inside scene.bounds (touching the bounds is allowed) and
   // overlaps no obstacle (touching an obstacle counts as a collision). A 2-D robot
-  // (robot.dims == 2) is bounded in x and y only; callers pass c.z() = robot.fixed_z.
+  // (robot.dims == 2) is bounded in x and y only; callers pass c.z() = robot.fixed_z. A NaN or
+  // infinite coordinate, z included, is invalid.
   bool valid(const Eigen::Vector3d& c) const;
   // A team of scene.robot.count robots of the same shape: each valid, and no two overlapping
   // (touching counts). Throws std::invalid_argument when the count does not match.

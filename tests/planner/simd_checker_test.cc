@@ -246,8 +246,8 @@ TEST(SimdChecker, BatchesOfStatesAgreeWithTheScalarChecker) {
           if (near && (c - anchor).norm() > 2)
             c = anchor + Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
           if (sp.dims == 2) c.z() = scene.robot.fixed_z;
-          // (A 2-D robot's z is its fixed height, never read.)
-          const int odd = int(rng.below(40)), axis = int(rng.below(std::uint64_t(sp.dims)));
+          // (A 2-D robot's z is its fixed height; a non-finite one is invalid too.)
+          const int odd = int(rng.below(40)), axis = int(rng.below(3));
           if (odd == 0) c[axis] = std::nan("");
           if (odd == 1) c[axis] = -std::numeric_limits<double>::infinity();
           if (odd == 2) c.x() = scene.bounds.hi.x() + 1;
@@ -346,8 +346,8 @@ TEST(SimdChecker, FloatBatchesAgreeWithTheScalarChecker) {
         const Sphere& sp = scene.spheres[rng.below(scene.spheres.size())];
         const double reach = sp.radius + (cs.shape == RobotShape::Box ? 0.0 : ext);
         c = sp.center + (reach + rng.uniform(-1e-3, 1e-3)) * testing::unit_vector(rng);
-      } else if (pick == 2) {  // far out, or not a number (a 2-D robot's z is its fixed height)
-        const int axis = int(rng.below(std::uint64_t(cs.dims)));
+      } else if (pick == 2) {  // far out, or not a number (also a 2-D robot's z)
+        const int axis = int(rng.below(3));
         const double odd[] = {std::nan(""),
                               std::numeric_limits<double>::infinity(),
                               -std::numeric_limits<double>::infinity(),
@@ -356,7 +356,7 @@ TEST(SimdChecker, FloatBatchesAgreeWithTheScalarChecker) {
                               5e38};
         c[axis] = odd[rng.below(6)];
       }
-      if (cs.dims == 2) c.z() = scene.robot.fixed_z;
+      if (cs.dims == 2 && pick != 2) c.z() = scene.robot.fixed_z;
       xs.push_back(c.x());
       ys.push_back(c.y());
       zs.push_back(c.z());
