@@ -246,6 +246,16 @@ struct CheckRow {
   std::array<double, 3> grid_valid{};                    // valid shares of each of those
 };
 
+// How many of n verdicts are true, summed as bytes (a bool is one byte, 0 or 1): a loop the
+// compiler vectorises. std::count over the bools compiled to 0.3 ns a verdict here, a third of
+// what a Light-Dark batch's state costs, where the one-call rows add each verdict in a register.
+int count_true(const bool* v, std::size_t n) {
+  const auto* bytes = reinterpret_cast<const unsigned char*>(v);
+  int sum = 0;
+  for (std::size_t i = 0; i < n; ++i) sum += bytes[i];
+  return sum;
+}
+
 CheckRow run_checks(const ProblemSet& set) {
   const planner::Scene& s = set.scenes[0];
   const pm::SimdChecker simd(s), nobp(s, false), tree(s, pm::SimdChecker::BroadPhase::Tree);
@@ -335,7 +345,7 @@ CheckRow run_checks(const ProblemSet& set) {
       if (mode == 0) {
         for (int rep = 0; rep < kBatchReps; ++rep) {
           simd.valid_many(xs.data(), ys.data(), zs.data(), states.size(), verdicts.get());
-          valid += int(std::count(verdicts.get(), verdicts.get() + kChecks, true));
+          valid += count_true(verdicts.get(), std::size_t(kChecks));
         }
         t[8].push_back((cpu_now() - t0) / (double(kBatchReps) * kChecks));
         row.valid_batch = valid / (double(kBatchReps) * kChecks);
@@ -353,7 +363,7 @@ CheckRow run_checks(const ProblemSet& set) {
         t0 = cpu_now();
         for (int rep = 0; rep < kBatchReps; ++rep) {
           simd.valid_many(gx.data(), gy.data(), gz.data(), grid.size(), verdicts.get());
-          g[2] += int(std::count(verdicts.get(), verdicts.get() + grid.size(), true));
+          g[2] += count_true(verdicts.get(), grid.size());
         }
         t[11].push_back((cpu_now() - t0) / (double(kBatchReps) * double(grid.size())));
         row.grid_valid = {g[0] / n, g[1] / n, g[2] / (double(kBatchReps) * double(grid.size()))};
