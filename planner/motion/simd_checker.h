@@ -236,10 +236,10 @@ class SimdChecker {
   bool others_ = true;  // obstacles of a kind other than axis-aligned boxes exist
 
   // valid_many's float rounds, in scenes of at most kBatchAll reachable obstacles that are all
-  // boxes, spheres or axis-aligned cylinders: FLanes::size()
-  // states a round (twice kLanes), each classified in floats, with a margin beyond what their
-  // rounding can move the answer, as surely valid, surely invalid, or too close to tell, which
-  // valid() then decides; the answers are valid()'s. Every such obstacle is one shape to floats:
+  // boxes, spheres or axis-aligned cylinders: FLanes::size() states a round (twice kLanes),
+  // each classified in floats, with a margin beyond what their rounding can move the answer, as
+  // surely valid, surely invalid, or too close to tell, which valid() then decides; the answers
+  // are valid()'s. Every such obstacle is one shape to floats:
   // the excesses g = |p - c| - l along its three axes (a cylinder's two radial ones replaced by
   // the distance from its axis less its radius; a rotated box's measured in its own frame)
   // overlap the robot when the sum of max(0, g)^2 is at most rho^2 (rho = 0, a box robot
