@@ -54,10 +54,9 @@ bool finite3(const Vector3d& v) {
 // The segment a + t (b - a), t in [0, 1], as the broad phase's float slab tests take it: its
 // box and its inverse direction (0 along an axis it does not move on, where the box decides).
 struct Segment {
-  Vector3d a, inv, lo, hi;   // lo, hi: the segment's own box
+  Vector3d inv, lo, hi;      // lo, hi: the segment's own box
   std::array<bool, 3> flat;  // no (or a denormal) extent along the axis: tested by the box
-  Segment(const Vector3d& from, const Vector3d& to)
-      : a(from), lo(from.cwiseMin(to)), hi(from.cwiseMax(to)) {
+  Segment(const Vector3d& from, const Vector3d& to) : lo(from.cwiseMin(to)), hi(from.cwiseMax(to)) {
     const Vector3d u = to - from;
     for (int i = 0; i < 3; ++i) {
       inv[i] = 1.0 / u[i];
