@@ -6,7 +6,9 @@
 // plus "reference", our planner as the reference policy runs it (4000 iterations, then the move
 // lattice's path), and on request (--pairings) "ours+balance", ours growing the smaller tree each
 // iteration (RrtSettings::balance). All use the same configuration box, range (derived from the
-// scene) and collision resolution, and the same 2 s cap. Times are the planning thread's CPU time.
+// scene) and collision resolution, and the same 2 s cap; every run's generators are seeded with
+// the run's seed before the clock starts (OMPL's too: SeededSampler). Times are the planning
+// thread's CPU time.
 // Then the checkers alone: single states and planner-like motions, SIMD (tree broad phase),
 // SIMD without the broad phase, and the scalar reference.
 //
@@ -111,13 +113,21 @@ struct Stats {
   }
 };
 
+// Variants of ours asked for by name (--pairings): a setting changed from ours' defaults.
+const std::map<std::string, std::function<void(pm::RrtSettings&)>> kVariants = {
+    {"ours+balance", [](pm::RrtSettings& s) { s.balance = true; }},
+};
 const std::vector<std::string> kPairings = {"ours", "ompl+simd", "ompl+fcl", "reference",
                                             "ours+balance"};
+constexpr int kDefaultPairings = 4;  // the first four; the variants only when asked
 
 // The planners of one problem set, every pairing.
 struct Planners {
-  std::vector<std::unique_ptr<pm::MotionPlanner>> ours, reference, bal;
-  std::vector<std::unique_ptr<pm::MotionPlanner::Workspace>> ours_ws, reference_ws, bal_ws;
+  std::vector<std::unique_ptr<pm::MotionPlanner>> ours, reference;
+  std::vector<std::unique_ptr<pm::MotionPlanner::Workspace>> ours_ws, reference_ws;
+  // Each variant asked for: its planners and workspaces, scene by scene.
+  std::map<std::string, std::vector<std::unique_ptr<pm::MotionPlanner>>> variant;
+  std::map<std::string, std::vector<std::unique_ptr<pm::MotionPlanner::Workspace>>> variant_ws;
   std::vector<std::unique_ptr<OmplSetup>> simd, fcl;
 
   Planners(const ProblemSet& set, const std::set<std::string>& pairings) {
@@ -138,10 +148,11 @@ struct Planners {
       };
       add(ours, ours_ws, alone);
       add(reference, reference_ws, ref);
-      if (pairings.count("ours+balance")) {  // its planners (and move lattices) only when asked
-        pm::RrtSettings with_bal = alone;
-        with_bal.balance = true;
-        add(bal, bal_ws, with_bal);
+      for (const auto& [name, change] : kVariants) {  // planners (and lattices) only when asked
+        if (!pairings.count(name)) continue;
+        pm::RrtSettings changed = alone;
+        change(changed);
+        add(variant[name], variant_ws[name], changed);
       }
       const int d = ours.back()->dims();
       if (pairings.count("ompl+simd"))
@@ -171,7 +182,7 @@ Run run_ours(pm::MotionPlanner& p, pm::MotionPlanner::Workspace& ws, const Query
   return out;
 }
 
-Run run_ompl(OmplSetup& o, const Query& q) {
+Run run_ompl(OmplSetup& o, const Query& q, std::uint64_t seed) {
   auto pdef = std::make_shared<ob::ProblemDefinition>(o.si);
   ob::ScopedState<> start(o.si->getStateSpace()), goal(o.si->getStateSpace());
   for (int k = 0; k < o.d; ++k) {
@@ -180,6 +191,8 @@ Run run_ompl(OmplSetup& o, const Query& q) {
   }
   pdef->setStartAndGoalStates(start, goal);
   o.planner->clear();
+  o.planner->seed(std::uint32_t(seed));  // both generators seeded before the clock
+  SeededSimplifier simplifier(o.si, std::uint32_t(seed) + 1);
   o.planner->setProblemDefinition(pdef);
   Run out;
   const double t0 = cpu_now(), w0 = wall_now();
@@ -190,7 +203,6 @@ Run run_ompl(OmplSetup& o, const Query& q) {
   if (out.solved) {
     og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
     out.raw_cost = path.length();
-    og::PathSimplifier simplifier(o.si);
     simplifier.reduceVertices(path, 32, 0, 1.0);
     out.simplify = wall_now() - w1;
     out.cost = path.length();
@@ -226,9 +238,10 @@ std::map<std::string, std::array<Stats, 2>> run_pairings(const ProblemSet& set,
           if (name == "ours") r = run_ours(*pl.ours[q.scene], *pl.ours_ws[q.scene], q, seed);
           if (name == "reference")
             r = run_ours(*pl.reference[q.scene], *pl.reference_ws[q.scene], q, seed);
-          if (name == "ours+balance") r = run_ours(*pl.bal[q.scene], *pl.bal_ws[q.scene], q, seed);
-          if (name == "ompl+simd") r = run_ompl(*pl.simd[q.scene], q);
-          if (name == "ompl+fcl") r = run_ompl(*pl.fcl[q.scene], q);
+          if (kVariants.count(name))
+            r = run_ours(*pl.variant[name][q.scene], *pl.variant_ws[name][q.scene], q, seed);
+          if (name == "ompl+simd") r = run_ompl(*pl.simd[q.scene], q, seed);
+          if (name == "ompl+fcl") r = run_ompl(*pl.fcl[q.scene], q, seed);
           out[name][kind].runs.push_back(r);
         }
       }
@@ -420,8 +433,7 @@ std::string num(double v, const char* f = "%.0f") {
 int main(int argc, char** argv) {
   using namespace bench;
   std::vector<std::string> filters;
-  // Every pairing but ours+balance, which is asked for by name.
-  std::set<std::string> pairings(kPairings.begin(), kPairings.end() - 1);
+  std::set<std::string> pairings(kPairings.begin(), kPairings.begin() + kDefaultPairings);
   bool checks = true;
   std::string world_dir = ropras3::sim::world::source_tree() + "/worlds";
   for (int i = 1; i < argc; ++i) {
@@ -446,6 +458,14 @@ int main(int argc, char** argv) {
       filters.push_back(a);
     }
   }
+  for (const std::string& p : pairings)
+    if (std::find(kPairings.begin(), kPairings.end(), p) == kPairings.end()) {
+      std::string known;
+      for (const std::string& k : kPairings) known += (known.empty() ? "" : ", ") + k;
+      std::fprintf(stderr, "bench_motion: --pairings: unknown pairing '%s' (known: %s)\n",
+                   p.c_str(), known.c_str());
+      return 2;
+    }
   auto wanted = [&](const std::string& name) {
     if (filters.empty()) return true;
     for (const auto& f : filters)

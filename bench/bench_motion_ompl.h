@@ -27,6 +27,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
@@ -159,10 +160,37 @@ class FclChecker {
   std::unique_ptr<fcl::CollisionObjectd> robot_object_;
 };
 
+// OMPL's generators seeded per run, before the clock starts, as ours is. By default every OMPL
+// RNG draws its seed from one global sequence, so a query's samples depended on how many
+// generators the problems recorded before it had made (a filtered run measured other OMPL
+// times), and each solve after clear() seeded a new sampler's generator on the clock.
+// RRTConnect samples from sampler_ (allocated in solve only when unset), the simplifier from its
+// own generator.
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+class SeededRrtConnect : public og::RRTConnect {
+ public:
+  using og::RRTConnect::RRTConnect;
+  // After clear(): the next solve samples from a sampler seeded with s.
+  void seed(std::uint32_t s) {
+    sampler_ = std::make_shared<SeededSampler>(si_->getStateSpace().get(), s);
+  }
+};
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint32_t seed) : PathSimplifier(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
 // One scene's OMPL RRTConnect, with our SIMD checker or FCL.
 struct OmplSetup {
   ob::SpaceInformationPtr si;
-  std::shared_ptr<og::RRTConnect> planner;
+  std::shared_ptr<SeededRrtConnect> planner;
   std::unique_ptr<ropras3::planner::motion::SimdChecker> simd;
   std::unique_ptr<FclChecker> fcl;
   int d = 0;
@@ -204,7 +232,7 @@ struct OmplSetup {
       si->setMotionValidator(std::make_shared<SimdMotionValidator>(si, *c, d, rs.resolution));
     }
     si->setup();
-    planner = std::make_shared<og::RRTConnect>(si);
+    planner = std::make_shared<SeededRrtConnect>(si);
     planner->setRange(rs.range);
   }
 };
