@@ -413,6 +413,8 @@ std::string us(double s) {
   if (std::isnan(s)) return "—";
   if (s < 1e-6)
     std::snprintf(buf, sizeof buf, "%.0f ns", s * 1e9);
+  else if (s < 1e-4)  // three figures: the Random3D plans differ by tenths of a µs
+    std::snprintf(buf, sizeof buf, "%.1f µs", s * 1e6);
   else if (s < 1e-3)
     std::snprintf(buf, sizeof buf, "%.0f µs", s * 1e6);
   else

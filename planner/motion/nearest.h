@@ -156,13 +156,11 @@ class NearestNeighbors {
     }
     const float m = stdx::hmin(best_d);
     if (!(m < best.d2)) return;
-    for (int l = 0; l < kW; ++l)
-      if (best_d[l] == m) {
-        const int pos = int(best_b[l]) * kW + l;
-        best.d2 = m;
-        best.id = ids ? ids[pos] : pos;
-        return;
-      }
+    // The first lane holding the minimum, as a mask's lowest bit (not a lane-by-lane search).
+    const int l = stdx::find_first_set(best_d == m);
+    const int pos = int(best_b[l]) * kW + l;
+    best.d2 = m;
+    best.id = ids ? ids[pos] : pos;
   }
 
   // Depth first, nearer child first; a farther child is skipped when the distance from q to
