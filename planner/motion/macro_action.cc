@@ -12,6 +12,14 @@ namespace {
 
 using Eigen::Vector3d;
 
+// Room for a macro action's moves in one allocation: a macro is at most max_steps steps (ten in
+// the POMDP), and growing the vector by doubling cost four allocations a query. Larger caps
+// (planning whole paths) grow as needed past kReserveSteps.
+constexpr int kReserveSteps = 64;
+void reserve_moves(MacroAction& a, int max_steps, int robots) {
+  a.moves.reserve(std::size_t(std::clamp(max_steps, 0, kReserveSteps)) * std::size_t(robots));
+}
+
 // One robot walking a polyline of waypoints on the move lattice.
 struct Walker {
   Vector3d pos, from;  // where it is, and the start of the segment it follows
@@ -63,6 +71,7 @@ Fashioned fashion_macro(const SimdChecker& checker, std::span<const double> path
   f.action.robots = 1;
   const int count = int(path.size()) / dims;
   if (count == 0) return f;
+  reserve_moves(f.action, o.max_steps, 1);
   const double z = checker.robot().fixed_z;
   Walker w;
   w.pos = w.from = waypoint(path, dims, 0, 0, dims, z);
@@ -97,6 +106,7 @@ Fashioned fashion_team_macro(const SimdChecker& checker, std::span<const double>
   if (count == 0) return f;
   constexpr int kMaxTeam = 8;
   if (robots > kMaxTeam) return f;
+  reserve_moves(f.action, o.max_steps, robots);
   std::array<Walker, kMaxTeam> w;
   std::array<double, 3 * kMaxTeam> here{}, there{};
   for (int r = 0; r < robots; ++r) {
