@@ -1,6 +1,7 @@
 #include "planner/motion/rrt_connect.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -169,23 +170,34 @@ void RrtConnect<D>::extract(const Workspace& ws, int tree_a, int node_a, int nod
 template <int D>
 void RrtConnect<D>::shortcut(Workspace& ws, Rng& rng, std::uint64_t& states) const {
   double* p = ws.path.data();
+  // Shortcuts found blocked since the path last changed (bit j of blocked[i], waypoints below
+  // kMemo): a short path draws the same pair again and again, and its answer cannot change.
+  constexpr int kMemo = 64;
+  std::array<std::uint64_t, kMemo> blocked{};
   auto remove_between = [&](int i, int j) {  // keeps waypoints i and j, drops those between
     std::copy(p + std::size_t(j) * D, p + std::size_t(ws.path_size) * D,
               p + std::size_t(i + 1) * D);
     ws.path_size -= j - i - 1;
+    blocked.fill(0);
+  };
+  auto free_shortcut = [&](int i, int j) {
+    const bool memo = j < kMemo;
+    if (memo && (blocked[std::size_t(i)] >> j & 1)) return false;
+    if (checker_.motion_valid(p + std::size_t(i) * D, p + std::size_t(j) * D, &states)) return true;
+    if (memo) blocked[std::size_t(i)] |= std::uint64_t(1) << j;
+    return false;
   };
   for (int k = 0; k < settings_.shortcut_attempts && ws.path_size > 2; ++k) {
     int i = int(rng.below(ws.path_size)), j = int(rng.below(ws.path_size));
     if (i > j) std::swap(i, j);
     if (j - i < 2) continue;
-    if (checker_.motion_valid(p + std::size_t(i) * D, p + std::size_t(j) * D, &states))
-      remove_between(i, j);
+    if (free_shortcut(i, j)) remove_between(i, j);
   }
   // A last greedy pass on short paths: from each waypoint, jump to the farthest one visible.
   if (ws.path_size > 48) return;
   for (int i = 0; i + 2 < ws.path_size; ++i)
     for (int j = ws.path_size - 1; j >= i + 2; --j)
-      if (checker_.motion_valid(p + std::size_t(i) * D, p + std::size_t(j) * D, &states)) {
+      if (free_shortcut(i, j)) {
         remove_between(i, j);
         break;
       }
