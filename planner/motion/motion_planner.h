@@ -57,7 +57,9 @@ class MotionPlanner {
   class Workspace {
    public:
     virtual ~Workspace() = default;
-    PhaseClock clock = PhaseClock::Wall;  // what PlanResult's phase times are measured with
+    // What PlanResult's phase times (search, simplify, macro) are measured with; None: not
+    // measured (0). PlanResult::seconds, the whole call, is always measured.
+    PhaseClock clock = PhaseClock::None;
     // The next plan()'s own time cap: a steady-clock time (now_seconds(PhaseClock::Wall)) after
     // which RRT-Connect stops as TimeCap (read every 32 iterations; the lattice fallback, a
     // bounded search, still runs after it). 0: none, only the settings' caps.

@@ -32,6 +32,7 @@ const char* to_string(PlanStatus s) {
 }
 
 double now_seconds(PhaseClock clock) {
+  if (clock == PhaseClock::None) return 0;
   if (clock == PhaseClock::ThreadCpu) return thread_cpu_seconds();  // the budgets' clock
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -208,7 +209,8 @@ typename RrtConnect<D>::Outcome RrtConnect<D>::plan(const double* start, const d
                                                     Rng& rng, Workspace& ws,
                                                     const SearchGate* gate) const {
   using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
+  const bool capped = settings_.max_seconds > 0;  // the reference policy's plans have no clock cap
+  const auto t0 = capped ? Clock::now() : Clock::time_point{};
   const double phase0 = now_seconds(ws.clock);
   Outcome out;
   ws.path_size = 0;
@@ -254,7 +256,7 @@ typename RrtConnect<D>::Outcome RrtConnect<D>::plan(const double* start, const d
   double sample[D];
   for (out.iterations = 0; out.iterations < settings_.max_iterations; ++out.iterations) {
     if ((out.iterations & 31) == 31) {
-      if ((settings_.max_seconds > 0 &&
+      if ((capped &&
            std::chrono::duration<double>(Clock::now() - t0).count() > settings_.max_seconds) ||
           (ws.deadline > 0 && now_seconds(PhaseClock::Wall) > ws.deadline)) {
         out.status = PlanStatus::TimeCap;

@@ -32,9 +32,11 @@ enum class PlanStatus {
 };
 const char* to_string(PlanStatus s);
 
-// The clock a plan's phases are timed with: wall (steady) time, or the calling thread's CPU
-// time (what a benchmark on a shared machine wants; a system call, about 0.3 µs a reading).
-enum class PhaseClock { Wall, ThreadCpu };
+// The clock a plan's phases are timed with: none (the phase times stay 0: a planner inside a
+// solver reads only the answer, and the six readings a plan were 5-8 % of a Random3D query),
+// wall (steady) time (a vDSO read of about 70 ns here), or the calling thread's CPU time (a
+// system call of 1-3 µs).
+enum class PhaseClock { None, Wall, ThreadCpu };
 double now_seconds(PhaseClock clock);
 // Length of a path of `points` waypoints of D coordinates (Euclidean, configuration space).
 double path_length(const double* path, int points, int dims);
@@ -83,7 +85,7 @@ class RrtConnect {
     Tree trees[2];
     std::vector<double> path;  // waypoints, D each
     int path_size = 0;
-    PhaseClock clock = PhaseClock::Wall;
+    PhaseClock clock = PhaseClock::None;
     // This call's own cap, beside settings.max_seconds: a steady-clock time
     // (now_seconds(PhaseClock::Wall)) after which the search stops as TimeCap; read with the
     // iteration check every 32 iterations. 0: none.

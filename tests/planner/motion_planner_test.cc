@@ -330,6 +330,33 @@ TEST(MotionPlanner, AWorkspaceDeadlineBoundsOneCall) {
   EXPECT_EQ(capped.status, PlanStatus::NodeCap) << to_string(capped.status);
 }
 
+// A workspace times a plan's phases only when asked (PhaseClock::None, the default, reads no
+// clock for them); the whole call's seconds are always measured, and the answer is the same.
+TEST(MotionPlanner, PhasesAreTimedOnlyWhenAsked) {
+  const Problem p = maze_problem(5);
+  RrtSettings settings;
+  settings.max_seconds = 0;
+  auto planner = MotionPlanner::create(p.scene, settings);
+  auto ws = planner->make_workspace();
+  EXPECT_EQ(ws->clock, PhaseClock::None);
+  Rng r1(9), r2(9);
+  const PlanResult quiet = planner->plan(p.start, p.goal, r1, 10, *ws);
+  ws->clock = PhaseClock::Wall;
+  const PlanResult timed = planner->plan(p.start, p.goal, r2, 10, *ws);
+  ASSERT_TRUE(quiet.solved);
+  ASSERT_FALSE(quiet.straight);  // a search, a shortcut pass and a macro: three phases
+  EXPECT_EQ(quiet.search_seconds, 0);
+  EXPECT_EQ(quiet.simplify_seconds, 0);
+  EXPECT_EQ(quiet.macro_seconds, 0);
+  EXPECT_GT(quiet.seconds, 0);
+  EXPECT_GT(timed.search_seconds, 0);
+  EXPECT_GT(timed.simplify_seconds, 0);
+  EXPECT_GT(timed.macro_seconds, 0);
+  EXPECT_GE(timed.seconds, timed.search_seconds + timed.simplify_seconds + timed.macro_seconds);
+  EXPECT_EQ(quiet.path, timed.path);
+  EXPECT_EQ(quiet.macro, timed.macro);
+}
+
 TEST(MotionPlanner, StepValidMatchesTheScalarChecker) {
   const Problem p = maze_problem(8);
   auto planner = MotionPlanner::create(p.scene);
