@@ -33,9 +33,9 @@ enum class PlanStatus {
 const char* to_string(PlanStatus s);
 
 // The clock a plan's phases are timed with: none (the phase times stay 0: a planner inside a
-// solver reads only the answer, and the six readings a plan were 5-8 % of a Random3D query),
-// wall (steady) time (a vDSO read of about 70 ns here), or the calling thread's CPU time (a
-// system call of 1-3 µs).
+// solver reads only the answer, and six readings of the steady clock a plan are 0.4 µs of a
+// 7 µs Random3D #1 query), wall (steady) time (a vDSO read of about 70 ns here), or the calling
+// thread's CPU time (a system call of 1-3 µs).
 enum class PhaseClock { None, Wall, ThreadCpu };
 double now_seconds(PhaseClock clock);
 // Length of a path of `points` waypoints of D coordinates (Euclidean, configuration space).
