@@ -76,6 +76,24 @@ Fashioned fashion_macro(const SimdChecker& checker, std::span<const double> path
   Walker w;
   w.pos = w.from = waypoint(path, dims, 0, 0, dims, z);
   w.done = count == 1;
+  // Every position of the walk lies within max_steps moves of the start along each axis, and
+  // within step / 2 of the waypoints' box (a move is made only towards a waypoint more than
+  // step / 2 away along its axis, so it overshoots by less). When no obstacle or bound is near
+  // the box both bounds leave, every move is free and the walk takes each first choice
+  // unchecked: the same moves the checks would give, one broad-phase query instead of one a step.
+  bool clear = false;
+  if (o.max_steps > 0 && !w.done) {
+    Vector3d lo = w.pos, hi = w.pos;
+    for (int i = 1; i < count; ++i) {
+      const Vector3d p = waypoint(path, dims, 0, i, dims, z);
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const double flat = dims == 2 ? 0.0 : 1.0;  // a 2-D robot stays at its height
+    const Vector3d r = Vector3d(1, 1, flat) * (o.step_size * o.max_steps);
+    const Vector3d half = Vector3d(1, 1, flat) * (0.5 * o.step_size);
+    clear = checker.box_clear((lo - half).cwiseMax(w.pos - r), (hi + half).cwiseMin(w.pos + r));
+  }
   std::array<Move, kMaxMoves> moves;
   while (int(f.action.moves.size()) < o.max_steps) {
     const int n = progress_moves(w, path, dims, 0, count, dims, z, o.step_size, moves);
@@ -83,7 +101,7 @@ Fashioned fashion_macro(const SimdChecker& checker, std::span<const double> path
     bool moved = false;
     for (int i = 0; i < n && !moved; ++i) {
       const Vector3d to = w.pos + move_delta(moves[i], o.step_size);
-      if (checker.motion_valid(w.pos, to, o.resolution)) {
+      if (clear || checker.motion_valid(w.pos, to, o.resolution)) {
         w.pos = to;
         f.action.moves.push_back(moves[i]);
         moved = true;

@@ -1193,6 +1193,32 @@ bool SimdChecker::motion_valid(const Vector3d& a, const Vector3d& b, double reso
   return samples_valid(a, b, n, cand, states);
 }
 
+bool SimdChecker::box_clear(const Vector3d& lo, const Vector3d& hi) const {
+  if (!finite3(lo) || !finite3(hi) || !inside_by_slack(lo) || !inside_by_slack(hi)) return false;
+  // Without a broad phase nothing is known; with the grid (scenes of 100 and more obstacles) a
+  // box of a few moves is almost never clear, and looking cost the Random3D macros more than it
+  // ever saved (bench/README.md): not known either.
+  if (!broad_phase_ || mode_ == BroadPhase::Grid) return false;
+  // A sample point between two points of the box may round out of it by far less than this.
+  const Vector3d s = slack(lo.cwiseAbs().cwiseMax(hi.cwiseAbs()));
+  const Vector3d qlo = lo - s, qhi = hi + s;
+  const std::array<float, 3> flo{float(qlo.x()), float(qlo.y()), float(qlo.z())};
+  const std::array<float, 3> fhi{float(qhi.x()), float(qhi.y()), float(qhi.z())};
+  auto hit_mask = [&](const BvhNode& node) {  // as gather_box's: the boxes' margin covers rounding
+    FMask m = loadf(node.lo[0].data()) <= fhi[0] && loadf(node.hi[0].data()) >= flo[0];
+    for (int a = 1; a < 3; ++a)
+      m = m && loadf(node.lo[std::size_t(a)].data()) <= fhi[std::size_t(a)] &&
+          loadf(node.hi[std::size_t(a)].data()) >= flo[std::size_t(a)];
+    return m;
+  };
+  // The first obstacle whose grown box meets the box ends the search: not clear.
+  auto keep = [&](int kind, std::uint32_t i, int) {
+    return boxes_meet(cull_[kind].lo[i], cull_[kind].hi[i], qlo, qhi) ? Take::Stop : Take::Drop;
+  };
+  Candidates cand;
+  return !traverse(hit_mask, keep, cand, 0) && !cand.any_all();
+}
+
 int SimdChecker::valid_prefix(const Vector3d& a, const Vector3d& b, double resolution,
                               int* segments, std::uint64_t* states) const {
   if (!(resolution > 0))

@@ -63,6 +63,12 @@ class SimdChecker {
   // so small that the motion would need more than 2^30 samples); a non-finite end is invalid.
   bool motion_valid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double resolution,
                     std::uint64_t* states = nullptr) const;
+  // Whether every robot centre in the box [lo, hi] (a 2-D robot's z ignored) is surely valid:
+  // inside the bounds by more than rounding, and no obstacle's grown box meets the box grown by
+  // that rounding. Then every motion between two points of the box is valid at any resolution.
+  // False when not known without samples (an obstacle near, the bounds near, no broad phase,
+  // or a scene of the grid's many obstacles, where it does not look).
+  bool box_clear(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const;
 
   // How many of motion_valid's sample points, taken in order from a, are valid before the
   // first invalid one (n + 1 when the whole motion is); n is returned in *segments. The

@@ -6,6 +6,7 @@
 
 #include <thread>
 
+#include "planner/motion/macro_action.h"
 #include "planner/motion/scalar_checker.h"
 #include "tests/planner/scene_builder.h"
 
@@ -355,6 +356,61 @@ TEST(MotionPlanner, PhasesAreTimedOnlyWhenAsked) {
   EXPECT_GE(timed.seconds, timed.search_seconds + timed.simplify_seconds + timed.macro_seconds);
   EXPECT_EQ(quiet.path, timed.path);
   EXPECT_EQ(quiet.macro, timed.macro);
+}
+
+// A walk in a clear box takes its first choices unchecked (fashion_macro): it gives the same
+// moves as the walk checked step by step, which a checker without a broad phase (box_clear
+// never true) always takes, in open and walled scenes, for paths of a few waypoints.
+TEST(MacroAction, AWalkInAClearBoxMakesTheCheckedWalksMoves) {
+  using planner::testing::drone_arena;
+  using planner::testing::lightdark;
+  using planner::testing::small_maze;
+  const std::pair<const char*, Scene> scenes[] = {{"Light-Dark", lightdark()},
+                                                  {"Drone Tag arena", drone_arena()},
+                                                  {"small maze", small_maze()},
+                                                  {"maze problem", maze_problem(3).scene}};
+  for (const auto& [name, scene] : scenes) {
+    const SimdChecker fast(scene), checked(scene, SimdChecker::BroadPhase::None);
+    const int dims = scene.robot.dims == 2 ? 2 : 3;
+    const double z = scene.robot.fixed_z;
+    const MacroOptions o{scene.params.step_size, 10, 0.25 * scene.params.step_size};
+    Rng rng(77);
+    int walks = 0, clear = 0, moves = 0;
+    while (walks < 400) {
+      std::vector<double> path;
+      Vector3d lo = Vector3d::Constant(1e300), hi = -lo;
+      const int points = 2 + int(rng.below(4));
+      Vector3d p(rng.uniform(scene.bounds.lo.x(), scene.bounds.hi.x()),
+                 rng.uniform(scene.bounds.lo.y(), scene.bounds.hi.y()),
+                 rng.uniform(scene.bounds.lo.z(), scene.bounds.hi.z()));
+      for (int i = 0; i < points; ++i) {
+        // Waypoints a few moves apart (a box the walk can be clear in), now and then far.
+        const double spread = o.step_size * (rng.bernoulli(0.8) ? 4 : 40);
+        if (i > 0)
+          for (int a = 0; a < 3; ++a) p[a] += rng.uniform(-spread, spread);
+        if (dims == 2) p.z() = z;
+        if (i == 0 && !fast.valid(p)) break;
+        for (int a = 0; a < dims; ++a) path.push_back(p[a]);
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      if (int(path.size()) != points * dims) continue;
+      ++walks;
+      const Fashioned a = fashion_macro(fast, path, dims, o);
+      const Fashioned b = fashion_macro(checked, path, dims, o);
+      ASSERT_EQ(a.action, b.action) << name << ", walk " << walks;
+      EXPECT_EQ(a.reached, b.reached) << name << ", walk " << walks;
+      moves += a.action.steps();
+      // The box fashion_macro asks about (its comment): how often the unchecked walk ran.
+      const Vector3d start(path[0], path[1], dims == 2 ? z : path[2]);
+      const Vector3d flat(1, 1, dims == 2 ? 0 : 1);
+      const Vector3d r = flat * (o.step_size * o.max_steps), h = flat * (0.5 * o.step_size);
+      clear += fast.box_clear((lo - h).cwiseMax(start - r), (hi + h).cwiseMin(start + r));
+    }
+    EXPECT_GT(moves, walks) << name;  // walks of several moves, not empty ones
+    EXPECT_GT(clear, walks / 20) << name;
+    EXPECT_LT(clear, walks) << name;
+  }
 }
 
 TEST(MotionPlanner, StepValidMatchesTheScalarChecker) {

@@ -385,6 +385,60 @@ TEST(SimdChecker, FloatBatchesAgreeWithTheScalarChecker) {
   }
 }
 
+// box_clear says a box is clear only when every robot centre in it is valid (and so every
+// motion between two of its points): states and motions sampled in each clear box, on its
+// corners and faces among them, are all valid for the scalar checker, on scenes of the tree's
+// few obstacles; boxes near obstacles or the bounds are not clear; the grid's crowded scenes
+// are never looked at.
+TEST(SimdChecker, AClearBoxHoldsOnlyValidCentres) {
+  for (const Space& sp : kSpaces) {
+    if (sp.count != 1) continue;
+    Rng rng(4100 + sp.dims * 10 + int(sp.shape));
+    const Scene scene = mixed_scene(rng, sp.shape, sp.dims, 1, 12);
+    const ScalarChecker scalar(scene);
+    const SimdChecker simd(scene);
+    ASSERT_EQ(simd.broad_phase(), SimdChecker::BroadPhase::Tree) << sp.name;
+    const double z = scene.robot.fixed_z;
+    int clear = 0, boxes = 0, bad = 0;
+    for (; boxes < 4000; ++boxes) {
+      Vector3d c = testing::uniform_in(rng, scene.bounds.lo, scene.bounds.hi);
+      Vector3d half(rng.uniform(0, 3), rng.uniform(0, 3), rng.uniform(0, 3));
+      if (sp.dims == 2) {
+        c.z() = z;
+        half.z() = 0;
+      }
+      const Vector3d lo = c - half, hi = c + half;
+      if (!simd.box_clear(lo, hi)) continue;
+      ++clear;
+      for (int k = 0; k < 40; ++k) {
+        Vector3d p = testing::uniform_in(rng, lo, hi), q = testing::uniform_in(rng, lo, hi);
+        for (int a = 0; a < 3; ++a)  // on the box's faces, edges and corners too
+          if (rng.bernoulli(0.3)) p[a] = rng.bernoulli(0.5) ? lo[a] : hi[a];
+        if (!scalar.valid(p) || !scalar.motion_valid(p, q, rng.uniform(0.01, 0.5))) ++bad;
+      }
+    }
+    EXPECT_EQ(bad, 0) << sp.name;
+    // Both answers are common, or the test would prove little.
+    EXPECT_GT(clear, boxes / 20) << sp.name;
+    EXPECT_LT(clear, boxes * 19 / 20) << sp.name;
+    // A box around an obstacle's centre, or over the bounds, is not clear.
+    if (!scene.boxes.empty()) {
+      const Box& b = scene.boxes.front();
+      const Vector3d at(b.center.x(), b.center.y(), sp.dims == 2 ? z : b.center.z());
+      EXPECT_FALSE(simd.box_clear(at, at)) << sp.name;
+    }
+    const Vector3d corner(scene.bounds.lo.x(), scene.bounds.lo.y(),
+                          sp.dims == 2 ? z : scene.bounds.lo.z());
+    EXPECT_FALSE(simd.box_clear(corner, corner + Vector3d(1, 1, 0))) << sp.name;
+  }
+  Rng rng(4200);
+  const Scene crowded = mixed_scene(rng, RobotShape::Box, 3, 1, 150);
+  const SimdChecker grid(crowded);
+  ASSERT_EQ(grid.broad_phase(), SimdChecker::BroadPhase::Grid);
+  const Vector3d mid = 0.5 * (crowded.bounds.lo + crowded.bounds.hi);
+  EXPECT_FALSE(grid.box_clear(mid, mid));
+}
+
 TEST(SimdChecker, BroadPhaseOverflowStillChecksEveryObstacle) {
   // More candidates than the list holds: the kind falls back to testing all of them.
   Scene s;
