@@ -81,8 +81,12 @@ Fashioned fashion_macro(const SimdChecker& checker, std::span<const double> path
   // step / 2 away along its axis, so it overshoots by less). When no obstacle or bound is near
   // the box both bounds leave, every move is free and the walk takes each first choice
   // unchecked: the same moves the checks would give, one broad-phase query instead of one a step.
+  // Both batched passes only in scenes of few obstacles (the tree's): among the grid's hundreds
+  // (Random3D) a macro's box is seldom clear and its chain often blocked early, and the passes
+  // cost more than they saved (bench/README.md).
+  const bool batched = o.batched && checker.broad_phase() == SimdChecker::BroadPhase::Tree;
   bool clear = false;
-  if (o.max_steps > 0 && !w.done) {
+  if (batched && o.max_steps > 0 && !w.done) {
     Vector3d lo = w.pos, hi = w.pos;
     for (int i = 1; i < count; ++i) {
       const Vector3d p = waypoint(path, dims, 0, i, dims, z);
@@ -95,6 +99,31 @@ Fashioned fashion_macro(const SimdChecker& checker, std::span<const double> path
     clear = checker.box_clear((lo - half).cwiseMax(w.pos - r), (hi + half).cwiseMin(w.pos + r));
   }
   std::array<Move, kMaxMoves> moves;
+  // Otherwise a first pass takes every step's first choice and checks the chain of those steps
+  // at once (chain_valid_prefix: one broad-phase query, each step's verdict motion_valid's).
+  // Its valid prefix is what the checked walk takes too (each of those first choices is free),
+  // and the checked walk goes on from where the prefix ends.
+  if (batched && !clear && o.max_steps > 0 && o.max_steps <= kReserveSteps && !w.done) {
+    std::array<Vector3d, kReserveSteps + 1> points;
+    std::array<Walker, kReserveSteps + 1> after;  // the walker after each step of the pass
+    std::array<Move, kReserveSteps> first;
+    Walker trial = w;
+    points[0] = trial.pos;
+    after[0] = trial;
+    int steps = 0;
+    while (steps < o.max_steps) {
+      if (progress_moves(trial, path, dims, 0, count, dims, z, o.step_size, moves) == 0) break;
+      first[std::size_t(steps)] = moves[0];
+      trial.pos = trial.pos + move_delta(moves[0], o.step_size);
+      ++steps;
+      points[std::size_t(steps)] = trial.pos;
+      after[std::size_t(steps)] = trial;
+    }
+    const int free =
+        checker.chain_valid_prefix(std::span(points.data(), std::size_t(steps) + 1), o.resolution);
+    f.action.moves.insert(f.action.moves.end(), first.begin(), first.begin() + free);
+    w = after[std::size_t(free)];
+  }
   while (int(f.action.moves.size()) < o.max_steps) {
     const int n = progress_moves(w, path, dims, 0, count, dims, z, o.step_size, moves);
     if (n == 0) break;

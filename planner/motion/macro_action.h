@@ -15,6 +15,10 @@ struct MacroOptions {
   double step_size = 1;     // length of one primitive move
   int max_steps = 10;       // cap on primitive steps (joint steps for teams)
   double resolution = 0.1;  // collision-check spacing of one step
+  // One robot, in scenes of few obstacles: the walk's steps checked together (unchecked in a
+  // box clear of obstacles, else the chain of first choices at once), with the same moves as
+  // checking step by step, which false asks for (to compare).
+  bool batched = true;
 };
 
 struct Fashioned {

@@ -1195,10 +1195,7 @@ bool SimdChecker::motion_valid(const Vector3d& a, const Vector3d& b, double reso
 
 bool SimdChecker::box_clear(const Vector3d& lo, const Vector3d& hi) const {
   if (!finite3(lo) || !finite3(hi) || !inside_by_slack(lo) || !inside_by_slack(hi)) return false;
-  // Without a broad phase nothing is known; with the grid (scenes of 100 and more obstacles) a
-  // box of a few moves is almost never clear, and looking cost the Random3D macros more than it
-  // ever saved (bench/README.md): not known either.
-  if (!broad_phase_ || mode_ == BroadPhase::Grid) return false;
+  if (!broad_phase_) return false;  // nothing is known without looking at every obstacle
   // A sample point between two points of the box may round out of it by far less than this.
   const Vector3d s = slack(lo.cwiseAbs().cwiseMax(hi.cwiseAbs()));
   const Vector3d qlo = lo - s, qhi = hi + s;
@@ -1216,7 +1213,38 @@ bool SimdChecker::box_clear(const Vector3d& lo, const Vector3d& hi) const {
     return boxes_meet(cull_[kind].lo[i], cull_[kind].hi[i], qlo, qhi) ? Take::Stop : Take::Drop;
   };
   Candidates cand;
-  return !traverse(hit_mask, keep, cand, 0) && !cand.any_all();
+  const bool met = mode_ == BroadPhase::Grid ? grid_collect(qlo, qhi, hit_mask, keep, cand, 0)
+                                             : traverse(hit_mask, keep, cand, 0);
+  return !met && !cand.any_all();
+}
+
+int SimdChecker::chain_valid_prefix(std::span<const Vector3d> points, double resolution) const {
+  if (!(resolution > 0))
+    throw std::invalid_argument(
+        fmt::format("chain_valid_prefix: resolution = {} must be > 0", resolution));
+  const int motions = int(points.size()) - 1;
+  if (motions <= 0) return 0;
+  Vector3d lo = points[0], hi = points[0];
+  for (const Vector3d& p : points) {
+    if (!finite3(p)) break;  // the motions up to it are still checked below
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  // Every obstacle that may touch a robot anywhere in the chain's box, grown by more than a
+  // sample point's rounding can leave it: a superset of each motion's own candidates, so the
+  // samples' verdicts are motion_valid's.
+  const Vector3d s = 2 * slack(lo.cwiseAbs().cwiseMax(hi.cwiseAbs()));
+  Candidates cand;
+  gather(lo - s, hi + s, cand);
+  for (int i = 0; i < motions; ++i) {
+    const Vector3d& a = points[std::size_t(i)];
+    const Vector3d& b = points[std::size_t(i) + 1];
+    if (!finite3(a) || !finite3(b) || !in_bounds(a) || !in_bounds(b)) return i;
+    if (free_without_samples(a, b, cand)) continue;
+    const int n = motion_segments((b - a).norm(), resolution, "chain_valid_prefix");
+    if (!samples_valid(a, b, n, cand, nullptr)) return i;
+  }
+  return motions;
 }
 
 int SimdChecker::valid_prefix(const Vector3d& a, const Vector3d& b, double resolution,

@@ -66,9 +66,13 @@ class SimdChecker {
   // Whether every robot centre in the box [lo, hi] (a 2-D robot's z ignored) is surely valid:
   // inside the bounds by more than rounding, and no obstacle's grown box meets the box grown by
   // that rounding. Then every motion between two points of the box is valid at any resolution.
-  // False when not known without samples (an obstacle near, the bounds near, no broad phase,
-  // or a scene of the grid's many obstacles, where it does not look).
+  // False when not known without samples (an obstacle near, the bounds near, no broad phase).
   bool box_clear(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const;
+  // How many of the motions points[0] -> points[1] -> ... are valid, counted from the first
+  // up to the first invalid one (points.size() - 1 when all are): each motion's answer is
+  // motion_valid's, with one broad-phase query for the whole chain's box instead of one a
+  // motion (a macro action's short steps).
+  int chain_valid_prefix(std::span<const Eigen::Vector3d> points, double resolution) const;
 
   // How many of motion_valid's sample points, taken in order from a, are valid before the
   // first invalid one (n + 1 when the whole motion is); n is returned in *segments. The

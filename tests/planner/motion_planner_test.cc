@@ -358,24 +358,32 @@ TEST(MotionPlanner, PhasesAreTimedOnlyWhenAsked) {
   EXPECT_EQ(quiet.macro, timed.macro);
 }
 
-// A walk in a clear box takes its first choices unchecked (fashion_macro): it gives the same
-// moves as the walk checked step by step, which a checker without a broad phase (box_clear
-// never true) always takes, in open and walled scenes, for paths of a few waypoints.
-TEST(MacroAction, AWalkInAClearBoxMakesTheCheckedWalksMoves) {
+// A walk whose steps are checked together (fashion_macro's batched passes, in scenes of the
+// tree's few obstacles: unchecked in a clear box, else the chain of first choices at once)
+// gives the same moves as the walk checked step by step, in open and walled scenes (and in a
+// crowded one and without a broad phase, where it is checked step by step), for paths of a few
+// waypoints; the clear box and blocked chains both come up often.
+TEST(MacroAction, BatchedStepsMakeTheCheckedWalksMoves) {
   using planner::testing::drone_arena;
   using planner::testing::lightdark;
   using planner::testing::small_maze;
-  const std::pair<const char*, Scene> scenes[] = {{"Light-Dark", lightdark()},
-                                                  {"Drone Tag arena", drone_arena()},
-                                                  {"small maze", small_maze()},
-                                                  {"maze problem", maze_problem(3).scene}};
+  const std::pair<const char*, Scene> scenes[] = {
+      {"Light-Dark", lightdark()},
+      {"Drone Tag arena", drone_arena()},
+      {"small maze", small_maze()},
+      {"maze problem", maze_problem(3).scene},
+      {"Random3D-like", random3d_problem(300, 4).scene}};
+  int trees = 0;
   for (const auto& [name, scene] : scenes) {
-    const SimdChecker fast(scene), checked(scene, SimdChecker::BroadPhase::None);
+    const SimdChecker fast(scene), none(scene, SimdChecker::BroadPhase::None);
     const int dims = scene.robot.dims == 2 ? 2 : 3;
     const double z = scene.robot.fixed_z;
-    const MacroOptions o{scene.params.step_size, 10, 0.25 * scene.params.step_size};
+    MacroOptions o{scene.params.step_size, 10, 0.25 * scene.params.step_size};
+    MacroOptions step_by_step = o;
+    step_by_step.batched = false;
     Rng rng(77);
-    int walks = 0, clear = 0, moves = 0;
+    int walks = 0, clear = 0, moves = 0, blocked = 0;
+    trees += fast.broad_phase() == SimdChecker::BroadPhase::Tree;
     while (walks < 400) {
       std::vector<double> path;
       Vector3d lo = Vector3d::Constant(1e300), hi = -lo;
@@ -396,11 +404,16 @@ TEST(MacroAction, AWalkInAClearBoxMakesTheCheckedWalksMoves) {
       }
       if (int(path.size()) != points * dims) continue;
       ++walks;
-      const Fashioned a = fashion_macro(fast, path, dims, o);
-      const Fashioned b = fashion_macro(checked, path, dims, o);
-      ASSERT_EQ(a.action, b.action) << name << ", walk " << walks;
-      EXPECT_EQ(a.reached, b.reached) << name << ", walk " << walks;
-      moves += a.action.steps();
+      const Fashioned ref = fashion_macro(fast, path, dims, step_by_step);
+      for (const SimdChecker* c : {&fast, &none}) {
+        const Fashioned got = fashion_macro(*c, path, dims, o);
+        ASSERT_EQ(got.action, ref.action) << name << ", walk " << walks;
+        EXPECT_EQ(got.reached, ref.reached) << name << ", walk " << walks;
+      }
+      ASSERT_EQ(fashion_macro(none, path, dims, step_by_step).action, ref.action) << name;
+      moves += ref.action.steps();
+      // A walk stopped short, or turned from a first choice: the chain's prefix ends early.
+      blocked += ref.action.steps() < o.max_steps && !ref.reached;
       // The box fashion_macro asks about (its comment): how often the unchecked walk ran.
       const Vector3d start(path[0], path[1], dims == 2 ? z : path[2]);
       const Vector3d flat(1, 1, dims == 2 ? 0 : 1);
@@ -408,9 +421,15 @@ TEST(MacroAction, AWalkInAClearBoxMakesTheCheckedWalksMoves) {
       clear += fast.box_clear((lo - h).cwiseMax(start - r), (hi + h).cwiseMin(start + r));
     }
     EXPECT_GT(moves, walks) << name;  // walks of several moves, not empty ones
-    EXPECT_GT(clear, walks / 20) << name;
     EXPECT_LT(clear, walks) << name;
+    if (fast.broad_phase() == SimdChecker::BroadPhase::Tree) {
+      EXPECT_GT(clear, walks / 20) << name;
+    }
+    if (name != std::string("Light-Dark")) {
+      EXPECT_GT(blocked, 0) << name;
+    }
   }
+  EXPECT_GE(trees, 3);  // the batched passes ran in most scenes
 }
 
 TEST(MotionPlanner, StepValidMatchesTheScalarChecker) {

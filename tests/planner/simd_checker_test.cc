@@ -387,56 +387,95 @@ TEST(SimdChecker, FloatBatchesAgreeWithTheScalarChecker) {
 
 // box_clear says a box is clear only when every robot centre in it is valid (and so every
 // motion between two of its points): states and motions sampled in each clear box, on its
-// corners and faces among them, are all valid for the scalar checker, on scenes of the tree's
-// few obstacles; boxes near obstacles or the bounds are not clear; the grid's crowded scenes
-// are never looked at.
+// corners and faces among them, are all valid for the scalar checker, with the tree and the
+// grid; boxes near obstacles or the bounds are not clear; without a broad phase none is.
 TEST(SimdChecker, AClearBoxHoldsOnlyValidCentres) {
   for (const Space& sp : kSpaces) {
     if (sp.count != 1) continue;
     Rng rng(4100 + sp.dims * 10 + int(sp.shape));
-    const Scene scene = mixed_scene(rng, sp.shape, sp.dims, 1, 12);
-    const ScalarChecker scalar(scene);
-    const SimdChecker simd(scene);
-    ASSERT_EQ(simd.broad_phase(), SimdChecker::BroadPhase::Tree) << sp.name;
-    const double z = scene.robot.fixed_z;
-    int clear = 0, boxes = 0, bad = 0;
-    for (; boxes < 4000; ++boxes) {
-      Vector3d c = testing::uniform_in(rng, scene.bounds.lo, scene.bounds.hi);
-      Vector3d half(rng.uniform(0, 3), rng.uniform(0, 3), rng.uniform(0, 3));
-      if (sp.dims == 2) {
-        c.z() = z;
-        half.z() = 0;
+    for (const int obstacles : {12, 120}) {
+      const Scene scene = mixed_scene(rng, sp.shape, sp.dims, 1, obstacles);
+      const ScalarChecker scalar(scene);
+      const SimdChecker simd(scene), none(scene, SimdChecker::BroadPhase::None);
+      ASSERT_EQ(simd.broad_phase(),
+                obstacles == 12 ? SimdChecker::BroadPhase::Tree : SimdChecker::BroadPhase::Grid)
+          << sp.name;
+      const double z = scene.robot.fixed_z;
+      int clear = 0, boxes = 0, bad = 0;
+      for (; boxes < 4000; ++boxes) {
+        Vector3d c = testing::uniform_in(rng, scene.bounds.lo, scene.bounds.hi);
+        const double size = obstacles == 12 ? 3 : 0.6;  // boxes that are clear now and then
+        Vector3d half(rng.uniform(0, size), rng.uniform(0, size), rng.uniform(0, size));
+        if (sp.dims == 2) {
+          c.z() = z;
+          half.z() = 0;
+        }
+        const Vector3d lo = c - half, hi = c + half;
+        if (none.box_clear(lo, hi)) ++bad;
+        if (!simd.box_clear(lo, hi)) continue;
+        ++clear;
+        for (int k = 0; k < 40; ++k) {
+          Vector3d p = testing::uniform_in(rng, lo, hi), q = testing::uniform_in(rng, lo, hi);
+          for (int a = 0; a < 3; ++a)  // on the box's faces, edges and corners too
+            if (rng.bernoulli(0.3)) p[a] = rng.bernoulli(0.5) ? lo[a] : hi[a];
+          if (!scalar.valid(p) || !scalar.motion_valid(p, q, rng.uniform(0.01, 0.5))) ++bad;
+        }
       }
-      const Vector3d lo = c - half, hi = c + half;
-      if (!simd.box_clear(lo, hi)) continue;
-      ++clear;
-      for (int k = 0; k < 40; ++k) {
-        Vector3d p = testing::uniform_in(rng, lo, hi), q = testing::uniform_in(rng, lo, hi);
-        for (int a = 0; a < 3; ++a)  // on the box's faces, edges and corners too
-          if (rng.bernoulli(0.3)) p[a] = rng.bernoulli(0.5) ? lo[a] : hi[a];
-        if (!scalar.valid(p) || !scalar.motion_valid(p, q, rng.uniform(0.01, 0.5))) ++bad;
+      EXPECT_EQ(bad, 0) << sp.name << ", " << obstacles << " obstacles";
+      // Both answers are common, or the test would prove little.
+      EXPECT_GT(clear, boxes / 50) << sp.name << ", " << obstacles << " obstacles";
+      EXPECT_LT(clear, boxes * 19 / 20) << sp.name << ", " << obstacles << " obstacles";
+      // A box around an obstacle's centre, or over the bounds, is not clear.
+      if (!scene.boxes.empty()) {
+        const Box& b = scene.boxes.front();
+        const Vector3d at(b.center.x(), b.center.y(), sp.dims == 2 ? z : b.center.z());
+        EXPECT_FALSE(simd.box_clear(at, at)) << sp.name;
       }
+      const Vector3d corner(scene.bounds.lo.x(), scene.bounds.lo.y(),
+                            sp.dims == 2 ? z : scene.bounds.lo.z());
+      EXPECT_FALSE(simd.box_clear(corner, corner + Vector3d(1, 1, 0))) << sp.name;
     }
-    EXPECT_EQ(bad, 0) << sp.name;
-    // Both answers are common, or the test would prove little.
-    EXPECT_GT(clear, boxes / 20) << sp.name;
-    EXPECT_LT(clear, boxes * 19 / 20) << sp.name;
-    // A box around an obstacle's centre, or over the bounds, is not clear.
-    if (!scene.boxes.empty()) {
-      const Box& b = scene.boxes.front();
-      const Vector3d at(b.center.x(), b.center.y(), sp.dims == 2 ? z : b.center.z());
-      EXPECT_FALSE(simd.box_clear(at, at)) << sp.name;
-    }
-    const Vector3d corner(scene.bounds.lo.x(), scene.bounds.lo.y(),
-                          sp.dims == 2 ? z : scene.bounds.lo.z());
-    EXPECT_FALSE(simd.box_clear(corner, corner + Vector3d(1, 1, 0))) << sp.name;
   }
-  Rng rng(4200);
-  const Scene crowded = mixed_scene(rng, RobotShape::Box, 3, 1, 150);
-  const SimdChecker grid(crowded);
-  ASSERT_EQ(grid.broad_phase(), SimdChecker::BroadPhase::Grid);
-  const Vector3d mid = 0.5 * (crowded.bounds.lo + crowded.bounds.hi);
-  EXPECT_FALSE(grid.box_clear(mid, mid));
+}
+
+// chain_valid_prefix counts the valid motions of a chain up to the first invalid one, each
+// verdict motion_valid's, with every broad phase, for chains of short and long steps that start
+// on and beside obstacles and leave the bounds now and then.
+TEST(SimdChecker, AChainsPrefixIsMotionValidsStepByStep) {
+  using BP = SimdChecker::BroadPhase;
+  for (const Space& sp : kSpaces) {
+    if (sp.count != 1) continue;
+    Rng rng(4300 + sp.dims * 10 + int(sp.shape));
+    const Scene scene = mixed_scene(rng, sp.shape, sp.dims, 1, 150);
+    const SimdChecker grid(scene), tree(scene, BP::Tree), none(scene, BP::None);
+    ASSERT_EQ(grid.broad_phase(), BP::Grid) << sp.name;
+    int mismatches = 0, whole = 0, cut = 0;
+    for (int i = 0; i < 3000; ++i) {
+      const double res = rng.uniform(0.05, 0.3), step = rng.uniform(0.1, i % 4 == 3 ? 4.0 : 0.8);
+      std::vector<Vector3d> chain{tricky_centre(rng, scene)};
+      const int steps = 1 + int(rng.below(12));
+      for (int k = 0; k < steps; ++k) {
+        Vector3d next = chain.back() + step * testing::unit_vector(rng);
+        if (sp.dims == 2) next.z() = chain.front().z();
+        chain.push_back(next);
+      }
+      int expected = steps;
+      for (int k = 0; k < steps; ++k)
+        if (!tree.motion_valid(chain[std::size_t(k)], chain[std::size_t(k) + 1], res)) {
+          expected = k;
+          break;
+        }
+      whole += expected == steps;
+      cut += expected > 0 && expected < steps;
+      for (const SimdChecker* c : {&grid, &tree, &none})
+        if (c->chain_valid_prefix(chain, res) != expected && ++mismatches <= 5)
+          ADD_FAILURE() << sp.name << ": chain " << i << ", broad phase " << int(c->broad_phase())
+                        << ", expected " << expected;
+    }
+    EXPECT_EQ(mismatches, 0) << sp.name;
+    EXPECT_GT(whole, 100) << sp.name;  // chains valid to the end, and cut in the middle
+    EXPECT_GT(cut, 100) << sp.name;
+  }
 }
 
 TEST(SimdChecker, BroadPhaseOverflowStillChecksEveryObstacle) {
