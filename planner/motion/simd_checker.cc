@@ -632,8 +632,8 @@ void SimdChecker::gather(const Vector3d& lo, const Vector3d& hi, Candidates& out
   gather_box(lo, hi, out, 0);
 }
 
-void SimdChecker::gather_box(const Vector3d& lo, const Vector3d& hi, Candidates& out,
-                             int first_kind) const {
+bool SimdChecker::gather_box(const Vector3d& lo, const Vector3d& hi, Candidates& out,
+                             int first_kind, bool stop_at_first) const {
   // Rounding the query to floats moves it by far less than the tree boxes' margin.
   const std::array<float, 3> flo{float(lo.x()), float(lo.y()), float(lo.z())};
   const std::array<float, 3> fhi{float(hi.x()), float(hi.y()), float(hi.z())};
@@ -645,12 +645,11 @@ void SimdChecker::gather_box(const Vector3d& lo, const Vector3d& hi, Candidates&
     return m;
   };
   auto keep = [&](int kind, std::uint32_t i, int) {
-    return boxes_meet(cull_[kind].lo[i], cull_[kind].hi[i], lo, hi) ? Take::Keep : Take::Drop;
+    if (!boxes_meet(cull_[kind].lo[i], cull_[kind].hi[i], lo, hi)) return Take::Drop;
+    return stop_at_first ? Take::Stop : Take::Keep;
   };
-  if (mode_ == BroadPhase::Grid)
-    grid_collect(lo, hi, hit_mask, keep, out, first_kind);
-  else
-    traverse(hit_mask, keep, out, first_kind);
+  if (mode_ == BroadPhase::Grid) return grid_collect(lo, hi, hit_mask, keep, out, first_kind);
+  return traverse(hit_mask, keep, out, first_kind);
 }
 
 void SimdChecker::gather_segment(const Vector3d& a, const Vector3d& b, Candidates& out) const {
@@ -1198,24 +1197,8 @@ bool SimdChecker::box_clear(const Vector3d& lo, const Vector3d& hi) const {
   if (!broad_phase_) return false;  // nothing is known without looking at every obstacle
   // A sample point between two points of the box may round out of it by far less than this.
   const Vector3d s = slack(lo.cwiseAbs().cwiseMax(hi.cwiseAbs()));
-  const Vector3d qlo = lo - s, qhi = hi + s;
-  const std::array<float, 3> flo{float(qlo.x()), float(qlo.y()), float(qlo.z())};
-  const std::array<float, 3> fhi{float(qhi.x()), float(qhi.y()), float(qhi.z())};
-  auto hit_mask = [&](const BvhNode& node) {  // as gather_box's: the boxes' margin covers rounding
-    FMask m = loadf(node.lo[0].data()) <= fhi[0] && loadf(node.hi[0].data()) >= flo[0];
-    for (int a = 1; a < 3; ++a)
-      m = m && loadf(node.lo[std::size_t(a)].data()) <= fhi[std::size_t(a)] &&
-          loadf(node.hi[std::size_t(a)].data()) >= flo[std::size_t(a)];
-    return m;
-  };
-  // The first obstacle whose grown box meets the box ends the search: not clear.
-  auto keep = [&](int kind, std::uint32_t i, int) {
-    return boxes_meet(cull_[kind].lo[i], cull_[kind].hi[i], qlo, qhi) ? Take::Stop : Take::Drop;
-  };
   Candidates cand;
-  const bool met = mode_ == BroadPhase::Grid ? grid_collect(qlo, qhi, hit_mask, keep, cand, 0)
-                                             : traverse(hit_mask, keep, cand, 0);
-  return !met && !cand.any_all();
+  return !gather_box(lo - s, hi + s, cand, 0, true) && !cand.any_all();
 }
 
 int SimdChecker::chain_valid_prefix(std::span<const Vector3d> points, double resolution) const {

@@ -175,8 +175,10 @@ class SimdChecker {
   // keep(kind, index) refines the leaves (exact double tests).
   template <class HitMask, class Keep>
   bool traverse(HitMask hit_mask, Keep keep, Candidates& out, int first_kind) const;
-  void gather_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Candidates& out,
-                  int first_kind) const;
+  // The obstacles whose grown boxes meet [lo, hi], in `out`; with stop_at_first, true at the
+  // first such obstacle (`out` is then incomplete).
+  bool gather_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Candidates& out,
+                  int first_kind, bool stop_at_first = false) const;
   bool flat_aabb_hit(const Eigen::Vector3d& c) const;
   bool in_bounds(const Eigen::Vector3d& c) const;
   bool inside_by_slack(const Eigen::Vector3d& c) const;
