@@ -76,15 +76,15 @@ Fashioned fashion_macro(const SimdChecker& checker, std::span<const double> path
   Walker w;
   w.pos = w.from = waypoint(path, dims, 0, 0, dims, z);
   w.done = count == 1;
+  // The steps are checked together (two passes below) only in scenes of few obstacles (the
+  // tree's): among the grid's hundreds (Random3D) a macro's box is seldom clear and its chain
+  // often blocked early, and the passes cost more than they saved (bench/README.md).
+  const bool batched = o.batched && checker.broad_phase() == SimdChecker::BroadPhase::Tree;
   // Every position of the walk lies within max_steps moves of the start along each axis, and
   // within step / 2 of the waypoints' box (a move is made only towards a waypoint more than
   // step / 2 away along its axis, so it overshoots by less). When no obstacle or bound is near
   // the box both bounds leave, every move is free and the walk takes each first choice
   // unchecked: the same moves the checks would give, one broad-phase query instead of one a step.
-  // Both batched passes only in scenes of few obstacles (the tree's): among the grid's hundreds
-  // (Random3D) a macro's box is seldom clear and its chain often blocked early, and the passes
-  // cost more than they saved (bench/README.md).
-  const bool batched = o.batched && checker.broad_phase() == SimdChecker::BroadPhase::Tree;
   bool clear = false;
   if (batched && o.max_steps > 0 && !w.done) {
     Vector3d lo = w.pos, hi = w.pos;
@@ -102,7 +102,8 @@ Fashioned fashion_macro(const SimdChecker& checker, std::span<const double> path
   // Otherwise a first pass takes every step's first choice and checks the chain of those steps
   // at once (chain_valid_prefix: one broad-phase query, each step's verdict motion_valid's).
   // Its valid prefix is what the checked walk takes too (each of those first choices is free),
-  // and the checked walk goes on from where the prefix ends.
+  // and the checked walk goes on from where the prefix ends. (The pass's arrays hold up to
+  // kReserveSteps steps; longer walks are checked step by step.)
   if (batched && !clear && o.max_steps > 0 && o.max_steps <= kReserveSteps && !w.done) {
     std::array<Vector3d, kReserveSteps + 1> points;
     std::array<Walker, kReserveSteps + 1> after;  // the walker after each step of the pass
