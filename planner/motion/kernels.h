@@ -29,9 +29,12 @@ namespace kernel {
 // GCC 12 reports the deliberately undefined pass-through operand of the masked AVX-512
 // instructions that stdx::sqrt and the float conversions below expand to as (maybe)
 // uninitialised; it is not. (Their callers use these wrappers, so that the warning stays on.)
+// Clang (the fuzz targets) has no -Wmaybe-uninitialized and warns of the unknown option.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"
+#if !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 inline double vabs(double x) {
   return std::abs(x);
