@@ -113,21 +113,13 @@ struct Stats {
   }
 };
 
-// Variants of ours asked for by name (--pairings): a setting changed from ours' defaults.
-const std::map<std::string, std::function<void(pm::RrtSettings&)>> kVariants = {
-    {"ours+balance", [](pm::RrtSettings& s) { s.balance = true; }},
-};
 const std::vector<std::string> kPairings = {"ours", "ompl+simd", "ompl+fcl", "reference",
                                             "ours+balance"};
-constexpr int kDefaultPairings = 4;  // the first four; the variants only when asked
 
 // The planners of one problem set, every pairing.
 struct Planners {
-  std::vector<std::unique_ptr<pm::MotionPlanner>> ours, reference;
-  std::vector<std::unique_ptr<pm::MotionPlanner::Workspace>> ours_ws, reference_ws;
-  // Each variant asked for: its planners and workspaces, scene by scene.
-  std::map<std::string, std::vector<std::unique_ptr<pm::MotionPlanner>>> variant;
-  std::map<std::string, std::vector<std::unique_ptr<pm::MotionPlanner::Workspace>>> variant_ws;
+  std::vector<std::unique_ptr<pm::MotionPlanner>> ours, reference, bal;
+  std::vector<std::unique_ptr<pm::MotionPlanner::Workspace>> ours_ws, reference_ws, bal_ws;
   std::vector<std::unique_ptr<OmplSetup>> simd, fcl;
 
   Planners(const ProblemSet& set, const std::set<std::string>& pairings) {
@@ -148,11 +140,10 @@ struct Planners {
       };
       add(ours, ours_ws, alone);
       add(reference, reference_ws, ref);
-      for (const auto& [name, change] : kVariants) {  // planners (and lattices) only when asked
-        if (!pairings.count(name)) continue;
-        pm::RrtSettings changed = alone;
-        change(changed);
-        add(variant[name], variant_ws[name], changed);
+      if (pairings.count("ours+balance")) {  // its planners (and move lattices) only when asked
+        pm::RrtSettings with_bal = alone;
+        with_bal.balance = true;
+        add(bal, bal_ws, with_bal);
       }
       const int d = ours.back()->dims();
       if (pairings.count("ompl+simd"))
@@ -238,8 +229,7 @@ std::map<std::string, std::array<Stats, 2>> run_pairings(const ProblemSet& set,
           if (name == "ours") r = run_ours(*pl.ours[q.scene], *pl.ours_ws[q.scene], q, seed);
           if (name == "reference")
             r = run_ours(*pl.reference[q.scene], *pl.reference_ws[q.scene], q, seed);
-          if (kVariants.count(name))
-            r = run_ours(*pl.variant[name][q.scene], *pl.variant_ws[name][q.scene], q, seed);
+          if (name == "ours+balance") r = run_ours(*pl.bal[q.scene], *pl.bal_ws[q.scene], q, seed);
           if (name == "ompl+simd") r = run_ompl(*pl.simd[q.scene], q, seed);
           if (name == "ompl+fcl") r = run_ompl(*pl.fcl[q.scene], q, seed);
           out[name][kind].runs.push_back(r);
@@ -435,7 +425,8 @@ std::string num(double v, const char* f = "%.0f") {
 int main(int argc, char** argv) {
   using namespace bench;
   std::vector<std::string> filters;
-  std::set<std::string> pairings(kPairings.begin(), kPairings.begin() + kDefaultPairings);
+  // Every pairing but ours+balance, which is asked for by name.
+  std::set<std::string> pairings(kPairings.begin(), kPairings.end() - 1);
   bool checks = true;
   std::string world_dir = ropras3::sim::world::source_tree() + "/worlds";
   for (int i = 1; i < argc; ++i) {
