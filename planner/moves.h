@@ -22,10 +22,13 @@ inline constexpr int move_sign(Move m) {
 inline constexpr Move make_move(int axis, int sign) {
   return Move(2 * axis + (sign > 0 ? 0 : 1));
 }
+// Built from comparisons, not by a store at the move's axis into a zero vector: a vector read
+// back at once after such a store cannot be forwarded from it and waits for the store to
+// retire (a macro's walk spent a third of its move choice on that load). The same values.
 inline Eigen::Vector3d move_delta(Move m, double step) {
-  Eigen::Vector3d d = Eigen::Vector3d::Zero();
-  d[move_axis(m)] = move_sign(m) * step;
-  return d;
+  const int axis = move_axis(m);
+  const double s = move_sign(m) * step;
+  return {axis == 0 ? s : 0.0, axis == 1 ? s : 0.0, axis == 2 ? s : 0.0};
 }
 const char* move_name(Move m);  // "E", "W", "N", "S", "U", "D"
 
