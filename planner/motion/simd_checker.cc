@@ -516,7 +516,9 @@ bool SimdChecker::grid_collect(const Vector3d& lo, const Vector3d& hi, HitMask h
     c0[a] = g.coord(lo[a], a, grow ? -g.pad[a] : 0.0);
     c1[a] = g.coord(hi[a], a, grow ? g.pad[a] : 0.0);
   }
-  const bool one_cell = c0 == c1;
+  // Element by element: std::array's == read the just-stored ints back as wider words, which
+  // store forwarding cannot serve (a stall of every query, measured in collect_segment).
+  const bool one_cell = c0[0] == c1[0] && c0[1] == c1[1] && c0[2] == c1[2];
   // Obstacles listed in several cells are kept once: a bit per obstacle, cleared as used.
   std::array<std::uint64_t, kGridItems / 64> seen;
   if (!one_cell) std::fill_n(seen.begin(), (dense_first_[kKinds] + 63) / 64, 0);
@@ -652,16 +654,21 @@ bool SimdChecker::gather_box(const Vector3d& lo, const Vector3d& hi, Candidates&
   return traverse(hit_mask, keep, out, first_kind);
 }
 
-void SimdChecker::gather_segment(const Vector3d& a, const Vector3d& b, Candidates& out) const {
-  collect_segment(a, b, -1, out, nullptr);
+int SimdChecker::LazySegments::get() {
+  if (n < 0) n = motion_segments((b - a).norm(), resolution, who);
+  return n;
 }
 
-// The candidates of the segment a-b; with n >= 0 (motion_valid's n segments), each obstacle
+void SimdChecker::gather_segment(const Vector3d& a, const Vector3d& b, Candidates& out) const {
+  collect_segment(a, b, nullptr, out, nullptr);
+}
+
+// The candidates of the segment a-b; with `probe` (motion_valid's n segments), each obstacle
 // whose grown box the segment crosses is probed as it is found (probe_one), and a hit ends the
 // gathering at once: true, the motion is invalid (`out` is then incomplete). Most blocked motions
 // stop at their first or second candidate, before the rest of the grid or tree is read.
-bool SimdChecker::collect_segment(const Vector3d& a, const Vector3d& b, int n, Candidates& out,
-                                  std::uint64_t* states) const {
+bool SimdChecker::collect_segment(const Vector3d& a, const Vector3d& b, LazySegments* probe,
+                                  Candidates& out, std::uint64_t* states) const {
   const Segment seg(a, b);
   // The segment in floats: its start, its box, and the inverse direction (flat axes by box).
   std::array<float, 3> fa, finv, flo, fhi;
@@ -702,7 +709,8 @@ bool SimdChecker::collect_segment(const Vector3d& a, const Vector3d& b, int n, C
   // float parameters put nearest the middle of its stretch: no exact slab test in double sits
   // on the path from a motion to its first hit.
   auto keep = [&](int kind, std::uint32_t i, int slot) {
-    if (n >= 0 && probe_one(a, b, n, kind, i, double(last_t0[slot]), double(last_t1[slot]), states))
+    if (probe && probe_one(a, b, probe->get(), kind, i, double(last_t0[slot]),
+                           double(last_t1[slot]), states))
       return Take::Stop;
     return Take::Keep;
   };
@@ -1185,11 +1193,15 @@ bool SimdChecker::motion_valid(const Vector3d& a, const Vector3d& b, double reso
     throw std::invalid_argument(
         fmt::format("motion_valid: resolution = {} must be > 0", resolution));
   if (!finite3(a) || !finite3(b) || !in_bounds(a) || !in_bounds(b)) return false;
-  const int n = motion_segments((b - a).norm(), resolution, "motion_valid");
+  LazySegments n{a, b, resolution, "motion_valid"};
+  // A motion of more than 2^30 samples is refused at once, as when n came first: only a motion
+  // this long in resolutions may be one (the bound is 2^60 squared samples, less a margin far
+  // above rounding), so only these compute n before the broad phase.
+  if (!((b - a).squaredNorm() < 0x1p60 * (1 - 1e-6) * (resolution * resolution))) n.get();
   Candidates cand;
-  if (collect_segment(a, b, n, cand, states)) return false;  // a probe hit
+  if (collect_segment(a, b, &n, cand, states)) return false;  // a probe hit
   if (free_without_samples(a, b, cand)) return true;
-  return samples_valid(a, b, n, cand, states);
+  return samples_valid(a, b, n.get(), cand, states);
 }
 
 bool SimdChecker::box_clear(const Vector3d& lo, const Vector3d& hi) const {
@@ -1343,7 +1355,8 @@ bool SimdChecker::team_motion_valid(std::span<const double> a, std::span<const d
   Candidates cand;
   for (int r = 0; r < robot_.count; ++r) {
     const Vector3d ar = robot_of(a, r), br = robot_of(b, r);
-    if (collect_segment(ar, br, n, cand, states)) return false;  // a probe hit
+    LazySegments joint{ar, br, resolution, "team_motion_valid", n};   // the team's n
+    if (collect_segment(ar, br, &joint, cand, states)) return false;  // a probe hit
     if (free_without_samples(ar, br, cand)) continue;
     if (!samples_valid(ar, br, n, cand, states)) return false;
   }

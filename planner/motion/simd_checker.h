@@ -196,8 +196,20 @@ class SimdChecker {
                      const Candidates& cand, std::uint64_t* states) const;
   int first_invalid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int n, int limit,
                     const Candidates& cand, std::uint64_t* states) const;
-  bool collect_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int n, Candidates& out,
-                       std::uint64_t* states) const;
+  // A motion's n (motion_segments of its length), computed when first asked: its square root
+  // and division lie on no path to a verdict the broad phase gives alone (no candidate: free
+  // without samples), and cost a short motion's check a third of its time there (Drone Tag).
+  struct LazySegments {
+    const Eigen::Vector3d& a;
+    const Eigen::Vector3d& b;
+    double resolution;
+    const char* who;
+    int n = -1;
+    int get();  // n, computed at the first call
+  };
+  // With `probe` (its n), each candidate is probed as found (see the .cc).
+  bool collect_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, LazySegments* probe,
+                       Candidates& out, std::uint64_t* states) const;
   // Whether one well-chosen sample of a -> b (n segments) hits obstacle i of a kind, whose
   // grown box the segment crosses over parameters [t0, t1] (see the .cc).
   bool probe_one(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int n, int kind,

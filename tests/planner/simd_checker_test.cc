@@ -522,6 +522,10 @@ TEST(SimdChecker, CountsStatesAndRejectsBadResolution) {
   // A resolution far too fine for the motion is refused, not looped over or overflowed.
   EXPECT_THROW(simd.motion_valid({1, 1, 1}, {19, 1, 1}, 1e-12), std::invalid_argument);
   EXPECT_THROW(ScalarChecker(s).motion_valid({1, 1, 1}, {19, 1, 1}, 1e-12), std::invalid_argument);
+  // Also where the broad phase alone decides (no obstacle near: the sample count is otherwise
+  // never computed), and a fine resolution within the limit (2^29 samples) is not refused.
+  EXPECT_THROW(empty.motion_valid({1, 1, 1}, {1, 10, 1}, 1e-12), std::invalid_argument);
+  EXPECT_TRUE(empty.motion_valid({1, 1, 1}, {1, 10, 1}, 9.0 / double(1 << 29)));
 }
 
 }  // namespace
