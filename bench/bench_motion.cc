@@ -8,7 +8,11 @@
 // iteration (RrtSettings::balance). All use the same configuration box, range (derived from the
 // scene) and collision resolution, and the same 2 s cap; every run's generators are seeded with
 // the run's seed before the clock starts (OMPL's too: SeededSampler). Times are the planning
-// thread's CPU time.
+// thread's CPU time. Each query and seed runs twice per pairing, in two passes over the
+// queries: first without a clock reading inside the plan (the totals), then with its phases
+// timed (search, simplification, macro: the phase columns), so no pairing's total carries the
+// phase readings (ours takes eight steady-clock readings, OMPL three); the two runs do the same
+// work (checked: the same path cost, else counted and reported at the end).
 // Then the checkers alone: single states and planner-like motions, SIMD (tree broad phase),
 // SIMD without the broad phase, and the scalar reference.
 //
@@ -68,7 +72,8 @@ double clock_overhead() {
   std::nth_element(v.begin(), v.begin() + 1000, v.end());
   return v[1000];
 }
-double g_clock = 0;  // clock_overhead() at the start
+double g_clock = 0;        // clock_overhead() at the start
+int g_unmatched_runs = 0;  // runs whose untimed twin planned otherwise (reported at the end)
 double wall_now() {
   return pm::now_seconds(pm::PhaseClock::Wall);
 }
@@ -136,7 +141,6 @@ struct Planners {
                      const pm::RrtSettings& rs) {
         planners.push_back(make(rs));
         workspaces.push_back(planners.back()->make_workspace());
-        workspaces.back()->clock = pm::PhaseClock::Wall;  // the phases (see cpu_now)
       };
       add(ours, ours_ws, alone);
       add(reference, reference_ws, ref);
@@ -154,10 +158,12 @@ struct Planners {
   }
 };
 
+// `phases`: the phases timed (their clock readings inside the total), else the total alone.
 Run run_ours(pm::MotionPlanner& p, pm::MotionPlanner::Workspace& ws, const Query& q,
-             std::uint64_t seed) {
+             std::uint64_t seed, bool phases) {
   pm::PlanResult r;
   planner::Rng rng(seed);
+  ws.clock = phases ? pm::PhaseClock::Wall : pm::PhaseClock::None;
   const double t0 = cpu_now();
   p.plan(q.start, q.goal, rng, kMacroSteps, ws, r);
   Run out;
@@ -173,7 +179,7 @@ Run run_ours(pm::MotionPlanner& p, pm::MotionPlanner::Workspace& ws, const Query
   return out;
 }
 
-Run run_ompl(OmplSetup& o, const Query& q, std::uint64_t seed) {
+Run run_ompl(OmplSetup& o, const Query& q, std::uint64_t seed, bool phases) {
   auto pdef = std::make_shared<ob::ProblemDefinition>(o.si);
   ob::ScopedState<> start(o.si->getStateSpace()), goal(o.si->getStateSpace());
   for (int k = 0; k < o.d; ++k) {
@@ -186,16 +192,16 @@ Run run_ompl(OmplSetup& o, const Query& q, std::uint64_t seed) {
   SeededSimplifier simplifier(o.si, std::uint32_t(seed) + 1);
   o.planner->setProblemDefinition(pdef);
   Run out;
-  const double t0 = cpu_now(), w0 = wall_now();
+  const double t0 = cpu_now(), w0 = phases ? wall_now() : 0;
   const ob::PlannerStatus status = o.planner->solve(ob::timedPlannerTerminationCondition(kCap));
-  const double w1 = wall_now();
+  const double w1 = phases ? wall_now() : 0;
   out.search = w1 - w0;
   out.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
   if (out.solved) {
     og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
     out.raw_cost = path.length();
     simplifier.reduceVertices(path, 32, 0, 1.0);
-    out.simplify = wall_now() - w1;
+    out.simplify = phases ? wall_now() - w1 : 0;
     out.cost = path.length();
   }
   out.total = cpu_now() - t0;
@@ -217,24 +223,45 @@ std::map<std::string, std::array<Stats, 2>> run_pairings(const ProblemSet& set,
       if (q.trivial == bool(kind)) qs.push_back(&q);
     if (qs.empty()) continue;
     const int reps = (g_min_runs + int(qs.size()) - 1) / int(qs.size());
-    int turn = 0;
-    for (int rep = 0; rep < reps; ++rep)
-      for (std::size_t i = 0; i < qs.size(); ++i, ++turn) {
-        const Query& q = *qs[i];
-        const std::uint64_t seed = 1000 + 7919 * std::uint64_t(rep) + i;
-        for (std::size_t j = 0; j < kPairings.size(); ++j) {
-          const std::string& name = kPairings[(j + std::size_t(turn)) % kPairings.size()];
-          if (!pairings.count(name)) continue;
-          Run r;
-          if (name == "ours") r = run_ours(*pl.ours[q.scene], *pl.ours_ws[q.scene], q, seed);
-          if (name == "reference")
-            r = run_ours(*pl.reference[q.scene], *pl.reference_ws[q.scene], q, seed);
-          if (name == "ours+balance") r = run_ours(*pl.bal[q.scene], *pl.bal_ws[q.scene], q, seed);
-          if (name == "ompl+simd") r = run_ompl(*pl.simd[q.scene], q, seed);
-          if (name == "ompl+fcl") r = run_ompl(*pl.fcl[q.scene], q, seed);
-          out[name][kind].runs.push_back(r);
+    // Each rep passes over the queries twice, the pairings' order rotating: untimed (the totals),
+    // then with the phases timed (their columns), so a pairing's two runs of a query have every
+    // other query between them. Twin runs back to back measured warm: caches, the allocator and
+    // the branch predictors trained by the same query, which no plan in use enjoys (OMPL's
+    // Drone Tag with pillars 8.4 µs cold, a second run 6.1 µs).
+    for (int rep = 0; rep < reps; ++rep) {
+      std::map<std::string, std::vector<Run>> bare;  // the untimed pass's runs, in order
+      for (int pass = 0; pass < 2; ++pass) {
+        const bool phases = pass == 1;
+        std::map<std::string, std::size_t> next;
+        for (std::size_t i = 0; i < qs.size(); ++i) {
+          const Query& q = *qs[i];
+          const std::uint64_t seed = 1000 + 7919 * std::uint64_t(rep) + i;
+          const std::size_t turn = std::size_t(rep) * qs.size() + i;
+          for (std::size_t j = 0; j < kPairings.size(); ++j) {
+            const std::string& name = kPairings[(j + turn) % kPairings.size()];
+            if (!pairings.count(name)) continue;
+            Run r;
+            if (name == "ours")
+              r = run_ours(*pl.ours[q.scene], *pl.ours_ws[q.scene], q, seed, phases);
+            if (name == "reference")
+              r = run_ours(*pl.reference[q.scene], *pl.reference_ws[q.scene], q, seed, phases);
+            if (name == "ours+balance")
+              r = run_ours(*pl.bal[q.scene], *pl.bal_ws[q.scene], q, seed, phases);
+            if (name == "ompl+simd") r = run_ompl(*pl.simd[q.scene], q, seed, phases);
+            if (name == "ompl+fcl") r = run_ompl(*pl.fcl[q.scene], q, seed, phases);
+            if (!phases) {
+              bare[name].push_back(r);
+              continue;
+            }
+            // The same seed plans the same path (a clock cap aside, far above these plans).
+            const Run& b = bare[name][next[name]++];
+            if (b.solved != r.solved || (r.solved && b.cost != r.cost)) ++g_unmatched_runs;
+            r.total = b.total;
+            out[name][kind].runs.push_back(r);
+          }
         }
       }
+    }
   }
   return out;
 }
@@ -524,8 +551,9 @@ int main(int argc, char** argv) {
 
   for (int kind = 0; kind < 2; ++kind) {
     std::printf(
-        "\n## %s queries: thread CPU time per plan, all runs (medians of solved runs for the "
-        "phases and costs)\n\n",
+        "\n## %s queries: thread CPU time per plan, all runs, each total from a run without "
+        "phase readings (medians of solved runs for the phases, timed in a twin run, and "
+        "costs)\n\n",
         kind ? "Trivial (straight-line)" : "Non-trivial");
     std::printf(
         "| problem | pairing | runs | solved | median | p95 | search | simplify | macro | "
@@ -608,6 +636,11 @@ int main(int argc, char** argv) {
           100 * c.grid_valid[0]);
     }
   }
+  if (g_unmatched_runs > 0)
+    std::printf(
+        "\n%d runs planned otherwise without their phase readings (their totals are the "
+        "untimed twin's)\n",
+        g_unmatched_runs);
   std::printf("\nload average at end: %s\n", loadavg().c_str());
   return 0;
 }
