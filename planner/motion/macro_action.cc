@@ -42,14 +42,15 @@ int progress_moves(Walker& w, std::span<const double> path, int stride, int offs
     const Vector3d target = waypoint(path, stride, offset, w.next, dims, fixed_z);
     const Vector3d diff = target - w.pos;
     int n = 0;
-    std::array<double, kMaxMoves> score{};
-    for (int axis = 0; axis < dims; ++axis) {
-      if (std::abs(diff[axis]) <= 0.5 * step) continue;
-      const Move m = make_move(axis, diff[axis] > 0 ? 1 : -1);
-      score[n] = sq_dist_point_segment(w.pos + move_delta(m, step), w.from, target);
-      out[n++] = m;
-    }
+    for (int axis = 0; axis < dims; ++axis)
+      if (std::abs(diff[axis]) > 0.5 * step) out[n++] = make_move(axis, diff[axis] > 0 ? 1 : -1);
     if (n > 0) {
+      // Ranked by the distance of where each leads from the segment (only when there is a
+      // choice: a division each).
+      std::array<double, kMaxMoves> score{};
+      if (n > 1)
+        for (int i = 0; i < n; ++i)
+          score[i] = sq_dist_point_segment(w.pos + move_delta(out[i], step), w.from, target);
       for (int i = 1; i < n; ++i)  // insertion sort of at most three moves
         for (int j = i; j > 0 && score[j] < score[j - 1]; --j) {
           std::swap(score[j], score[j - 1]);
