@@ -36,18 +36,25 @@ RegionSet::RegionSet(std::vector<const Region*> regions, bool planar)
 
 bool RegionSet::contains(const Eigen::Vector3d& p) const {
   const float x = float(p.x()), y = float(p.y()), z = float(p.z());
-  for (std::size_t j = 0; j < lo_[0].size(); j += kW) {
-    auto load = [&](const std::vector<float>& v) { return FLanes(&v[j], stdx::element_aligned); };
+  // The arrays' addresses read once, the index kept in a register (a lambda capturing it by
+  // reference kept it on the stack, and every vector's address was reloaded each round).
+  const float *lx = lo_[0].data(), *ly = lo_[1].data(), *lz = lo_[2].data();
+  const float *hx = hi_[0].data(), *hy = hi_[1].data(), *hz = hi_[2].data();
+  const std::size_t n = lo_[0].size();
+  const bool planar = planar_;
+  for (std::size_t j = 0; j < n; j += kW) {
+    constexpr auto kAligned = stdx::element_aligned;
     // Comparisons that hold, so a NaN coordinate is in no box. In the plane a point takes each
     // region's own height, which its box always holds.
-    auto in = load(lo_[0]) <= x && load(hi_[0]) >= x && load(lo_[1]) <= y && load(hi_[1]) >= y;
-    if (!planar_) in = in && load(lo_[2]) <= z && load(hi_[2]) >= z;
+    auto in = FLanes(lx + j, kAligned) <= x && FLanes(hx + j, kAligned) >= x &&
+              FLanes(ly + j, kAligned) <= y && FLanes(hy + j, kAligned) >= y;
+    if (!planar) in = in && FLanes(lz + j, kAligned) <= z && FLanes(hz + j, kAligned) >= z;
     if (stdx::none_of(in)) continue;
     for (int k = 0; k < kW; ++k) {
       if (!in[k]) continue;
       const Region& r = *regions_[j + std::size_t(k)];
       Eigen::Vector3d q = p;
-      if (planar_) q.z() = r.center.z();
+      if (planar) q.z() = r.center.z();
       if (r.contains(q)) return true;
     }
   }
