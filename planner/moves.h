@@ -22,9 +22,9 @@ inline constexpr int move_sign(Move m) {
 inline constexpr Move make_move(int axis, int sign) {
   return Move(2 * axis + (sign > 0 ? 0 : 1));
 }
-// Built from comparisons, not by a store at the move's axis into a zero vector: a vector read
-// back at once after such a store cannot be forwarded from it and waits for the store to
-// retire (a macro's walk spent a third of its move choice on that load). The same values.
+// Built from comparisons, not by a store at the move's axis into a zero vector: a vector load
+// right after such a store cannot take its data from it and waits until the store reaches the
+// cache (a macro's walk spent a third of its move choice on that load). The same values.
 inline Eigen::Vector3d move_delta(Move m, double step) {
   const int axis = move_axis(m);
   const double s = move_sign(m) * step;

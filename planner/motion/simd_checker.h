@@ -198,7 +198,7 @@ class SimdChecker {
                     const Candidates& cand, std::uint64_t* states) const;
   // A motion's n (motion_segments of its length), computed when first asked: its square root
   // and division lie on no path to a verdict the broad phase gives alone (no candidate: free
-  // without samples), and cost a short motion's check a third of its time there (Drone Tag).
+  // without samples), and held nearly half of motion_valid's own time (Drone Tag, Random3D).
   struct LazySegments {
     const Eigen::Vector3d& a;
     const Eigen::Vector3d& b;
