@@ -89,6 +89,7 @@ struct Run {
   bool solved = false;
   double total = 0, search = 0, simplify = 0, macro = 0;
   double iterations = 0, nodes = 0, raw_cost = 0, cost = 0;
+  double states = 0;  // states checked by the search and the simplification
 };
 
 double quantile(std::vector<double> v, double q) {
@@ -174,6 +175,7 @@ Run run_ours(pm::MotionPlanner& p, pm::MotionPlanner::Workspace& ws, const Query
   out.macro = r.macro_seconds;
   out.iterations = r.iterations;
   out.nodes = r.tree_nodes;
+  out.states = double(r.states_checked);
   out.raw_cost = r.raw_cost;
   out.cost = r.cost;
   return out;
@@ -192,6 +194,7 @@ Run run_ompl(OmplSetup& o, const Query& q, std::uint64_t seed, bool phases) {
   SeededSimplifier simplifier(o.si, std::uint32_t(seed) + 1);
   o.planner->setProblemDefinition(pdef);
   Run out;
+  *o.states = 0;
   const double t0 = cpu_now(), w0 = phases ? wall_now() : 0;
   const ob::PlannerStatus status = o.planner->solve(ob::timedPlannerTerminationCondition(kCap));
   const double w1 = phases ? wall_now() : 0;
@@ -208,6 +211,7 @@ Run run_ompl(OmplSetup& o, const Query& q, std::uint64_t seed, bool phases) {
   ob::PlannerData data(o.si);
   o.planner->getPlannerData(data);
   out.nodes = data.numVertices();
+  out.states = double(*o.states);
   out.iterations = std::nan("");
   return out;
 }
@@ -557,9 +561,10 @@ int main(int argc, char** argv) {
         kind ? "Trivial (straight-line)" : "Non-trivial");
     std::printf(
         "| problem | pairing | runs | solved | median | p95 | search | simplify | macro | "
-        "iterations | tree nodes | cost before | cost after | vs ours (median) | less the clock | "
-        "search + simplify "
-        "|\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+        "iterations | tree nodes | states checked | cost before | cost after | vs ours (median) | "
+        "less the clock | search + simplify "
+        "|\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+        "\n");
     for (const Done& d : done) {
       auto it = d.stats.find("ours");
       const double ours_med = it == d.stats.end() ? std::nan("") : it->second[kind].total_q(0.5);
@@ -573,13 +578,15 @@ int main(int argc, char** argv) {
         const bool ompl = p.rfind("ompl", 0) == 0;
         std::printf(
             "| %s | %s | %zu | %.0f %% | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s "
-            "|\n",
+            "| "
+            "%s |\n",
             d.name.c_str(), p.c_str(), st.runs.size(), st.solved(), us(med).c_str(),
             us(st.total_q(0.95)).c_str(), us(st.med([](const Run& r) { return r.search; })).c_str(),
             us(st.med([](const Run& r) { return r.simplify; })).c_str(),
             ompl ? "—" : us(st.med([](const Run& r) { return r.macro; })).c_str(),
             num(st.med([](const Run& r) { return r.iterations; })).c_str(),
             num(st.med([](const Run& r) { return r.nodes; })).c_str(),
+            num(st.med([](const Run& r) { return r.states; })).c_str(),
             num(st.med([](const Run& r) { return r.raw_cost; }), "%.1f").c_str(),
             num(st.med([](const Run& r) { return r.cost; }), "%.1f").c_str(),
             p == "ours" ? "1×" : (num(med / ours_med, "%.1f") + "×").c_str(),

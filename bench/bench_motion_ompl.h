@@ -54,9 +54,11 @@ inline Eigen::Vector3d centre(const double* q, int d, double z, int robot = 0) {
 
 class SimdMotionValidator : public ob::MotionValidator {
  public:
+  // `states`: where the checker counts the states it checks (as ours counts its own).
   SimdMotionValidator(const ob::SpaceInformationPtr& si,
-                      const ropras3::planner::motion::SimdChecker& c, int d, double resolution)
-      : ob::MotionValidator(si), c_(c), d_(d), res_(resolution) {}
+                      const ropras3::planner::motion::SimdChecker& c, int d, double resolution,
+                      std::uint64_t* states)
+      : ob::MotionValidator(si), c_(c), d_(d), res_(resolution), states_(states) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     const bool ok = check(values(s1), values(s2));
     (ok ? valid_ : invalid_)++;
@@ -77,13 +79,14 @@ class SimdMotionValidator : public ob::MotionValidator {
   bool check(const double* a, const double* b) const {
     if (d_ == 12)
       return c_.team_motion_valid(std::span<const double>(a, 12), std::span<const double>(b, 12),
-                                  res_);
+                                  res_, states_);
     const double z = c_.robot().fixed_z;
-    return c_.motion_valid(centre(a, d_, z), centre(b, d_, z), res_);
+    return c_.motion_valid(centre(a, d_, z), centre(b, d_, z), res_, states_);
   }
   const ropras3::planner::motion::SimdChecker& c_;
   int d_;
   double res_;
+  std::uint64_t* states_;
 };
 
 // The scene in FCL: obstacles in a dynamic AABB tree, a collision object per robot.
@@ -194,6 +197,9 @@ struct OmplSetup {
   std::unique_ptr<ropras3::planner::motion::SimdChecker> simd;
   std::unique_ptr<FclChecker> fcl;
   int d = 0;
+  // States checked since the run began (run_ompl zeroes it): one a state-validity call, and the
+  // SIMD checker's own count inside motions (whole lane rounds, as ours counts).
+  std::unique_ptr<std::uint64_t> states = std::make_unique<std::uint64_t>(0);
 
   OmplSetup(const Scene& scene, int dims, const ropras3::planner::motion::RrtSettings& rs,
             bool use_fcl)
@@ -216,7 +222,9 @@ struct OmplSetup {
       fcl = std::make_unique<FclChecker>(scene);
       const FclChecker* c = fcl.get();
       const int count = robot.count;
-      si->setStateValidityChecker([c, dd, z, count](const ob::State* st) {
+      std::uint64_t* n = states.get();
+      si->setStateValidityChecker([c, dd, z, count, n](const ob::State* st) {
+        ++*n;
         const double* v = values(st);
         return dd == 12 ? c->valid_team(v, count) : c->valid(centre(v, dd, z));
       });
@@ -224,12 +232,15 @@ struct OmplSetup {
     } else {
       simd = std::make_unique<ropras3::planner::motion::SimdChecker>(scene);
       const ropras3::planner::motion::SimdChecker* c = simd.get();
-      si->setStateValidityChecker([c, dd, z](const ob::State* st) {
+      std::uint64_t* n = states.get();
+      si->setStateValidityChecker([c, dd, z, n](const ob::State* st) {
+        ++*n;
         const double* v = values(st);
         return dd == 12 ? c->team_valid(std::span<const double>(v, 12))
                         : c->valid(centre(v, dd, z));
       });
-      si->setMotionValidator(std::make_shared<SimdMotionValidator>(si, *c, d, rs.resolution));
+      si->setMotionValidator(
+          std::make_shared<SimdMotionValidator>(si, *c, d, rs.resolution, states.get()));
     }
     si->setup();
     planner = std::make_shared<SeededRrtConnect>(si);
