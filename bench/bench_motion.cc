@@ -577,9 +577,8 @@ int main(int argc, char** argv) {
         const double med = st.total_q(0.5);
         const bool ompl = p.rfind("ompl", 0) == 0;
         std::printf(
-            "| %s | %s | %zu | %.0f %% | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s "
-            "| "
-            "%s |\n",
+            "| %s | %s | %zu | %.0f %% | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | "
+            "%s | %s |\n",
             d.name.c_str(), p.c_str(), st.runs.size(), st.solved(), us(med).c_str(),
             us(st.total_q(0.95)).c_str(), us(st.med([](const Run& r) { return r.search; })).c_str(),
             us(st.med([](const Run& r) { return r.simplify; })).c_str(),
