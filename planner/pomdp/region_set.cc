@@ -34,7 +34,7 @@ RegionSet::RegionSet(std::vector<const Region*> regions, bool planar)
   }
 }
 
-bool RegionSet::contains(const Eigen::Vector3d& p) const {
+bool RegionSet::scan(const Eigen::Vector3d& p) const {
   const float x = float(p.x()), y = float(p.y()), z = float(p.z());
   // The arrays' addresses read once, the index kept in a register (a lambda capturing it by
   // reference kept it on the stack, and every vector's address was reloaded each round).

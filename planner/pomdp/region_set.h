@@ -23,11 +23,13 @@ class RegionSet {
   // The regions must outlive the set.
   RegionSet(std::vector<const Region*> regions, bool planar);
 
-  bool contains(const Eigen::Vector3d& p) const;
+  // Inline for the empty set (Light-Dark's dangers, every step): no call, no scan.
+  bool contains(const Eigen::Vector3d& p) const { return !regions_.empty() && scan(p); }
   bool empty() const { return regions_.empty(); }
   const std::vector<const Region*>& regions() const { return regions_; }
 
  private:
+  bool scan(const Eigen::Vector3d& p) const;  // contains() of a set with regions
   using FLanes = std::experimental::native_simd<float>;
   static constexpr int kW = int(FLanes::size());
   std::vector<const Region*> regions_;
