@@ -7,7 +7,7 @@
 //   build/bin/bench_motion_nn --benchmark_counters_tabular=true
 //
 // Structures: ours (planner/motion/nearest.h: SIMD scans of float keys, a bucketed k-d tree
-// past 2,048 nodes in 2-D and 3-D), the logarithmic k-d forest it replaced
+// past 4,096 nodes in 2-D and 3-D), the logarithmic k-d forest it replaced
 // (bench_motion_kd_forest.h), nanoflann 1.4's dynamic k-d index (Debian's libnanoflann-dev;
 // the same logarithmic design, double keys) and a plain double brute-force scan.
 #include <benchmark/benchmark.h>

@@ -29,9 +29,11 @@ class NearestNeighbors {
   using FLanes = std::experimental::native_simd<float>;
   static constexpr int kW = int(FLanes::size());
   // Nodes from which 2-D and 3-D trees switch to the k-d tree (0: never); measured in
-  // bench_motion_nn (a linear scan of 2,048 float keys costs about what a k-d query does).
-  static constexpr int kTreeFrom = D <= 3 ? 2048 : 0;
-  static constexpr int kLeafBlocks = 8;  // a leaf holds up to kLeafBlocks * kW nodes
+  // bench_motion_nn (a linear scan of 4,096 float keys costs about what a k-d query does).
+  static constexpr int kTreeFrom = D <= 3 ? 4096 : 0;
+  static constexpr int kLeafBlocks = 8;
+  // Blocks from which a scan runs four chains of minima (bench_motion_nn, 2-D and 3-D).
+  static constexpr int kChainsFrom = 16;  // a leaf holds up to kLeafBlocks * kW nodes
   static constexpr int kLeafCap = kLeafBlocks * kW;
 
   // Sizes the storage for `capacity` nodes and clears.
@@ -137,23 +139,68 @@ class NearestNeighbors {
 
   static std::size_t blocks_for(int n) { return std::size_t((n + kW - 1) / kW); }
 
+  // One block's distances to q, kept in (best_d, best_b) where closer: per lane the least
+  // distance so far and the block that first held it.
+  [[gnu::always_inline]] static void scan_block(const float* keys, int b, const float* q,
+                                                FLanes& best_d, FLanes& best_b) {
+    namespace stdx = std::experimental;
+    const float* blk = keys + std::size_t(b) * D * kW;
+    FLanes d2(0.0f);
+    for (int k = 0; k < D; ++k) {
+      const FLanes diff = FLanes(blk + k * kW, stdx::vector_aligned) - q[k];
+      d2 += diff * diff;
+    }
+    const auto closer = d2 < best_d;
+    stdx::where(closer, best_d) = d2;
+    stdx::where(closer, best_b) = float(b);
+  }
+
+  // Merges the minima (d, b) into (best_d, best_b), ties to the earlier block.
+  [[gnu::always_inline]] static void merge(const FLanes& d, const FLanes& b, FLanes& best_d,
+                                           FLanes& best_b) {
+    namespace stdx = std::experimental;
+    const auto take = d < best_d || (d == best_d && b < best_b);
+    stdx::where(take, best_d) = d;
+    stdx::where(take, best_b) = b;
+  }
+
   // The nearest of n keys in blocks at `keys` (node ids `ids`, or the position when null).
+  // In 2-D and 3-D, from kChainsFrom blocks on, four running minima, one per block modulo 4,
+  // so that a block's compare-and-blend does not wait for the block before's (in one chain
+  // that wait was the scan's cost); merged at the end with ties to the earlier block, they
+  // answer what one running minimum over the blocks in order answers: per lane the first block
+  // holding the lane's minimum, then the first such lane. Fewer blocks, or more dimensions
+  // (whose sums, not the chain, bound the scan), take the one chain: the merges would cost more.
   static void scan(const float* keys, const int* ids, int n, const float* q, Best& best) {
     namespace stdx = std::experimental;
-    FLanes best_d(std::numeric_limits<float>::infinity());
-    FLanes best_b(0.0f);
+    const FLanes inf(std::numeric_limits<float>::infinity());
+    FLanes d0 = inf, d1 = inf, d2 = inf, d3 = inf;
+    FLanes b0(0.0f), b1(0.0f), b2(0.0f), b3(0.0f);
     const int blocks = int(blocks_for(n));
-    for (int b = 0; b < blocks; ++b) {
-      const float* blk = keys + std::size_t(b) * D * kW;
-      FLanes d2(0.0f);
-      for (int k = 0; k < D; ++k) {
-        const FLanes diff = FLanes(blk + k * kW, stdx::vector_aligned) - q[k];
-        d2 += diff * diff;
-      }
-      const auto closer = d2 < best_d;
-      stdx::where(closer, best_d) = d2;
-      stdx::where(closer, best_b) = float(b);
+    if (D > 3 || blocks < kChainsFrom) {
+      for (int b = 0; b < blocks; ++b) scan_block(keys, b, q, d0, b0);
+      keep(d0, b0, ids, best);
+      return;
     }
+    int b = 0;
+    for (; b + 4 <= blocks; b += 4) {
+      scan_block(keys, b, q, d0, b0);
+      scan_block(keys, b + 1, q, d1, b1);
+      scan_block(keys, b + 2, q, d2, b2);
+      scan_block(keys, b + 3, q, d3, b3);
+    }
+    if (b < blocks) scan_block(keys, b, q, d0, b0);
+    if (b + 1 < blocks) scan_block(keys, b + 1, q, d1, b1);
+    if (b + 2 < blocks) scan_block(keys, b + 2, q, d2, b2);
+    merge(d1, b1, d0, b0);
+    merge(d2, b2, d0, b0);
+    merge(d3, b3, d0, b0);
+    keep(d0, b0, ids, best);
+  }
+  // Keeps in best the first lane holding the least of best_d, if less than best's.
+  [[gnu::always_inline]] static void keep(const FLanes& best_d, const FLanes& best_b,
+                                          const int* ids, Best& best) {
+    namespace stdx = std::experimental;
     const float m = stdx::hmin(best_d);
     if (!(m < best.d2)) return;
     // The first lane holding the minimum, as a mask's lowest bit (not a lane-by-lane search).

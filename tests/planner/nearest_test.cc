@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -77,6 +78,63 @@ TEST(NearestNeighbors, MatchesBruteForce3) {
 TEST(NearestNeighbors, MatchesBruteForce12) {
   check_against_brute_force<12>(3, 3000, Layout::Uniform);
   check_against_brute_force<12>(13, 3000, Layout::Outward);
+}
+
+// The linear scan answers exactly what one running minimum over the blocks in order answers:
+// the least float distance (computed as the scan computes it), and among nodes at that
+// distance the one in the lowest lane, then the earliest block. The scan's four chains of
+// minima must merge to that same node; duplicates make ties frequent.
+template <int D>
+void check_ties_against_one_chain(std::uint64_t seed) {
+  using NN = NearestNeighbors<D>;
+  constexpr int kW = NN::kW;
+  const int points = std::min(NN::kTreeFrom > 0 ? NN::kTreeFrom : 1 << 30, 40 * kW + 5);
+  Rng rng(seed);
+  std::vector<double> pts(std::size_t(points) * D);
+  NN nn;
+  nn.reserve(points);
+  for (int i = 0; i < points; ++i) {
+    double* p = &pts[std::size_t(i) * D];
+    if (i >= 3 && rng.below(2) == 0) {  // a copy of an earlier node: ties
+      const double* from = &pts[std::size_t(rng.below(std::uint64_t(i))) * D];
+      for (int k = 0; k < D; ++k) p[k] = from[k];
+    } else {
+      for (int k = 0; k < D; ++k) p[k] = double(rng.below(4));  // a coarse grid: more ties
+    }
+    nn.insert(pts.data());
+    if (i % 3 != 0 && i + 1 != points) continue;
+    for (int q = 0; q < 4; ++q) {
+      float qf[D];
+      double query[D];
+      for (int k = 0; k < D; ++k) {
+        query[k] = double(rng.below(4)) + (q == 0 ? 0.0 : 0.5);
+        qf[k] = float(query[k]);
+      }
+      int want = -1;
+      float want_d2 = 0;
+      for (int j = 0; j <= i; ++j) {
+        float d2 = 0.0f;
+        for (int k = 0; k < D; ++k) {
+          const float diff = float(pts[std::size_t(j) * D + k]) - qf[k];
+          d2 += diff * diff;
+        }
+        const bool lower_lane =
+            want >= 0 && (j % kW < want % kW || (j % kW == want % kW && j / kW < want / kW));
+        if (want < 0 || d2 < want_d2 || (d2 == want_d2 && lower_lane)) {
+          want = j;
+          want_d2 = d2;
+        }
+      }
+      ASSERT_EQ(nn.nearest(pts.data(), query), want) << "D " << D << " after " << i + 1;
+    }
+  }
+  EXPECT_FALSE(nn.uses_tree());
+}
+
+TEST(NearestNeighbors, ScanBreaksTiesAsOneChainDoes) {
+  check_ties_against_one_chain<2>(21);
+  check_ties_against_one_chain<3>(22);
+  check_ties_against_one_chain<12>(23);
 }
 
 TEST(NearestNeighbors, ClearStartsOverAndSmallCapacities) {
