@@ -215,6 +215,58 @@ TEST(SimdChecker, EveryBroadPhaseAgreesOnACrowdedScene) {
   }
 }
 
+// Motions along one or two axes, with the other axes' extents zero, denormal in double,
+// denormal in float or merely tiny: the broad phase's slab test takes an axis whose float
+// inverse is not finite by its box alone, and every such motion gets the scalar checker's
+// verdict and the same first invalid sample, for the grid, the tree and no broad phase.
+TEST(SimdChecker, AxisParallelAndNearlyFlatMotionsAgree) {
+  using BP = SimdChecker::BroadPhase;
+  const double kTiny[] = {0.0, 4e-320, 1e-41, 3e-39, 1e-37, 1e-20};
+  for (const Space& sp : kSpaces) {
+    if (sp.count != 1) continue;
+    Rng rng(4000 + sp.dims * 10 + int(sp.shape));
+    const Scene scene = mixed_scene(rng, sp.shape, sp.dims, sp.count, 150);
+    const ScalarChecker scalar(scene);
+    const SimdChecker grid(scene), tree(scene, BP::Tree), none(scene, BP::None);
+    ASSERT_EQ(grid.broad_phase(), BP::Grid) << sp.name;
+    const SimdChecker* simd[] = {&grid, &tree, &none};
+    int mismatches = 0, valid_motions = 0, motions = 0;
+    for (int i = 0; i < 6000; ++i) {
+      const double res = rng.uniform(0.05, 0.5);
+      const Vector3d a = tricky_centre(rng, scene);
+      Vector3d b = a;
+      const int axis = int(rng.below(std::uint64_t(sp.dims)));
+      b[axis] += rng.uniform(-8, 8);
+      if (i % 2 == 1) {  // a second moving axis
+        const int other = (axis + 1) % sp.dims;
+        b[other] += rng.uniform(-8, 8);
+      }
+      for (int k = 0; k < sp.dims; ++k)
+        if (b[k] == a[k]) b[k] += (rng.bernoulli(0.5) ? 1 : -1) * kTiny[rng.below(6)];
+      if (sp.dims == 2) b.z() = a.z();
+      const bool ref = scalar.motion_valid(a, b, res);
+      std::array<int, 3> prefix;
+      std::array<bool, 3> got;
+      int n = 0;
+      for (int k = 0; k < 3; ++k) {
+        got[k] = simd[k]->motion_valid(a, b, res);
+        prefix[k] = simd[k]->valid_prefix(a, b, res, &n);
+      }
+      for (int k = 0; k < 3; ++k)
+        if ((got[k] != ref || prefix[k] != prefix[2] || (prefix[k] == n + 1) != ref) &&
+            ++mismatches <= 5)
+          ADD_FAILURE() << sp.name << ": motion " << a.transpose() << " -> " << b.transpose()
+                        << ", broad phase " << k << ", scalar " << ref << ", prefix " << prefix[k]
+                        << " against " << prefix[2];
+      valid_motions += ref;
+      ++motions;
+    }
+    EXPECT_EQ(mismatches, 0) << sp.name;
+    EXPECT_GT(valid_motions, motions / 100) << sp.name;
+    EXPECT_LT(valid_motions, motions * 99 / 100) << sp.name;
+  }
+}
+
 // valid_many takes kLanes states a round: all obstacles at once in small scenes, the broad
 // phase's obstacles of the round's box when its states are neighbours in a crowded scene, and
 // valid() state by state when they are spread. Every way gives the scalar checker's verdicts,
