@@ -31,9 +31,9 @@ class NearestNeighbors {
   // Nodes from which 2-D and 3-D trees switch to the k-d tree (0: never); measured in
   // bench_motion_nn (a linear scan of 4,096 float keys costs about what a k-d query does).
   static constexpr int kTreeFrom = D <= 3 ? 4096 : 0;
-  static constexpr int kLeafBlocks = 8;
+  static constexpr int kLeafBlocks = 8;  // a leaf holds up to kLeafBlocks * kW nodes
   // Blocks from which a scan runs four chains of minima (bench_motion_nn, 2-D and 3-D).
-  static constexpr int kChainsFrom = 16;  // a leaf holds up to kLeafBlocks * kW nodes
+  static constexpr int kChainsFrom = 16;
   static constexpr int kLeafCap = kLeafBlocks * kW;
 
   // Sizes the storage for `capacity` nodes and clears.
