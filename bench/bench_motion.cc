@@ -1,19 +1,19 @@
 // bench_motion: the motion core against OMPL, on the committed worlds and synthetic scenes
 // (bench_motion_problems.h), in three honest pairings run query by query, interleaved:
-//   ours        MotionPlanner (RRT-Connect alone: no lattice fallback, 2 s cap)
+//   ours        MotionPlanner (RRT-Connect alone, balanced trees: no lattice fallback, 2 s cap)
 //   ompl+simd   OMPL 1.5 RRTConnect with our SimdChecker as its state and motion validator
 //   ompl+fcl    OMPL 1.5 RRTConnect with FCL 0.7 and OMPL's discrete motion validator
 // plus "reference", our planner as the reference policy runs it (4000 iterations, then the move
-// lattice's path), and on request (--pairings) "ours+balance", ours growing the smaller tree each
-// iteration (RrtSettings::balance). All use the same configuration box, range (derived from the
-// scene) and collision resolution, and the same 2 s cap; every run's generators are seeded with
-// the run's seed before the clock starts (OMPL's too: SeededSampler). Times are the planning
-// thread's CPU time. Each query and seed runs twice per pairing, in two passes over the
-// queries: first without a clock reading inside the plan (the totals), then with its phases
-// timed (search, simplification, macro: the phase columns), so no pairing's total carries the
-// phase readings (ours takes eight steady-clock readings, OMPL three); the two runs do the same
-// work (checked: the same path cost, else counted and reported at the end).
-// Then the checkers alone: single states and planner-like motions, SIMD (tree broad phase),
+// lattice's path), and on request (--pairings) "ours+alternate", ours growing the two trees in
+// turn as OMPL's does (RrtSettings::balance off; ours grows the smaller tree). All use the same
+// configuration box, range (derived from the scene) and collision resolution, and the same 2 s cap;
+// every run's generators are seeded with the run's seed before the clock starts (OMPL's too:
+// SeededSampler). Times are the planning thread's CPU time. Each query and seed runs twice per
+// pairing, in two passes over the queries: first without a clock reading inside the plan (the
+// totals), then with its phases timed (search, simplification, macro: the phase columns), so no
+// pairing's total carries the phase readings (ours takes eight steady-clock readings, OMPL three);
+// the two runs do the same work (checked: the same path cost, else counted and reported at the
+// end). Then the checkers alone: single states and planner-like motions, SIMD (tree broad phase),
 // SIMD without the broad phase, and the scalar reference.
 //
 //   build/bin/bench_motion                       # everything: the tables of bench/README.md
@@ -120,12 +120,12 @@ struct Stats {
 };
 
 const std::vector<std::string> kPairings = {"ours", "ompl+simd", "ompl+fcl", "reference",
-                                            "ours+balance"};
+                                            "ours+alternate"};
 
 // The planners of one problem set, every pairing.
 struct Planners {
-  std::vector<std::unique_ptr<pm::MotionPlanner>> ours, reference, bal;
-  std::vector<std::unique_ptr<pm::MotionPlanner::Workspace>> ours_ws, reference_ws, bal_ws;
+  std::vector<std::unique_ptr<pm::MotionPlanner>> ours, reference, alt;
+  std::vector<std::unique_ptr<pm::MotionPlanner::Workspace>> ours_ws, reference_ws, alt_ws;
   std::vector<std::unique_ptr<OmplSetup>> simd, fcl;
 
   Planners(const ProblemSet& set, const std::set<std::string>& pairings) {
@@ -145,10 +145,10 @@ struct Planners {
       };
       add(ours, ours_ws, alone);
       add(reference, reference_ws, ref);
-      if (pairings.count("ours+balance")) {  // its planners (and move lattices) only when asked
-        pm::RrtSettings with_bal = alone;
-        with_bal.balance = true;
-        add(bal, bal_ws, with_bal);
+      if (pairings.count("ours+alternate")) {  // its planners (and move lattices) only when asked
+        pm::RrtSettings in_turn = alone;
+        in_turn.balance = false;
+        add(alt, alt_ws, in_turn);
       }
       const int d = ours.back()->dims();
       if (pairings.count("ompl+simd"))
@@ -249,8 +249,8 @@ std::map<std::string, std::array<Stats, 2>> run_pairings(const ProblemSet& set,
               r = run_ours(*pl.ours[q.scene], *pl.ours_ws[q.scene], q, seed, phases);
             if (name == "reference")
               r = run_ours(*pl.reference[q.scene], *pl.reference_ws[q.scene], q, seed, phases);
-            if (name == "ours+balance")
-              r = run_ours(*pl.bal[q.scene], *pl.bal_ws[q.scene], q, seed, phases);
+            if (name == "ours+alternate")
+              r = run_ours(*pl.alt[q.scene], *pl.alt_ws[q.scene], q, seed, phases);
             if (name == "ompl+simd") r = run_ompl(*pl.simd[q.scene], q, seed, phases);
             if (name == "ompl+fcl") r = run_ompl(*pl.fcl[q.scene], q, seed, phases);
             if (!phases) {
@@ -456,7 +456,7 @@ std::string num(double v, const char* f = "%.0f") {
 int main(int argc, char** argv) {
   using namespace bench;
   std::vector<std::string> filters;
-  // Every pairing but ours+balance, which is asked for by name.
+  // Every pairing but ours+alternate, which is asked for by name.
   std::set<std::string> pairings(kPairings.begin(), kPairings.end() - 1);
   bool checks = true;
   std::string world_dir = ropras3::sim::world::source_tree() + "/worlds";

@@ -27,11 +27,13 @@ struct RrtSettings {
   // range / 8 out). Measured slower on the maze (more iterations), so off by default: only whole
   // steps are added, as in OMPL's RRTConnect.
   bool extend_to_collision = false;
-  // Each iteration grows the smaller tree towards the sample (VAMP's balanced RRT-Connect)
-  // instead of the two trees in turn (Kuffner and LaValle's, and OMPL's). Its queries measured
-  // faster on the Figure 1(b) maze and Random3D, but closed loop at 0.1 s no better
-  // (bench/README.md), so off by default.
-  bool balance = false;
+  // Each iteration grows the smaller tree towards the sample (VAMP's RRT-Connect, the paper's
+  // reference planner, has it on) instead of the two trees in turn (Kuffner and LaValle's, and
+  // OMPL's; false). Its queries measured 0.6x the time on the Figure 1(b) maze and 0.8-0.9x on
+  // Random3D (1.1x on the corridor maze); in the closed loop, at the paper's 1 s a plan on
+  // Random3D #1-#4 and the Figure 1(b) maze and at fixed simulation budgets, no difference shown
+  // (bench/README.md).
+  bool balance = true;
   int max_nodes = 0;  // node capacity per tree; 0: 4 x max_iterations + 64, at most 100000
   // One robot (2-D or 3-D): a query whose start and goal lie in different components of the
   // move lattice fails at once (Unreachable), and one RRT-Connect gives up on (a cap) takes

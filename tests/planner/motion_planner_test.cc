@@ -93,14 +93,16 @@ TEST(MotionPlanner, MazePathsAndMacroActionsAreValid) {
   }
 }
 
-// RrtSettings::balance (grow the smaller tree) searches differently and still gives valid
-// paths and macro actions, the same for the same seed.
+// RrtSettings::balance (grow the smaller tree, the default) searches differently from the trees
+// in turn and gives valid paths and macro actions, the same for the same seed.
 TEST(MotionPlanner, BalancedTreesGiveValidPathsAndSearchDifferently) {
   int differ = 0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     const Problem p = maze_problem(seed);
     RrtSettings settings;
     settings.max_seconds = 0;
+    EXPECT_TRUE(settings.balance);
+    settings.balance = false;
     auto plain = MotionPlanner::create(p.scene, settings);
     settings.balance = true;
     auto balanced = MotionPlanner::create(p.scene, settings);

@@ -53,15 +53,15 @@ TEST(RrtSettings, ReferenceSettingsAreDerivedUnlessTheWorldSaysOtherwise) {
   EXPECT_EQ(r.range, 0);  // derived when the planner resolves it
   EXPECT_TRUE(r.lattice_fallback);
   EXPECT_FALSE(r.extend_to_collision);
-  EXPECT_FALSE(r.balance);
+  EXPECT_TRUE(r.balance);
   s.params.extra["rrt_range"] = 4;
   s.params.extra["rrt_extend"] = 1;
-  s.params.extra["rrt_balance"] = 1;
+  s.params.extra["rrt_balance"] = 0;
   s.params.extra["rrt_max_iterations"] = 30000;
   r = reference_settings(s);
   EXPECT_EQ(r.range, 4);
   EXPECT_TRUE(r.extend_to_collision);
-  EXPECT_TRUE(r.balance);
+  EXPECT_FALSE(r.balance);
   EXPECT_EQ(r.max_iterations, 30000);
   s.params.extra["rrt_max_iterations"] = 0.5;
   try {

@@ -138,8 +138,12 @@ TEST(ClosedLoop, LightDarkRopRas3) {
 // danger zones, one timeout); paired with the 13/20 above, 4 won only with the probes, 7
 // only without (exact McNemar p 0.55). 14 minutes
 // of wall time on one core beside another run.
+// Re-set 2026-12-25 for balanced trees, now the default (motion::RrtSettings::balance: each
+// RRT-Connect iteration grows the smaller tree, as VAMP's does; bench/README.md): 11/20,
+// 116.38, 436 steps (seven danger zones, two timeouts); paired with the 10/20 above, 6 won only
+// with balanced trees, 5 only without (exact McNemar p 1.0).
 TEST(ClosedLoop, Maze2dCorridorsRopRas3) {
-  run_gate({"maze2d_corridors", 20, 200, 1000, 2026, 10, 2.32 - 0.05});
+  run_gate({"maze2d_corridors", 20, 200, 1000, 2026, 11, 116.38 - 0.05});
 }
 
 // Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded), on the Figure 1(b) maze
@@ -168,8 +172,14 @@ TEST(ClosedLoop, Maze2dCorridorsRopRas3) {
 // counted as one visit; planner/README.md): 10/10, 761.21, 388 steps
 // (against the 8/10 above, two timeouts). At the paper's 1 s: 30 of 30 against 28 (the
 // README's rows).
+// Re-set 2026-12-25 for balanced trees, now the default (motion::RrtSettings::balance: each
+// RRT-Connect iteration grows the smaller tree, as VAMP's does; bench/README.md): 8/10,
+// 598.86, 411 steps (two timeouts). Over 100 episodes of seed 3031 at the same 200
+// simulations: 84 against 82 (11 won only with balanced trees, 9 only without, exact McNemar
+// p 0.82); these 10 are among 30 of seed 2026, 25 against 27 (3 and 5, p 0.73); at the paper's
+// 1 s, 28 of 30 both.
 TEST(ClosedLoop, Maze2dFigure1bRopRas3) {
-  run_gate({"maze2d", 10, 200, 1000, 2026, 10, 761.21 - 0.05});
+  run_gate({"maze2d", 10, 200, 1000, 2026, 8, 598.86 - 0.05});
 }
 
 // Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded), with the planner-fidelity
@@ -202,8 +212,12 @@ TEST(ClosedLoop, Maze2dFigure1bRopRas3) {
 // counted as one visit; planner/README.md): 16/20, 488.64, 314 steps (three
 // danger zones, one timeout); paired with the 17/20 above, 2 won only with the probes, 3 only
 // without (p 1.0). Under a minute on one core.
+// Re-set 2026-12-25 for balanced trees, now the default (motion::RrtSettings::balance: each
+// RRT-Connect iteration grows the smaller tree, as VAMP's does; bench/README.md): 18/20,
+// 647.82, 322 steps (one danger zone, one timeout); paired with the 16/20 above, 2 won only with
+// balanced trees, none only without (exact McNemar p 0.5).
 TEST(ClosedLoop, Random3d1RopRas3) {
-  run_gate({"random3d_1", 20, 100, 1000, 1, 16, 488.64 - 0.05});
+  run_gate({"random3d_1", 20, 100, 1000, 1, 18, 647.82 - 0.05});
 }
 
 // Measured 2026-12-17 on the 2-core AMD EPYC dev machine (loaded): Drone Tag replans when a
