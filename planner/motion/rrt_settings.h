@@ -54,10 +54,9 @@ double free_space_scale(const Scene& scene, double resolution);
 
 // The reference policy's settings for a scene: no clock cap (an iteration cap instead, so a
 // seed replans alike on a busy machine), kReferenceIterations iterations, the derived range,
-// the lattice fallback; a world's optional <custom> entries rrt_max_iterations, rrt_range (m),
-// rrt_extend (1: a blocked extension keeps its free part) and rrt_balance (1: grow the smaller
-// tree) override them. Throws
-// std::invalid_argument naming an entry out of range.
+// balanced trees, the lattice fallback; a world's optional <custom> entries rrt_max_iterations,
+// rrt_range (m), rrt_extend (1: a blocked extension keeps its free part) and rrt_balance (0: the
+// two trees in turn) override them. Throws std::invalid_argument naming an entry out of range.
 RrtSettings reference_settings(const Scene& scene);
 
 }  // namespace ropras3::planner::motion
