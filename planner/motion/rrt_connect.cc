@@ -61,15 +61,29 @@ bool ConfigChecker<D>::valid(const double* q) const {
 }
 
 template <int D>
-bool ConfigChecker<D>::motion_valid(const double* a, const double* b, std::uint64_t* states) const {
+bool ConfigChecker<D>::motion_valid(const double* a, const double* b, std::uint64_t* states,
+                                    SimdChecker::Witness* blocked) const {
   if constexpr (D == 2)
     return checker_->motion_valid({a[0], a[1], fixed_z_}, {b[0], b[1], fixed_z_}, resolution_,
-                                  states);
+                                  states, blocked);
   else if constexpr (D == 3)
-    return checker_->motion_valid({a[0], a[1], a[2]}, {b[0], b[1], b[2]}, resolution_, states);
+    return checker_->motion_valid({a[0], a[1], a[2]}, {b[0], b[1], b[2]}, resolution_, states,
+                                  blocked);
   else
     return checker_->team_motion_valid(std::span<const double>(a, D), std::span<const double>(b, D),
                                        resolution_, states);
+}
+
+template <int D>
+bool ConfigChecker<D>::witness_blocks(const double* a, const double* b,
+                                      const SimdChecker::Witness& w, std::uint64_t* states) const {
+  if constexpr (D == 2)
+    return checker_->witness_blocks({a[0], a[1], fixed_z_}, {b[0], b[1], fixed_z_}, resolution_, w,
+                                    states);
+  else if constexpr (D == 3)
+    return checker_->witness_blocks({a[0], a[1], a[2]}, {b[0], b[1], b[2]}, resolution_, w, states);
+  else
+    return false;
 }
 
 template <int D>
@@ -91,6 +105,7 @@ RrtConnect<D>::Workspace::Workspace(int cap) : capacity(cap) {
   for (Tree& t : trees) {
     t.pts.resize(std::size_t(cap) * D);
     t.parent.resize(cap);
+    t.witness.resize(cap);
     t.nn.reserve(cap);
   }
   path.resize(std::size_t(2 * cap) * D);
@@ -106,6 +121,7 @@ int RrtConnect<D>::add(Tree& t, const double* q, int parent) const {
   const int id = t.size++;
   std::copy(q, q + D, t.pts.data() + std::size_t(id) * D);
   t.parent[id] = parent;
+  t.witness[id] = {};
   t.nn.insert(t.pts.data());
   return id;
 }
@@ -123,7 +139,9 @@ bool RrtConnect<D>::grow(Tree& t, const double* target, int from, int& added, st
   blocked = false;
   if (t.size >= settings_.max_nodes) return false;
   if (!settings_.extend_to_collision) {
-    if (!checker_.motion_valid(f, q, &states)) return false;
+    SimdChecker::Witness& w = t.witness[std::size_t(from)];
+    if (checker_.witness_blocks(f, q, w, &states) || !checker_.motion_valid(f, q, &states, &w))
+      return false;
     added = add(t, q, from);
     return true;
   }
@@ -181,10 +199,17 @@ void RrtConnect<D>::shortcut(Workspace& ws, Rng& rng, std::uint64_t& states) con
     ws.path_size -= j - i - 1;
     blocked.fill(0);
   };
+  // The obstacle that blocked the last shortcut: a path bent round an obstacle has most of its
+  // shortcuts blocked by that one (tried first: its verdict is motion_valid's).
+  SimdChecker::Witness last;
   auto free_shortcut = [&](int i, int j) {
     const bool memo = j < kMemo;
     if (memo && (blocked[std::size_t(i)] >> j & 1)) return false;
-    if (checker_.motion_valid(p + std::size_t(i) * D, p + std::size_t(j) * D, &states)) return true;
+    const double* a = p + std::size_t(i) * D;
+    const double* b = p + std::size_t(j) * D;
+    if (!checker_.witness_blocks(a, b, last, &states) &&
+        checker_.motion_valid(a, b, &states, &last))
+      return true;
     if (memo) blocked[std::size_t(i)] |= std::uint64_t(1) << j;
     return false;
   };

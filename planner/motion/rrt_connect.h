@@ -49,7 +49,11 @@ class ConfigChecker {
   ConfigChecker(const SimdChecker& checker, double resolution)
       : checker_(&checker), resolution_(resolution), fixed_z_(checker.robot().fixed_z) {}
   bool valid(const double* q) const;
-  bool motion_valid(const double* a, const double* b, std::uint64_t* states) const;
+  bool motion_valid(const double* a, const double* b, std::uint64_t* states,
+                    SimdChecker::Witness* blocked = nullptr) const;
+  // SimdChecker::witness_blocks for configurations (always false for teams).
+  bool witness_blocks(const double* a, const double* b, const SimdChecker::Witness& w,
+                      std::uint64_t* states) const;
   // SimdChecker::valid_prefix for configurations.
   int valid_prefix(const double* a, const double* b, int* segments, std::uint64_t* states) const;
   double resolution() const { return resolution_; }
@@ -76,6 +80,9 @@ class RrtConnect {
   struct Tree {
     std::vector<double> pts;  // node i at pts[i * D]
     std::vector<int> parent;
+    // The obstacle that last blocked an extension from node i: tried first on the next one
+    // (a node hemmed in by an obstacle is blocked by it again and again; Random3D).
+    std::vector<SimdChecker::Witness> witness;
     NearestNeighbors<D> nn;
     int size = 0;
   };

@@ -698,8 +698,10 @@ bool SimdChecker::collect_segment(const Vector3d& a, const Vector3d& b, LazySegm
   // on the path from a motion to its first hit.
   auto keep = [&](int kind, std::uint32_t i, int slot) {
     if (probe && probe_one(a, b, probe->get(), kind, i, double(last_t0[slot]),
-                           double(last_t1[slot]), states))
+                           double(last_t1[slot]), states)) {
+      if (probe->hit) *probe->hit = {kind, i};
       return Take::Stop;
+    }
     return Take::Keep;
   };
   // The cells of the segment's box, grown by more than a sample point's rounding can leave it.
@@ -1175,13 +1177,37 @@ bool SimdChecker::probe_one(const Vector3d& a, const Vector3d& b, int n, int kin
   }
 }
 
+bool SimdChecker::witness_blocks(const Vector3d& a, const Vector3d& b, double resolution,
+                                 const Witness& w, std::uint64_t* states) const {
+  if (w.kind < 0 || !finite3(a) || !finite3(b)) return false;
+  // The segment's parameters inside the obstacle's grown box (a slab test in double): they only
+  // choose the sample probed, whose verdict is the kernel's, so their rounding changes no answer.
+  const Vector3d& lo = cull_[std::size_t(w.kind)].lo[w.index];
+  const Vector3d& hi = cull_[std::size_t(w.kind)].hi[w.index];
+  double t0 = 0, t1 = 1;
+  for (int i = 0; i < 3; ++i) {
+    const double d = b[i] - a[i];
+    if (d == 0) {
+      if (!(a[i] >= lo[i] && a[i] <= hi[i])) return false;
+      continue;
+    }
+    const double ta = (lo[i] - a[i]) / d, tb = (hi[i] - a[i]) / d;
+    t0 = std::max(t0, std::min(ta, tb));
+    t1 = std::min(t1, std::max(ta, tb));
+  }
+  if (!(t0 <= t1)) return false;
+  return probe_one(a, b, motion_segments((b - a).norm(), resolution, "motion_valid"), w.kind,
+                   w.index, t0, t1, states);
+}
+
 bool SimdChecker::motion_valid(const Vector3d& a, const Vector3d& b, double resolution,
-                               std::uint64_t* states) const {
+                               std::uint64_t* states, Witness* blocked) const {
   if (!(resolution > 0))
     throw std::invalid_argument(
         fmt::format("motion_valid: resolution = {} must be > 0", resolution));
   if (!finite3(a) || !finite3(b) || !in_bounds(a) || !in_bounds(b)) return false;
   LazySegments n{a, b, resolution, "motion_valid"};
+  n.hit = blocked;
   // A motion of more than 2^30 samples is refused at once, as when n came first: only a motion
   // this long in resolutions may be one (the bound is 2^60 squared samples, less a margin far
   // above rounding), so only these compute n before the broad phase.

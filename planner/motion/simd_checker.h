@@ -56,13 +56,26 @@ class SimdChecker {
   // a round's box when at most kBatchPerState per state of the round.
   static constexpr std::size_t kBatchAll = 64;
   static constexpr int kBatchPerState = 2;
+  // An obstacle that blocked a motion (the one motion_valid's probe hit; kind < 0: none), for
+  // a caller to try first on its next motions from nearby (the planner keeps one a tree node).
+  struct Witness {
+    int kind = -1;
+    std::uint32_t index = 0;
+  };
   // The straight motion a -> b at the scalar checker's sample points (ends included), checked
   // kLanes points at a time: the lanes start spread along the edge and step back together, so
   // a collision anywhere on the edge is usually found in the first rounds. Adds the number of
   // states checked to *states when given. Throws std::invalid_argument if resolution <= 0 (or
   // so small that the motion would need more than 2^30 samples); a non-finite end is invalid.
+  // With `blocked`, the obstacle is recorded there when a probe finds the motion invalid (else
+  // *blocked is left as it was).
   bool motion_valid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double resolution,
-                    std::uint64_t* states = nullptr) const;
+                    std::uint64_t* states = nullptr, Witness* blocked = nullptr) const;
+  // Whether the witness's obstacle surely blocks a -> b: one of motion_valid's sample points
+  // (the one nearest the middle of the segment's stretch through the obstacle's grown box)
+  // overlaps it, by the exact kernel, so motion_valid would say invalid. False says nothing.
+  bool witness_blocks(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double resolution,
+                      const Witness& w, std::uint64_t* states = nullptr) const;
   // Whether every robot centre in the box [lo, hi] (a 2-D robot's z ignored) is surely valid:
   // inside the bounds by more than rounding, and no obstacle's grown box meets the box grown by
   // that rounding. Then every motion between two points of the box is valid at any resolution.
@@ -205,7 +218,8 @@ class SimdChecker {
     double resolution;
     const char* who;
     int n = -1;
-    int get();  // n, computed at the first call
+    Witness* hit = nullptr;  // where a probe's hit is recorded, when asked
+    int get();               // n, computed at the first call
   };
   // With `probe` (its n), each candidate is probed as found (see the .cc).
   bool collect_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, LazySegments* probe,

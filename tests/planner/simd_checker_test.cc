@@ -490,6 +490,48 @@ TEST(SimdChecker, AClearBoxHoldsOnlyValidCentres) {
   }
 }
 
+// A witness (the obstacle a probe found blocking a motion) blocks a motion only where the
+// scalar checker finds it invalid, in every space with a single robot, also when tried on
+// other motions than the one that found it (as the planner tries a node's witness on that
+// node's next extensions); motion_valid records the obstacle it was blocked by, which then
+// blocks that motion again; no witness blocks nothing.
+TEST(SimdChecker, AWitnessBlocksOnlyInvalidMotions) {
+  for (const Space& sp : kSpaces) {
+    if (sp.count != 1) continue;
+    Rng rng(4400 + sp.dims * 10 + int(sp.shape));
+    const Scene scene = mixed_scene(rng, sp.shape, sp.dims, 1, 120);
+    const ScalarChecker scalar(scene);
+    const SimdChecker simd(scene);
+    SimdChecker::Witness w;
+    int recorded = 0, reused = 0, wrong = 0;
+    constexpr int kMotions = 40000;
+    for (int i = 0; i < kMotions; ++i) {
+      const Vector3d a = tricky_centre(rng, scene);
+      Vector3d b = a + rng.uniform(0, 3) * testing::unit_vector(rng);
+      if (sp.dims == 2) b.z() = a.z();
+      const double res = rng.uniform(0.05, 0.5);
+      const bool ref = scalar.motion_valid(a, b, res);
+      EXPECT_FALSE(simd.witness_blocks(a, b, res, SimdChecker::Witness{}));
+      if (simd.witness_blocks(a, b, res, w)) {  // the last motion's witness, on this one
+        ++reused;
+        if (ref) ++wrong;
+      }
+      SimdChecker::Witness found;
+      const bool got = simd.motion_valid(a, b, res, nullptr, &found);
+      EXPECT_EQ(got, ref) << sp.name << ": motion " << i;
+      if (found.kind < 0) continue;
+      ++recorded;
+      EXPECT_FALSE(got) << sp.name << ": motion " << i << " recorded a witness and is valid";
+      EXPECT_TRUE(simd.witness_blocks(a, b, res, found)) << sp.name << ": motion " << i;
+      w = found;
+    }
+    EXPECT_EQ(wrong, 0) << sp.name;
+    // Both uses are common, or the test would prove little.
+    EXPECT_GT(recorded, kMotions / 10) << sp.name;
+    EXPECT_GT(reused, kMotions / 100) << sp.name;
+  }
+}
+
 // chain_valid_prefix counts the valid motions of a chain up to the first invalid one, each
 // verdict motion_valid's, with every broad phase, for chains of short and long steps that start
 // on and beside obstacles and leave the bounds now and then.
