@@ -1,9 +1,10 @@
 // RrtConnect<D>: bidirectional RRT (Kuffner & LaValle's RRT-Connect) in a ConfigSpace<D>,
 // with SIMD nearest neighbours (nearest.h), goal bias and random shortcutting of the found path.
 // An extension from a node first tries the obstacle that last blocked one from it (its witness:
-// one exact probe, SimdChecker::witness_blocks), which changes the time, never a verdict. Seeded (same Rng state, same path when the iteration cap binds before the time cap) and
-// allocation-free once a Workspace is sized: trees, k-d links, the path and its scratch are all
-// preallocated. The planner is const; concurrent calls need one Workspace each.
+// one exact probe, SimdChecker::witness_blocks), which changes the time, never a verdict. Seeded
+// (same Rng state, same path when the iteration cap binds before the time cap) and allocation-free
+// once a Workspace is sized: trees, k-d links, the path and its scratch are all preallocated. The
+// planner is const; concurrent calls need one Workspace each.
 #pragma once
 
 #include <cstdint>
