@@ -1179,7 +1179,8 @@ bool SimdChecker::probe_one(const Vector3d& a, const Vector3d& b, int n, int kin
 
 bool SimdChecker::witness_blocks(const Vector3d& a, const Vector3d& b, double resolution,
                                  const Witness& w, std::uint64_t* states) const {
-  if (w.kind < 0 || !finite3(a) || !finite3(b)) return false;
+  if (w.kind < 0 || w.kind >= kKinds || w.index >= kind_size(w.kind) || !finite3(a) || !finite3(b))
+    return false;  // no witness, or one of another checker's obstacles
   // The segment's parameters inside the obstacle's grown box (a slab test in double): they only
   // choose the sample probed, whose verdict is the kernel's, so their rounding changes no answer.
   const Vector3d& lo = cull_[std::size_t(w.kind)].lo[w.index];

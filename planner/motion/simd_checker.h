@@ -73,7 +73,8 @@ class SimdChecker {
                     std::uint64_t* states = nullptr, Witness* blocked = nullptr) const;
   // Whether the witness's obstacle surely blocks a -> b: one of motion_valid's sample points
   // (the one nearest the middle of the segment's stretch through the obstacle's grown box)
-  // overlaps it, by the exact kernel, so motion_valid would say invalid. False says nothing.
+  // overlaps it, by the exact kernel, so motion_valid would say invalid. False says nothing (and
+  // is the answer for a witness this checker has no such obstacle for).
   bool witness_blocks(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double resolution,
                       const Witness& w, std::uint64_t* states = nullptr) const;
   // Whether every robot centre in the box [lo, hi] (a 2-D robot's z ignored) is surely valid:

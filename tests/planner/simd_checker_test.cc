@@ -494,7 +494,7 @@ TEST(SimdChecker, AClearBoxHoldsOnlyValidCentres) {
 // scalar checker finds it invalid, in every space with a single robot, also when tried on
 // other motions than the one that found it (as the planner tries a node's witness on that
 // node's next extensions); motion_valid records the obstacle it was blocked by, which then
-// blocks that motion again; no witness blocks nothing.
+// blocks that motion again; no witness, or one naming no obstacle of this checker, blocks nothing.
 TEST(SimdChecker, AWitnessBlocksOnlyInvalidMotions) {
   for (const Space& sp : kSpaces) {
     if (sp.count != 1) continue;
@@ -512,6 +512,9 @@ TEST(SimdChecker, AWitnessBlocksOnlyInvalidMotions) {
       const double res = rng.uniform(0.05, 0.5);
       const bool ref = scalar.motion_valid(a, b, res);
       EXPECT_FALSE(simd.witness_blocks(a, b, res, SimdChecker::Witness{}));
+      // Another checker's obstacles (out of this one's range) block nothing either.
+      EXPECT_FALSE(simd.witness_blocks(a, b, res, SimdChecker::Witness{0, 1u << 20}));
+      EXPECT_FALSE(simd.witness_blocks(a, b, res, SimdChecker::Witness{SimdChecker::kKinds, 0}));
       if (simd.witness_blocks(a, b, res, w)) {  // the last motion's witness, on this one
         ++reused;
         if (ref) ++wrong;
