@@ -1,7 +1,8 @@
 // RrtConnect<D>: bidirectional RRT (Kuffner & LaValle's RRT-Connect) in a ConfigSpace<D>,
 // with SIMD nearest neighbours (nearest.h), goal bias and random shortcutting of the found path.
-// An extension from a node first tries the obstacle that last blocked one from it (its witness:
-// one exact probe, SimdChecker::witness_blocks), which changes the time, never a verdict. Seeded
+// An extension from a node first tries the two obstacles that last blocked one from it (its
+// witnesses: an exact probe each, SimdChecker::motion_valid_recent), which changes the time,
+// never a verdict. Seeded
 // (same Rng state, same path when the iteration cap binds before the time cap) and allocation-free
 // once a Workspace is sized: trees, k-d links, the path and its scratch are all preallocated. The
 // planner is const; concurrent calls need one Workspace each.
@@ -53,9 +54,9 @@ class ConfigChecker {
   bool valid(const double* q) const;
   bool motion_valid(const double* a, const double* b, std::uint64_t* states,
                     SimdChecker::Witness* blocked = nullptr) const;
-  // SimdChecker::witness_blocks for configurations (always false for teams).
-  bool witness_blocks(const double* a, const double* b, const SimdChecker::Witness& w,
-                      std::uint64_t* states) const;
+  // SimdChecker::motion_valid_recent for configurations (teams: motion_valid, `recent` unused).
+  bool motion_valid_recent(const double* a, const double* b, SimdChecker::Recent& recent,
+                           std::uint64_t* states) const;
   // SimdChecker::valid_prefix for configurations.
   int valid_prefix(const double* a, const double* b, int* segments, std::uint64_t* states) const;
   double resolution() const { return resolution_; }
@@ -82,9 +83,9 @@ class RrtConnect {
   struct Tree {
     std::vector<double> pts;  // node i at pts[i * D]
     std::vector<int> parent;
-    // The obstacle that last blocked an extension from node i: tried first on the next one
-    // (a node hemmed in by an obstacle is blocked by it again and again; Random3D).
-    std::vector<SimdChecker::Witness> witness;
+    // The obstacles that last blocked extensions from node i, the latest first: tried first on
+    // the next one (a node hemmed in by obstacles is blocked by them again and again; Random3D).
+    std::vector<SimdChecker::Recent> witness;
     NearestNeighbors<D> nn;
     int size = 0;
   };

@@ -1179,10 +1179,19 @@ bool SimdChecker::probe_one(const Vector3d& a, const Vector3d& b, int n, int kin
 
 bool SimdChecker::witness_blocks(const Vector3d& a, const Vector3d& b, double resolution,
                                  const Witness& w, std::uint64_t* states) const {
-  if (w.kind < 0 || w.kind >= kKinds || w.index >= kind_size(w.kind) || !finite3(a) || !finite3(b))
+  if (!finite3(a) || !finite3(b)) return false;
+  LazySegments n{a, b, resolution, "motion_valid"};
+  return witness_hits(a, b, n, w, states);
+}
+
+bool SimdChecker::witness_hits(const Vector3d& a, const Vector3d& b, LazySegments& n,
+                               const Witness& w, std::uint64_t* states) const {
+  if (w.kind < 0 || w.kind >= kKinds || w.index >= kind_size(w.kind))
     return false;  // no witness, or one of another checker's obstacles
-  // The segment's parameters inside the obstacle's grown box (a slab test in double): they only
-  // choose the sample probed, whose verdict is the kernel's, so their rounding changes no answer.
+  // The segment's parameters inside the obstacle's grown box (a slab test in double, with one
+  // division an axis): they only choose the sample probed, whose verdict is the kernel's, so
+  // their rounding changes no answer. (t0 and t1 stay finite: a NaN of 0 * inf loses every
+  // max and min below, as their second argument.)
   const Vector3d& lo = cull_[std::size_t(w.kind)].lo[w.index];
   const Vector3d& hi = cull_[std::size_t(w.kind)].hi[w.index];
   double t0 = 0, t1 = 1;
@@ -1192,13 +1201,13 @@ bool SimdChecker::witness_blocks(const Vector3d& a, const Vector3d& b, double re
       if (!(a[i] >= lo[i] && a[i] <= hi[i])) return false;
       continue;
     }
-    const double ta = (lo[i] - a[i]) / d, tb = (hi[i] - a[i]) / d;
+    const double inv = 1 / d;
+    const double ta = (lo[i] - a[i]) * inv, tb = (hi[i] - a[i]) * inv;
     t0 = std::max(t0, std::min(ta, tb));
     t1 = std::min(t1, std::max(ta, tb));
   }
   if (!(t0 <= t1)) return false;
-  return probe_one(a, b, motion_segments((b - a).norm(), resolution, "motion_valid"), w.kind,
-                   w.index, t0, t1, states);
+  return probe_one(a, b, n.get(), w.kind, w.index, t0, t1, states);
 }
 
 bool SimdChecker::motion_valid(const Vector3d& a, const Vector3d& b, double resolution,
@@ -1209,10 +1218,41 @@ bool SimdChecker::motion_valid(const Vector3d& a, const Vector3d& b, double reso
   if (!finite3(a) || !finite3(b) || !in_bounds(a) || !in_bounds(b)) return false;
   LazySegments n{a, b, resolution, "motion_valid"};
   n.hit = blocked;
+  return motion_valid_checked(a, b, n, states);
+}
+
+bool SimdChecker::motion_valid_recent(const Vector3d& a, const Vector3d& b, double resolution,
+                                      Recent& recent, std::uint64_t* states) const {
+  if (!(resolution > 0))
+    throw std::invalid_argument(
+        fmt::format("motion_valid: resolution = {} must be > 0", resolution));
+  if (!finite3(a) || !finite3(b)) return false;
+  LazySegments n{a, b, resolution, "motion_valid"};
+  // Before the bounds: a witness's hit is an invalid sample wherever the ends lie.
+  for (int k = 0; k < kRecent; ++k)
+    if (witness_hits(a, b, n, recent[std::size_t(k)], states)) {
+      std::rotate(recent.begin(), recent.begin() + k, recent.begin() + k + 1);
+      return false;
+    }
+  if (!in_bounds(a) || !in_bounds(b)) return false;
+  Witness hit;
+  n.hit = &hit;
+  if (motion_valid_checked(a, b, n, states)) return true;
+  if (hit.kind >= 0) {  // first, the others after it in their order (the last one dropped)
+    auto same = [&](const Witness& w) { return w.kind == hit.kind && w.index == hit.index; };
+    auto at = std::find_if(recent.begin(), recent.end() - 1, same);
+    std::move_backward(recent.begin(), at, at + 1);
+    recent[0] = hit;
+  }
+  return false;
+}
+
+bool SimdChecker::motion_valid_checked(const Vector3d& a, const Vector3d& b, LazySegments& n,
+                                       std::uint64_t* states) const {
   // A motion of more than 2^30 samples is refused at once, as when n came first: only a motion
   // this long in resolutions may be one (the bound is 2^60 squared samples, less a margin far
   // above rounding), so only these compute n before the broad phase.
-  if (!((b - a).squaredNorm() < 0x1p60 * (1 - 1e-6) * (resolution * resolution))) n.get();
+  if (!((b - a).squaredNorm() < 0x1p60 * (1 - 1e-6) * (n.resolution * n.resolution))) n.get();
   Candidates cand;
   if (collect_segment(a, b, &n, cand, states)) return false;  // a probe hit
   if (free_without_samples(a, b, cand)) return true;

@@ -535,6 +535,54 @@ TEST(SimdChecker, AWitnessBlocksOnlyInvalidMotions) {
   }
 }
 
+// motion_valid_recent gives motion_valid's verdict whatever its witnesses, and keeps them in
+// the order of their last use: a slot that blocks moves first, and an obstacle a probe hit is
+// put first, the others after it.
+TEST(SimdChecker, RecentWitnessesKeepTheVerdictAndTheirOrder) {
+  for (const Space& sp : kSpaces) {
+    if (sp.count != 1) continue;
+    Rng rng(4500 + sp.dims * 10 + int(sp.shape));
+    const Scene scene = mixed_scene(rng, sp.shape, sp.dims, 1, 120);
+    const ScalarChecker scalar(scene);
+    const SimdChecker simd(scene);
+    static_assert(SimdChecker::kRecent == 2);
+    SimdChecker::Recent recent;
+    auto same = [](const SimdChecker::Witness& x, const SimdChecker::Witness& y) {
+      return x.kind == y.kind && x.index == y.index;
+    };
+    int first = 0, second = 0, probed = 0;
+    constexpr int kMotions = 40000;
+    Vector3d a = tricky_centre(rng, scene);
+    for (int i = 0; i < kMotions; ++i) {
+      if (i % 8 == 0) a = tricky_centre(rng, scene);  // runs of motions from one start
+      Vector3d b = a + rng.uniform(0, 3) * testing::unit_vector(rng);
+      if (sp.dims == 2) b.z() = a.z();
+      const double res = rng.uniform(0.05, 0.5);
+      const SimdChecker::Recent before = recent;
+      const bool by0 = simd.witness_blocks(a, b, res, before[0]);
+      const bool by1 = simd.witness_blocks(a, b, res, before[1]);
+      const bool got = simd.motion_valid_recent(a, b, res, recent);
+      ASSERT_EQ(got, scalar.motion_valid(a, b, res)) << sp.name << ": motion " << i;
+      if (by0) {
+        ++first;
+        EXPECT_TRUE(same(recent[0], before[0]) && same(recent[1], before[1])) << i;
+      } else if (by1) {
+        ++second;
+        EXPECT_TRUE(same(recent[0], before[1]) && same(recent[1], before[0])) << i;
+      } else if (!same(recent[0], before[0])) {
+        ++probed;
+        EXPECT_FALSE(got) << sp.name << ": motion " << i << " recorded a witness and is valid";
+        EXPECT_TRUE(simd.witness_blocks(a, b, res, recent[0])) << sp.name << ": motion " << i;
+        EXPECT_TRUE(same(recent[1], before[0])) << sp.name << ": motion " << i;
+      }
+    }
+    // Each way is common, or the test would prove little.
+    EXPECT_GT(first, kMotions / 100) << sp.name;
+    EXPECT_GT(second, kMotions / 1000) << sp.name;
+    EXPECT_GT(probed, kMotions / 20) << sp.name;
+  }
+}
+
 // chain_valid_prefix counts the valid motions of a chain up to the first invalid one, each
 // verdict motion_valid's, with every broad phase, for chains of short and long steps that start
 // on and beside obstacles and leave the bounds now and then.
