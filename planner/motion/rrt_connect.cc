@@ -75,8 +75,20 @@ bool ConfigChecker<D>::motion_valid(const double* a, const double* b, std::uint6
 }
 
 template <int D>
+bool ConfigChecker<D>::witness_blocks(const double* a, const double* b,
+                                      const SimdChecker::Witness& w, std::uint64_t* states) const {
+  if constexpr (D == 2)
+    return checker_->witness_blocks({a[0], a[1], fixed_z_}, {b[0], b[1], fixed_z_}, resolution_, w,
+                                    states);
+  else if constexpr (D == 3)
+    return checker_->witness_blocks({a[0], a[1], a[2]}, {b[0], b[1], b[2]}, resolution_, w, states);
+  else
+    return false;
+}
+
+template <int D>
 bool ConfigChecker<D>::motion_valid_recent(const double* a, const double* b,
-                                           SimdChecker::Recent& recent,
+                                           std::span<SimdChecker::Witness> recent,
                                            std::uint64_t* states) const {
   if constexpr (D == 2)
     return checker_->motion_valid_recent({a[0], a[1], fixed_z_}, {b[0], b[1], fixed_z_},
@@ -201,13 +213,15 @@ void RrtConnect<D>::shortcut(Workspace& ws, Rng& rng, std::uint64_t& states) con
   };
   // The obstacle that blocked the last shortcut: a path bent round an obstacle has most of its
   // shortcuts blocked by that one (tried first: its verdict is motion_valid's).
-  SimdChecker::Recent last;
+  SimdChecker::Witness last;
   auto free_shortcut = [&](int i, int j) {
     const bool memo = j < kMemo;
     if (memo && (blocked[std::size_t(i)] >> j & 1)) return false;
     const double* a = p + std::size_t(i) * D;
     const double* b = p + std::size_t(j) * D;
-    if (checker_.motion_valid_recent(a, b, last, &states)) return true;
+    if (!checker_.witness_blocks(a, b, last, &states) &&
+        checker_.motion_valid(a, b, &states, &last))
+      return true;
     if (memo) blocked[std::size_t(i)] |= std::uint64_t(1) << j;
     return false;
   };

@@ -8,6 +8,7 @@
 // planner is const; concurrent calls need one Workspace each.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -54,8 +55,11 @@ class ConfigChecker {
   bool valid(const double* q) const;
   bool motion_valid(const double* a, const double* b, std::uint64_t* states,
                     SimdChecker::Witness* blocked = nullptr) const;
+  // SimdChecker::witness_blocks for configurations (always false for teams).
+  bool witness_blocks(const double* a, const double* b, const SimdChecker::Witness& w,
+                      std::uint64_t* states) const;
   // SimdChecker::motion_valid_recent for configurations (teams: motion_valid, `recent` unused).
-  bool motion_valid_recent(const double* a, const double* b, SimdChecker::Recent& recent,
+  bool motion_valid_recent(const double* a, const double* b, std::span<SimdChecker::Witness> recent,
                            std::uint64_t* states) const;
   // SimdChecker::valid_prefix for configurations.
   int valid_prefix(const double* a, const double* b, int* segments, std::uint64_t* states) const;
@@ -85,7 +89,10 @@ class RrtConnect {
     std::vector<int> parent;
     // The obstacles that last blocked extensions from node i, the latest first: tried first on
     // the next one (a node hemmed in by obstacles is blocked by them again and again; Random3D).
-    std::vector<SimdChecker::Recent> witness;
+    // Two: on Random3D #3 a quarter of the extensions a node's one witness missed were blocked
+    // by another obstacle; a second one cut the p95 there by 4 % (bench/README.md).
+    static constexpr int kWitnesses = 2;
+    std::vector<std::array<SimdChecker::Witness, kWitnesses>> witness;
     NearestNeighbors<D> nn;
     int size = 0;
   };

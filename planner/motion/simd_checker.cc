@@ -1184,8 +1184,11 @@ bool SimdChecker::witness_blocks(const Vector3d& a, const Vector3d& b, double re
   return witness_hits(a, b, n, w, states);
 }
 
-bool SimdChecker::witness_hits(const Vector3d& a, const Vector3d& b, LazySegments& n,
-                               const Witness& w, std::uint64_t* states) const {
+// (This and motion_valid_checked are inlined into their callers: as calls, bench_motion's maze
+// plans measured 4-5 % slower than with the one witness before them.)
+[[gnu::always_inline]] inline bool SimdChecker::witness_hits(const Vector3d& a, const Vector3d& b,
+                                                             LazySegments& n, const Witness& w,
+                                                             std::uint64_t* states) const {
   if (w.kind < 0 || w.kind >= kKinds || w.index >= kind_size(w.kind))
     return false;  // no witness, or one of another checker's obstacles
   // The segment's parameters inside the obstacle's grown box (a slab test in double, with one
@@ -1222,15 +1225,15 @@ bool SimdChecker::motion_valid(const Vector3d& a, const Vector3d& b, double reso
 }
 
 bool SimdChecker::motion_valid_recent(const Vector3d& a, const Vector3d& b, double resolution,
-                                      Recent& recent, std::uint64_t* states) const {
+                                      std::span<Witness> recent, std::uint64_t* states) const {
   if (!(resolution > 0))
     throw std::invalid_argument(
         fmt::format("motion_valid: resolution = {} must be > 0", resolution));
   if (!finite3(a) || !finite3(b)) return false;
   LazySegments n{a, b, resolution, "motion_valid"};
   // Before the bounds: a witness's hit is an invalid sample wherever the ends lie.
-  for (int k = 0; k < kRecent; ++k)
-    if (witness_hits(a, b, n, recent[std::size_t(k)], states)) {
+  for (std::size_t k = 0; k < recent.size(); ++k)
+    if (witness_hits(a, b, n, recent[k], states)) {
       std::rotate(recent.begin(), recent.begin() + k, recent.begin() + k + 1);
       return false;
     }
@@ -1238,7 +1241,7 @@ bool SimdChecker::motion_valid_recent(const Vector3d& a, const Vector3d& b, doub
   Witness hit;
   n.hit = &hit;
   if (motion_valid_checked(a, b, n, states)) return true;
-  if (hit.kind >= 0) {  // first, the others after it in their order (the last one dropped)
+  if (hit.kind >= 0 && !recent.empty()) {  // first, the others after it (the last dropped)
     auto same = [&](const Witness& w) { return w.kind == hit.kind && w.index == hit.index; };
     auto at = std::find_if(recent.begin(), recent.end() - 1, same);
     std::move_backward(recent.begin(), at, at + 1);
@@ -1247,8 +1250,10 @@ bool SimdChecker::motion_valid_recent(const Vector3d& a, const Vector3d& b, doub
   return false;
 }
 
-bool SimdChecker::motion_valid_checked(const Vector3d& a, const Vector3d& b, LazySegments& n,
-                                       std::uint64_t* states) const {
+[[gnu::always_inline]] inline bool SimdChecker::motion_valid_checked(const Vector3d& a,
+                                                                     const Vector3d& b,
+                                                                     LazySegments& n,
+                                                                     std::uint64_t* states) const {
   // A motion of more than 2^30 samples is refused at once, as when n came first: only a motion
   // this long in resolutions may be one (the bound is 2^60 squared samples, less a margin far
   // above rounding), so only these compute n before the broad phase.

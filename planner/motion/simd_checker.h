@@ -77,16 +77,12 @@ class SimdChecker {
   // is the answer for a witness this checker has no such obstacle for).
   bool witness_blocks(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double resolution,
                       const Witness& w, std::uint64_t* states = nullptr) const;
-  // A tree node's recent witnesses, the one that last blocked first (kind < 0: an empty slot).
-  // Two: on Random3D #3 a quarter of the motions a node's witness missed were blocked by
-  // another obstacle, often the one before (bench/README.md).
-  static constexpr int kRecent = 2;
-  using Recent = std::array<Witness, kRecent>;
-  // motion_valid with the obstacles of `recent` tried first (witness_blocks each, the motion's
-  // sample count computed once for all); a probe's hit by another obstacle is put first, and a
-  // slot that blocks moves first. The verdict is motion_valid's.
+  // motion_valid with the obstacles of `recent` tried first, in order (witness_blocks each, the
+  // motion's sample count computed once for all; kind < 0: an empty slot). `recent` is kept in
+  // the order of last use: a witness that blocks moves first, and an obstacle a probe hit is
+  // put first, the others after it (the last dropped). The verdict is motion_valid's.
   bool motion_valid_recent(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double resolution,
-                           Recent& recent, std::uint64_t* states = nullptr) const;
+                           std::span<Witness> recent, std::uint64_t* states = nullptr) const;
   // Whether every robot centre in the box [lo, hi] (a 2-D robot's z ignored) is surely valid:
   // inside the bounds by more than rounding, and no obstacle's grown box meets the box grown by
   // that rounding. Then every motion between two points of the box is valid at any resolution.

@@ -545,8 +545,7 @@ TEST(SimdChecker, RecentWitnessesKeepTheVerdictAndTheirOrder) {
     const Scene scene = mixed_scene(rng, sp.shape, sp.dims, 1, 120);
     const ScalarChecker scalar(scene);
     const SimdChecker simd(scene);
-    static_assert(SimdChecker::kRecent == 2);
-    SimdChecker::Recent recent;
+    std::array<SimdChecker::Witness, 2> recent;
     auto same = [](const SimdChecker::Witness& x, const SimdChecker::Witness& y) {
       return x.kind == y.kind && x.index == y.index;
     };
@@ -558,7 +557,7 @@ TEST(SimdChecker, RecentWitnessesKeepTheVerdictAndTheirOrder) {
       Vector3d b = a + rng.uniform(0, 3) * testing::unit_vector(rng);
       if (sp.dims == 2) b.z() = a.z();
       const double res = rng.uniform(0.05, 0.5);
-      const SimdChecker::Recent before = recent;
+      const std::array<SimdChecker::Witness, 2> before = recent;
       const bool by0 = simd.witness_blocks(a, b, res, before[0]);
       const bool by1 = simd.witness_blocks(a, b, res, before[1]);
       const bool got = simd.motion_valid_recent(a, b, res, recent);
