@@ -47,8 +47,11 @@ namespace {
 constexpr double kCap = 2.0;  // seconds per plan, every pairing
 constexpr int kHard = 120;    // non-trivial queries kept per problem
 constexpr int kEasy = 40;     // trivial (straight-line) queries kept per problem
-int g_min_runs = 100;       // runs per problem and kind (queries repeat with new seeds); --min-runs
-constexpr int kSims = 150;  // simulations of the recording plans
+// Runs per problem and kind (queries repeat with new seeds); --min-runs. A thousand: at 120 (one
+// seed a query) OMPL's Random3D #4 median was 51-53 µs, at 1,080 41 µs (2026-12-25), its
+// distribution wide enough (p95 six times the median) that one seed a query misjudged a ratio.
+int g_min_runs = 1000;
+constexpr int kSims = 150;       // simulations of the recording plans
 constexpr int kMacroSteps = 10;  // the POMDP's macro-action length
 constexpr int kChecks = 4000;    // states and motions per checker measurement
 constexpr int kBatchReps = 50;   // passes over them in one batch measurement (short otherwise)
@@ -118,6 +121,29 @@ struct Stats {
     return runs.empty() ? 0 : 100.0 * n / double(runs.size());
   }
 };
+
+// A 95 % interval of the ratio of two pairings' median totals (other / ours), by the bootstrap:
+// runs i of both are the same query with the same seed, so they are drawn in pairs, 1,000
+// resamples with a fixed seed. Empty when the runs do not pair up.
+std::string median_ratio_interval(const Stats& other, const Stats& ours) {
+  const std::size_t n = ours.runs.size();
+  if (n == 0 || other.runs.size() != n) return "—";
+  constexpr int kResamples = 1000;
+  planner::Rng rng(20261225);
+  std::vector<double> ratios, a(n), b(n);
+  ratios.reserve(kResamples);
+  for (int r = 0; r < kResamples; ++r) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = rng.below(n);
+      a[k] = other.runs[i].total;
+      b[k] = ours.runs[i].total;
+    }
+    ratios.push_back(quantile(a, 0.5) / quantile(b, 0.5));
+  }
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.2f–%.2f×", quantile(ratios, 0.025), quantile(ratios, 0.975));
+  return buf;
+}
 
 const std::vector<std::string> kPairings = {"ours", "ompl+simd", "ompl+fcl", "reference",
                                             "ours+alternate"};
@@ -557,14 +583,14 @@ int main(int argc, char** argv) {
     std::printf(
         "\n## %s queries: thread CPU time per plan, all runs, each total from a run without "
         "phase readings (medians of solved runs for the phases, timed in a twin run, and "
-        "costs)\n\n",
+        "costs; the interval: of the median ratio, a bootstrap of the runs in pairs)\n\n",
         kind ? "Trivial (straight-line)" : "Non-trivial");
     std::printf(
         "| problem | pairing | runs | solved | median | p95 | search | simplify | macro | "
         "iterations | tree nodes | states checked | cost before | cost after | vs ours (median) | "
-        "less the clock | search + simplify "
+        "95 %% interval | less the clock | search + simplify "
         "|\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
-        "\n");
+        "---:|\n");
     for (const Done& d : done) {
       auto it = d.stats.find("ours");
       const double ours_med = it == d.stats.end() ? std::nan("") : it->second[kind].total_q(0.5);
@@ -578,7 +604,7 @@ int main(int argc, char** argv) {
         const bool ompl = p.rfind("ompl", 0) == 0;
         std::printf(
             "| %s | %s | %zu | %.0f %% | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | "
-            "%s | %s |\n",
+            "%s | %s | %s |\n",
             d.name.c_str(), p.c_str(), st.runs.size(), st.solved(), us(med).c_str(),
             us(st.total_q(0.95)).c_str(), us(st.med([](const Run& r) { return r.search; })).c_str(),
             us(st.med([](const Run& r) { return r.simplify; })).c_str(),
@@ -589,6 +615,9 @@ int main(int argc, char** argv) {
             num(st.med([](const Run& r) { return r.raw_cost; }), "%.1f").c_str(),
             num(st.med([](const Run& r) { return r.cost; }), "%.1f").c_str(),
             p == "ours" ? "1×" : (num(med / ours_med, "%.1f") + "×").c_str(),
+            p == "ours" || it == d.stats.end()
+                ? "—"
+                : median_ratio_interval(st, it->second[kind]).c_str(),
             p == "ours" ? "1×"
                         : (num((med - g_clock) / (ours_med - g_clock), "%.1f") + "×").c_str(),
             p == "ours" ? "1×" : (num(st.med(phases) / ours_phases, "%.1f") + "×").c_str());
