@@ -2,10 +2,9 @@
 // with SIMD nearest neighbours (nearest.h), goal bias and random shortcutting of the found path.
 // An extension from a node first tries the two obstacles that last blocked one from it (its
 // witnesses: an exact probe each, SimdChecker::motion_valid_recent), which changes the time,
-// never a verdict. Seeded
-// (same Rng state, same path when the iteration cap binds before the time cap) and allocation-free
-// once a Workspace is sized: trees, k-d links, the path and its scratch are all preallocated. The
-// planner is const; concurrent calls need one Workspace each.
+// never a verdict. Seeded (same Rng state, same path when the iteration cap binds before the time
+// cap) and allocation-free once a Workspace is sized: trees, k-d links, the path and its scratch
+// are all preallocated. The planner is const; concurrent calls need one Workspace each.
 #pragma once
 
 #include <array>
@@ -90,7 +89,7 @@ class RrtConnect {
     // The obstacles that last blocked extensions from node i, the latest first: tried first on
     // the next one (a node hemmed in by obstacles is blocked by them again and again; Random3D).
     // Two: on Random3D #3 a quarter of the extensions a node's one witness missed were blocked
-    // by another obstacle; a second one cut the p95 there by 4 % (bench/README.md).
+    // by another obstacle; a second one lowered Random3D's p95 by a few per cent (bench/README.md).
     static constexpr int kWitnesses = 2;
     std::vector<std::array<SimdChecker::Witness, kWitnesses>> witness;
     NearestNeighbors<D> nn;
