@@ -49,7 +49,8 @@ constexpr int kHard = 120;    // non-trivial queries kept per problem
 constexpr int kEasy = 40;     // trivial (straight-line) queries kept per problem
 // Runs per problem and kind (queries repeat with new seeds); --min-runs. A thousand: at 120 (one
 // seed a query) OMPL's Random3D #4 median was 51-53 µs, at 1,080 41 µs (2026-12-25), its
-// distribution wide enough (p95 six times the median) that one seed a query misjudged a ratio.
+// distribution wide enough (p95 about seven times the median) that one seed a query misjudged a
+// ratio.
 int g_min_runs = 1000;
 constexpr int kSims = 150;       // simulations of the recording plans
 constexpr int kMacroSteps = 10;  // the POMDP's macro-action length
@@ -124,7 +125,7 @@ struct Stats {
 
 // A 95 % interval of the ratio of two pairings' median totals (other / ours), by the bootstrap:
 // runs i of both are the same query with the same seed, so they are drawn in pairs, 1,000
-// resamples with a fixed seed. Empty when the runs do not pair up.
+// resamples with a fixed seed. "—" when the runs do not pair up.
 std::string median_ratio_interval(const Stats& other, const Stats& ours) {
   const std::size_t n = ours.runs.size();
   if (n == 0 || other.runs.size() != n) return "—";
