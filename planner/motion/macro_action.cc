@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "planner/motion/geometry.h"
+#include "planner/motion/kernels.h"
 
 namespace ropras3::planner::motion {
 
@@ -34,10 +35,18 @@ Vector3d waypoint(std::span<const double> path, int stride, int offset, int i, i
   return {w[0], w[1], dims == 2 ? fixed_z : w[2]};
 }
 
+// How much of the moves' order a caller uses: none (it only advances the walker past reached
+// waypoints), the best move (a walk that takes first choices: the unchecked walk and the first
+// pass), or the whole order (a walk that tries the next move when one is blocked).
+enum class Rank { None, First, All };
+
 // The moves that bring the walker closer to its waypoint along an axis, best first (nearest
-// the segment it follows); advances past waypoints already reached. Returns how many.
-int progress_moves(Walker& w, std::span<const double> path, int stride, int offset, int count,
-                   int dims, double fixed_z, double step, std::array<Move, kMaxMoves>& out) {
+// the segment it follows) and, with Rank::All, the rest in that order; advances past waypoints
+// already reached. Returns how many. Flattened: GCC kept the scoring kernel a call, and inlined
+// it measured 590 -> 555 ns a Drone Tag macro (bench/README.md, 2026-12-25 evening).
+[[gnu::flatten]] int progress_moves(Walker& w, std::span<const double> path, int stride, int offset,
+                                    int count, int dims, double fixed_z, double step, Rank rank,
+                                    std::array<Move, kMaxMoves>& out) {
   while (!w.done) {
     const Vector3d target = waypoint(path, stride, offset, w.next, dims, fixed_z);
     const Vector3d diff = target - w.pos;
@@ -45,12 +54,24 @@ int progress_moves(Walker& w, std::span<const double> path, int stride, int offs
     for (int axis = 0; axis < dims; ++axis)
       if (std::abs(diff[axis]) > 0.5 * step) out[n++] = make_move(axis, diff[axis] > 0 ? 1 : -1);
     if (n > 0) {
-      // Ranked by the distance of where each leads from the segment (only when there is a
-      // choice: a division each).
+      // Ranked by the distance of where each leads from the segment, only when there is a
+      // choice and the caller uses it. The kernel is called inline: the same arithmetic as
+      // geometry.h's sq_dist_point_segment, so the same scores.
+      if (n == 1 || rank == Rank::None) return n;
       std::array<double, kMaxMoves> score{};
-      if (n > 1)
-        for (int i = 0; i < n; ++i)
-          score[i] = sq_dist_point_segment(w.pos + move_delta(out[i], step), w.from, target);
+      for (int i = 0; i < n; ++i) {
+        const Vector3d p = w.pos + move_delta(out[i], step);
+        score[i] =
+            kernel::sq_dist_point_segment(kernel::P3<double>{p.x(), p.y(), p.z()}, w.from, target);
+      }
+      if (rank == Rank::First) {
+        // The first of the lowest scores, the move the stable sort below puts first: a walk
+        // that takes first choices never reads the rest of the order.
+        int best = 0;
+        for (int i = 1; i < n; ++i) best = score[i] < score[best] ? i : best;
+        std::swap(out[0], out[best]);
+        return n;
+      }
       for (int i = 1; i < n; ++i)  // insertion sort of at most three moves
         for (int j = i; j > 0 && score[j] < score[j - 1]; --j) {
           std::swap(score[j], score[j - 1]);
@@ -107,30 +128,44 @@ Fashioned fashion_macro(const SimdChecker& checker, std::span<const double> path
   // kReserveSteps steps; longer walks are checked step by step.)
   if (batched && !clear && o.max_steps > 0 && o.max_steps <= kReserveSteps && !w.done) {
     std::array<Vector3d, kReserveSteps + 1> points;
-    std::array<Walker, kReserveSteps + 1> after;  // the walker after each step of the pass
+    // The walker after each step of the pass: its position (points), the waypoint it heads for
+    // and whether it is done; the segment's start is the waypoint before (Walker::from). Not
+    // whole Walkers: building 65 of them took a Drone Tag macro from 491 to 571 ns.
+    std::array<int, kReserveSteps + 1> next_after;
+    std::array<bool, kReserveSteps + 1> done_after;
     std::array<Move, kReserveSteps> first;
     Walker trial = w;
     points[0] = trial.pos;
-    after[0] = trial;
+    next_after[0] = trial.next;
+    done_after[0] = trial.done;
     int steps = 0;
     while (steps < o.max_steps) {
-      if (progress_moves(trial, path, dims, 0, count, dims, z, o.step_size, moves) == 0) break;
+      if (progress_moves(trial, path, dims, 0, count, dims, z, o.step_size, Rank::First, moves) ==
+          0)
+        break;
       first[std::size_t(steps)] = moves[0];
       trial.pos = trial.pos + move_delta(moves[0], o.step_size);
       ++steps;
       points[std::size_t(steps)] = trial.pos;
-      after[std::size_t(steps)] = trial;
+      next_after[std::size_t(steps)] = trial.next;
+      done_after[std::size_t(steps)] = trial.done;
     }
     const int free =
         checker.chain_valid_prefix(std::span(points.data(), std::size_t(steps) + 1), o.resolution);
     f.action.moves.insert(f.action.moves.end(), first.begin(), first.begin() + free);
-    w = after[std::size_t(free)];
+    w.pos = points[std::size_t(free)];
+    w.next = next_after[std::size_t(free)];
+    w.done = done_after[std::size_t(free)];
+    w.from = waypoint(path, dims, 0, w.next - 1, dims, z);
   }
   while (int(f.action.moves.size()) < o.max_steps) {
-    const int n = progress_moves(w, path, dims, 0, count, dims, z, o.step_size, moves);
+    // The best move first; the whole order only when it is blocked (asked again from where the
+    // walker now is: the same moves, sorted, the blocked one still first).
+    const int n = progress_moves(w, path, dims, 0, count, dims, z, o.step_size, Rank::First, moves);
     if (n == 0) break;
     bool moved = false;
     for (int i = 0; i < n && !moved; ++i) {
+      if (i == 1) progress_moves(w, path, dims, 0, count, dims, z, o.step_size, Rank::All, moves);
       const Vector3d to = w.pos + move_delta(moves[i], o.step_size);
       if (clear || checker.motion_valid(w.pos, to, o.resolution)) {
         w.pos = to;
@@ -140,7 +175,7 @@ Fashioned fashion_macro(const SimdChecker& checker, std::span<const double> path
     }
     if (!moved) break;
   }
-  progress_moves(w, path, dims, 0, count, dims, z, o.step_size, moves);
+  progress_moves(w, path, dims, 0, count, dims, z, o.step_size, Rank::None, moves);
   f.reached = w.done;
   return f;
 }
@@ -170,7 +205,7 @@ Fashioned fashion_team_macro(const SimdChecker& checker, std::span<const double>
     bool stuck = false;
     std::array<Vector3d, kMaxTeam> next;
     for (int r = 0; r < robots && !stuck; ++r) {
-      int n = progress_moves(w[r], path, stride, 3 * r, count, 3, 0, step, moves);
+      int n = progress_moves(w[r], path, stride, 3 * r, count, 3, 0, step, Rank::All, moves);
       all_done = all_done && w[r].done;
       if (n == 0) {
         // At its end: back along the last move's axis, else any free move.
@@ -220,7 +255,7 @@ Fashioned fashion_team_macro(const SimdChecker& checker, std::span<const double>
   }
   bool done = true;
   for (int r = 0; r < robots; ++r) {
-    progress_moves(w[r], path, stride, 3 * r, count, 3, 0, step, moves);
+    progress_moves(w[r], path, stride, 3 * r, count, 3, 0, step, Rank::None, moves);
     done = done && w[r].done;
   }
   f.reached = done;
