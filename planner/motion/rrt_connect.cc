@@ -89,13 +89,13 @@ bool ConfigChecker<D>::witness_blocks(const double* a, const double* b,
 template <int D>
 bool ConfigChecker<D>::motion_valid_recent(const double* a, const double* b,
                                            std::span<SimdChecker::Witness> recent,
-                                           std::uint64_t* states) const {
+                                           std::uint64_t* states, int segments) const {
   if constexpr (D == 2)
     return checker_->motion_valid_recent({a[0], a[1], fixed_z_}, {b[0], b[1], fixed_z_},
-                                         resolution_, recent, states);
+                                         resolution_, recent, states, segments);
   else if constexpr (D == 3)
     return checker_->motion_valid_recent({a[0], a[1], a[2]}, {b[0], b[1], b[2]}, resolution_,
-                                         recent, states);
+                                         recent, states, segments);
   else
     return motion_valid(a, b, states);
 }
@@ -126,9 +126,30 @@ RrtConnect<D>::Workspace::Workspace(int cap) : capacity(cap) {
 }
 
 template <int D>
+int full_step_segments(const ConfigSpace<D>& space, double range, double resolution) {
+  if (!(range > 0) || !(resolution > 0)) return -1;
+  // A step's computed length differs from range by a few units in the last place of the
+  // coordinates (steer's and the checker's subtractions, products and square roots): relative to
+  // range, below 1e-14 times (1 + the space's size / range). A count whose ratio stands 1e-6 of
+  // itself from a whole number is then the same for every step; a space of more than 1e6 ranges
+  // is not vouched for.
+  double size = 0;
+  for (int i = 0; i < D; ++i) size = std::max({size, std::abs(space.lo[i]), std::abs(space.hi[i])});
+  if (!(size <= 1e6 * range)) return -1;
+  const double x = range / resolution;
+  if (!(x <= double(1 << 30))) return -1;  // motion_segments refuses these: it says why
+  const double margin = 1e-6 * x;
+  if (!(x - std::floor(x) > margin && std::ceil(x) - x > margin)) return -1;
+  return int(std::ceil(x));
+}
+
+template <int D>
 RrtConnect<D>::RrtConnect(const Space& space, const ConfigChecker<D>& checker,
                           const RrtSettings& settings)
-    : space_(space), checker_(checker), settings_(settings) {}
+    : space_(space),
+      checker_(checker),
+      settings_(settings),
+      full_step_segments_(full_step_segments(space, settings.range, checker.resolution())) {}
 
 template <int D>
 int RrtConnect<D>::add(Tree& t, const double* q, int parent) const {
@@ -153,7 +174,9 @@ bool RrtConnect<D>::grow(Tree& t, const double* target, int from, int& added, st
   blocked = false;
   if (t.size >= settings_.max_nodes) return false;
   if (!settings_.extend_to_collision) {
-    if (!checker_.motion_valid_recent(f, q, t.witness[std::size_t(from)], &states)) return false;
+    if (!checker_.motion_valid_recent(f, q, t.witness[std::size_t(from)], &states,
+                                      reached ? -1 : full_step_segments_))
+      return false;
     added = add(t, q, from);
     return true;
   }
@@ -351,6 +374,9 @@ typename RrtConnect<D>::Outcome RrtConnect<D>::plan(const double* start, const d
 template class ConfigChecker<2>;
 template class ConfigChecker<3>;
 template class ConfigChecker<12>;
+template int full_step_segments(const ConfigSpace<2>&, double, double);
+template int full_step_segments(const ConfigSpace<3>&, double, double);
+template int full_step_segments(const ConfigSpace<12>&, double, double);
 template class RrtConnect<2>;
 template class RrtConnect<3>;
 template class RrtConnect<12>;

@@ -57,9 +57,10 @@ class ConfigChecker {
   // SimdChecker::witness_blocks for configurations (always false for teams).
   bool witness_blocks(const double* a, const double* b, const SimdChecker::Witness& w,
                       std::uint64_t* states) const;
-  // SimdChecker::motion_valid_recent for configurations (teams: motion_valid, `recent` unused).
+  // SimdChecker::motion_valid_recent for configurations (teams: motion_valid, `recent` and
+  // `segments` unused).
   bool motion_valid_recent(const double* a, const double* b, std::span<SimdChecker::Witness> recent,
-                           std::uint64_t* states) const;
+                           std::uint64_t* states, int segments = -1) const;
   // SimdChecker::valid_prefix for configurations.
   int valid_prefix(const double* a, const double* b, int* segments, std::uint64_t* states) const;
   double resolution() const { return resolution_; }
@@ -69,6 +70,14 @@ class ConfigChecker {
   double resolution_;
   double fixed_z_;
 };
+
+// The sample count motion_segments(|q - a|, resolution) of every step q = steer(a, b, range)
+// that stops short of b (length `range` up to rounding) between points of `space`, or -1 when
+// rounding could change it (range / resolution within a millionth of its size of a whole
+// number, a space far larger than the range, or a count motion_segments refuses). RRT-Connect
+// passes it to the checker for those steps: a square root and a division fewer a step.
+template <int D>
+int full_step_segments(const ConfigSpace<D>& space, double range, double resolution);
 
 // Asked once the straight line has failed, before the search: false ends the plan as
 // Unreachable without an iteration.
@@ -139,6 +148,7 @@ class RrtConnect {
   Space space_;
   ConfigChecker<D> checker_;
   RrtSettings settings_;
+  int full_step_segments_;  // full_step_segments(space_, range, resolution)
 };
 
 }  // namespace ropras3::planner::motion

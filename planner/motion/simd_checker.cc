@@ -1225,12 +1225,14 @@ bool SimdChecker::motion_valid(const Vector3d& a, const Vector3d& b, double reso
 }
 
 bool SimdChecker::motion_valid_recent(const Vector3d& a, const Vector3d& b, double resolution,
-                                      std::span<Witness> recent, std::uint64_t* states) const {
+                                      std::span<Witness> recent, std::uint64_t* states,
+                                      int segments) const {
   if (!(resolution > 0))
     throw std::invalid_argument(
         fmt::format("motion_valid: resolution = {} must be > 0", resolution));
   if (!finite3(a) || !finite3(b)) return false;
   LazySegments n{a, b, resolution, "motion_valid"};
+  if (segments >= 0) n.n = segments;
   // Before the bounds: a witness's hit is an invalid sample wherever the ends lie.
   for (std::size_t k = 0; k < recent.size(); ++k)
     if (witness_hits(a, b, n, recent[k], states)) {

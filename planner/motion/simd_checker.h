@@ -81,8 +81,13 @@ class SimdChecker {
   // motion's sample count computed once for all; kind < 0: an empty slot). `recent` is kept in
   // the order of last use: a witness that blocks moves first, and an obstacle a probe hit is
   // put first, the others after it (the last dropped). The verdict is motion_valid's.
+  // `segments`: the motion's sample count, motion_segments(|b - a|, resolution), when the caller
+  // knows it without the square root (RRT-Connect's steps of its full range:
+  // full_step_segments in rrt_connect.h); -1: computed here when needed. Another count samples
+  // other points.
   bool motion_valid_recent(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double resolution,
-                           std::span<Witness> recent, std::uint64_t* states = nullptr) const;
+                           std::span<Witness> recent, std::uint64_t* states = nullptr,
+                           int segments = -1) const;
   // Whether every robot centre in the box [lo, hi] (a 2-D robot's z ignored) is surely valid:
   // inside the bounds by more than rounding, and no obstacle's grown box meets the box grown by
   // that rounding. Then every motion between two points of the box is valid at any resolution.

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "planner/motion/macro_action.h"
+#include "planner/motion/rrt_connect.h"
 #include "planner/motion/scalar_checker.h"
 #include "tests/planner/scene_builder.h"
 
@@ -331,6 +332,57 @@ TEST(MotionPlanner, AWorkspaceDeadlineBoundsOneCall) {
   auto ws_small = small->make_workspace();
   const PlanResult capped = small->plan(p.start, p.goal, rng, 100, *ws_small);
   EXPECT_EQ(capped.status, PlanStatus::NodeCap) << to_string(capped.status);
+}
+
+// The sample count RRT-Connect hands the checker for a step of its full range is the one the
+// checker computes from the step's length, for every such step; where rounding could change
+// the count there is none (-1).
+template <int D>
+int full_steps_checked(const ConfigSpace<D>& space, double range, double res, Rng& rng) {
+  const int n = full_step_segments(space, range, res);
+  if (n < 0) return n;
+  for (int k = 0; k < 20000; ++k) {
+    double a[D], b[D], q[D];
+    space.sample(rng, a);
+    space.sample(rng, b);
+    if (ConfigSpace<D>::steer(a, b, range, q)) continue;  // reached: not a full step
+    Vector3d va = Vector3d::Zero(), vq = Vector3d::Zero();
+    for (int i = 0; i < D; ++i) {
+      va[i] = a[i];
+      vq[i] = q[i];
+    }
+    EXPECT_EQ(motion_segments((vq - va).norm(), res, "test"), n)
+        << D << "-D, range " << range << ", resolution " << res;
+  }
+  return n;
+}
+
+TEST(RrtConnect, FullStepSegmentsAreEveryFullStepsCount) {
+  Rng rng(11);
+  ConfigSpace<2> maze;
+  maze.lo = {0.3, 0.3};
+  maze.hi = {49.7, 49.7};
+  ConfigSpace<3> cube;
+  cube.lo = {-10, -10, -10};
+  cube.hi = {10, 10, 10};
+  ConfigSpace<3> far;  // a small range in a space far from the origin
+  far.lo = {1000, 1000, 0};
+  far.hi = {1010, 1010, 10};
+  int counted = 0;
+  for (int t = 0; t < 40; ++t) {
+    const double range = rng.uniform(0.5, 8), res = t % 2 ? 0.125 : rng.uniform(0.02, 0.2);
+    counted += full_steps_checked(maze, range, res, rng) >= 0;
+    counted += full_steps_checked(cube, range, res, rng) >= 0;
+    counted += full_steps_checked(far, range / 4, res, rng) >= 0;
+  }
+  EXPECT_GT(counted, 100);  // most ranges have a count
+  // A range of a whole number of resolutions, or a space of more than a million ranges: none.
+  EXPECT_EQ(full_step_segments(cube, 5.0, 0.125), -1);
+  EXPECT_EQ(full_step_segments(cube, 4.2, 0.125), 34);
+  ConfigSpace<3> huge = cube;
+  huge.hi[0] = 2e7;
+  EXPECT_EQ(full_step_segments(huge, 4.2, 0.125), -1);
+  EXPECT_EQ(full_step_segments(cube, 4.2, 0.0), -1);
 }
 
 // A workspace times a plan's phases only when asked (PhaseClock::None, the default, reads no
