@@ -108,6 +108,13 @@ class PlannerImpl final : public MotionPlanner {
     check_size(goal, "plan: goal");
     auto* ws = dynamic_cast<Ws*>(&workspace);
     if (!ws) throw std::invalid_argument("plan: the workspace was made by another planner");
+    // A workspace of another planner of the same kind fits when its trees hold as many nodes
+    // as this planner's grow to; a smaller one would be written past its end.
+    if (ws->rrt.capacity < rrt_.capacity())
+      throw std::invalid_argument(
+          fmt::format("plan: the workspace's trees hold {} nodes, this planner's grow to {} "
+                      "(settings.max_nodes): make the workspace with this planner",
+                      ws->rrt.capacity, rrt_.capacity()));
     ws->rrt.clock = ws->clock;
     ws->rrt.deadline = ws->deadline;
     ws->rrt.budget = ws->budget;

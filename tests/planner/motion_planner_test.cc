@@ -385,6 +385,26 @@ TEST(RrtConnect, FullStepSegmentsAreEveryFullStepsCount) {
   EXPECT_EQ(full_step_segments(cube, 4.2, 0.0), -1);
 }
 
+// A workspace made by a planner of smaller trees is refused (its buffers would be written past
+// their end), one of larger trees serves.
+TEST(MotionPlanner, AWorkspaceTooSmallForThePlannersTreesIsRefused) {
+  const Problem p = maze_problem(5);
+  RrtSettings small_trees, large_trees;
+  small_trees.max_nodes = 500;
+  large_trees.max_nodes = 50'000;
+  auto small = MotionPlanner::create(p.scene, small_trees);
+  auto large = MotionPlanner::create(p.scene, large_trees);
+  auto small_ws = small->make_workspace();
+  auto large_ws = large->make_workspace();
+  Rng rng(4);
+  EXPECT_THROW(large->plan(p.start, p.goal, rng, 10, *small_ws), std::invalid_argument);
+  Rng a(4), b(4);
+  const PlanResult own = small->plan(p.start, p.goal, a, 10, *small_ws);
+  const PlanResult lent = small->plan(p.start, p.goal, b, 10, *large_ws);
+  EXPECT_EQ(lent.status, own.status);
+  EXPECT_EQ(lent.path, own.path);
+}
+
 // A workspace times a plan's phases only when asked (PhaseClock::None, the default, reads no
 // clock for them); the whole call's seconds are always measured, and the answer is the same.
 TEST(MotionPlanner, PhasesAreTimedOnlyWhenAsked) {
