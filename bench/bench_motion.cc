@@ -1,6 +1,9 @@
 // bench_motion: the motion core against OMPL, on the committed worlds and synthetic scenes
 // (bench_motion_problems.h), in three honest pairings run query by query, interleaved:
-//   ours        MotionPlanner (RRT-Connect alone, balanced trees: no lattice fallback, 2 s cap)
+//   ours        MotionPlanner (RRT-Connect alone, balanced trees: no lattice fallback, 2 s cap),
+//               its path fashioned into a 10-step macro action as the POMDP asks
+//   ours-path   the same plans, the path alone (a macro action of no steps): what OMPL's plans
+//               make, so the pairing of planner against planner (the macro is ours' work only)
 //   ompl+simd   OMPL 1.5 RRTConnect with our SimdChecker as its state and motion validator
 //   ompl+fcl    OMPL 1.5 RRTConnect with FCL 0.7 and OMPL's discrete motion validator
 // plus "reference", our planner as the reference policy runs it (4000 iterations, then the move
@@ -19,7 +22,7 @@
 //   build/bin/bench_motion                       # everything: the tables of bench/README.md
 //   build/bin/bench_motion maze2d random3d_4     # only problems whose name contains these
 //   build/bin/bench_motion --pairings ours       # only these pairings (for a profile)
-//   build/bin/bench_motion --min-runs 20000      # more runs per problem (default 100)
+//   build/bin/bench_motion --min-runs 20000      # more runs per problem (default 1000)
 //   build/bin/bench_motion --worlds DIR          # the worlds of another folder
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -146,8 +149,8 @@ std::string median_ratio_interval(const Stats& other, const Stats& ours) {
   return buf;
 }
 
-const std::vector<std::string> kPairings = {"ours", "ompl+simd", "ompl+fcl", "reference",
-                                            "ours+alternate"};
+const std::vector<std::string> kPairings = {"ours",     "ours-path", "ompl+simd",
+                                            "ompl+fcl", "reference", "ours+alternate"};
 
 // The planners of one problem set, every pairing.
 struct Planners {
@@ -187,13 +190,14 @@ struct Planners {
 };
 
 // `phases`: the phases timed (their clock readings inside the total), else the total alone.
+// `steps`: the macro action's cap (0: the path alone).
 Run run_ours(pm::MotionPlanner& p, pm::MotionPlanner::Workspace& ws, const Query& q,
-             std::uint64_t seed, bool phases) {
+             std::uint64_t seed, bool phases, int steps = kMacroSteps) {
   pm::PlanResult r;
   planner::Rng rng(seed);
   ws.clock = phases ? pm::PhaseClock::Wall : pm::PhaseClock::None;
   const double t0 = cpu_now();
-  p.plan(q.start, q.goal, rng, kMacroSteps, ws, r);
+  p.plan(q.start, q.goal, rng, steps, ws, r);
   Run out;
   out.total = cpu_now() - t0;
   out.solved = r.solved;
@@ -274,6 +278,8 @@ std::map<std::string, std::array<Stats, 2>> run_pairings(const ProblemSet& set,
             Run r;
             if (name == "ours")
               r = run_ours(*pl.ours[q.scene], *pl.ours_ws[q.scene], q, seed, phases);
+            if (name == "ours-path")
+              r = run_ours(*pl.ours[q.scene], *pl.ours_ws[q.scene], q, seed, phases, 0);
             if (name == "reference")
               r = run_ours(*pl.reference[q.scene], *pl.reference_ws[q.scene], q, seed, phases);
             if (name == "ours+alternate")
@@ -589,14 +595,17 @@ int main(int argc, char** argv) {
     std::printf(
         "| problem | pairing | runs | solved | median | p95 | search | simplify | macro | "
         "iterations | tree nodes | states checked | cost before | cost after | vs ours (median) | "
-        "95 %% interval | less the clock | search + simplify "
+        "95 %% interval | less the clock | search + simplify | vs ours-path (median) | 95 %% "
+        "interval "
         "|\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
-        "---:|\n");
+        "---:|---:|---:|\n");
     for (const Done& d : done) {
       auto it = d.stats.find("ours");
       const double ours_med = it == d.stats.end() ? std::nan("") : it->second[kind].total_q(0.5);
       auto phases = [](const Run& r) { return r.search + r.simplify; };
       const double ours_phases = it == d.stats.end() ? std::nan("") : it->second[kind].med(phases);
+      auto path_it = d.stats.find("ours-path");
+      const Stats* path_only = path_it == d.stats.end() ? nullptr : &path_it->second[kind];
       for (const std::string& p : kPairings) {
         auto f = d.stats.find(p);
         if (f == d.stats.end() || f->second[kind].runs.empty()) continue;
@@ -605,7 +614,7 @@ int main(int argc, char** argv) {
         const bool ompl = p.rfind("ompl", 0) == 0;
         std::printf(
             "| %s | %s | %zu | %.0f %% | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | "
-            "%s | %s | %s |\n",
+            "%s | %s | %s | %s | %s |\n",
             d.name.c_str(), p.c_str(), st.runs.size(), st.solved(), us(med).c_str(),
             us(st.total_q(0.95)).c_str(), us(st.med([](const Run& r) { return r.search; })).c_str(),
             us(st.med([](const Run& r) { return r.simplify; })).c_str(),
@@ -621,7 +630,9 @@ int main(int argc, char** argv) {
                 : median_ratio_interval(st, it->second[kind]).c_str(),
             p == "ours" ? "1×"
                         : (num((med - g_clock) / (ours_med - g_clock), "%.1f") + "×").c_str(),
-            p == "ours" ? "1×" : (num(st.med(phases) / ours_phases, "%.1f") + "×").c_str());
+            p == "ours" ? "1×" : (num(st.med(phases) / ours_phases, "%.1f") + "×").c_str(),
+            !ompl || !path_only ? "—" : (num(med / path_only->total_q(0.5), "%.1f") + "×").c_str(),
+            !ompl || !path_only ? "—" : median_ratio_interval(st, *path_only).c_str());
       }
     }
   }
