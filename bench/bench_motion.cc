@@ -263,18 +263,26 @@ std::map<std::string, std::array<Stats, 2>> run_pairings(const ProblemSet& set,
     // other query between them. Twin runs back to back measured warm: caches, the allocator and
     // the branch predictors trained by the same query, which no plan in use enjoys (OMPL's
     // Drone Tag with pillars 8.4 µs cold, a second run 6.1 µs).
+    // Each pairing plans a query of its own at every turn, a fixed share of the list apart
+    // (pairing k plans query i + k n / pairings at turn i), so no run of a query follows
+    // another pairing's run of it: ours' pairings repeat one search (ours-path is ours without
+    // the macro; reference is ours until its iteration cap), and ours-path right after ours on
+    // the same query and seed measured 10-20 % quicker than alone (2026-12-25).
+    const std::size_t n = qs.size();
     for (int rep = 0; rep < reps; ++rep) {
-      std::map<std::string, std::vector<Run>> bare;  // the untimed pass's runs, in order
+      std::map<std::string, std::vector<Run>> bare;  // the untimed pass's runs, by query
       for (int pass = 0; pass < 2; ++pass) {
         const bool phases = pass == 1;
-        std::map<std::string, std::size_t> next;
-        for (std::size_t i = 0; i < qs.size(); ++i) {
-          const Query& q = *qs[i];
-          const std::uint64_t seed = 1000 + 7919 * std::uint64_t(rep) + i;
-          const std::size_t turn = std::size_t(rep) * qs.size() + i;
+        std::map<std::string, std::vector<Run>> timed;  // this pass's runs, by query
+        for (std::size_t i = 0; i < n; ++i) {
+          const std::size_t turn = std::size_t(rep) * n + i;
           for (std::size_t j = 0; j < kPairings.size(); ++j) {
-            const std::string& name = kPairings[(j + turn) % kPairings.size()];
+            const std::size_t k = (j + turn) % kPairings.size();
+            const std::string& name = kPairings[k];
             if (!pairings.count(name)) continue;
+            const std::size_t qi = (i + k * n / kPairings.size()) % n;
+            const Query& q = *qs[qi];
+            const std::uint64_t seed = 1000 + 7919 * std::uint64_t(rep) + qi;
             Run r;
             if (name == "ours")
               r = run_ours(*pl.ours[q.scene], *pl.ours_ws[q.scene], q, seed, phases);
@@ -286,17 +294,22 @@ std::map<std::string, std::array<Stats, 2>> run_pairings(const ProblemSet& set,
               r = run_ours(*pl.alt[q.scene], *pl.alt_ws[q.scene], q, seed, phases);
             if (name == "ompl+simd") r = run_ompl(*pl.simd[q.scene], q, seed, phases);
             if (name == "ompl+fcl") r = run_ompl(*pl.fcl[q.scene], q, seed, phases);
-            if (!phases) {
-              bare[name].push_back(r);
-              continue;
-            }
+            auto& runs = phases ? timed[name] : bare[name];
+            if (runs.empty()) runs.resize(n);
+            runs[qi] = r;
+          }
+        }
+        if (!phases) continue;
+        // Run i of every pairing is query i with the same seed (the intervals pair them).
+        for (auto& [name, runs] : timed)
+          for (std::size_t qi = 0; qi < n; ++qi) {
+            Run& r = runs[qi];
             // The same seed plans the same path (a clock cap aside, far above these plans).
-            const Run& b = bare[name][next[name]++];
+            const Run& b = bare[name][qi];
             if (b.solved != r.solved || (r.solved && b.cost != r.cost)) ++g_unmatched_runs;
             r.total = b.total;
             out[name][kind].runs.push_back(r);
           }
-        }
       }
     }
   }
