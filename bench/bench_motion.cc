@@ -19,7 +19,8 @@
 // end). Then the checkers alone: single states and planner-like motions, SIMD (tree broad phase),
 // SIMD without the broad phase, and the scalar reference.
 //
-//   build/bin/bench_motion                       # everything: the tables of bench/README.md
+//   taskset -c 0 build/bin/bench_motion          # everything: the tables of bench/README.md
+//                                                # (pinned: this VM's CPUs were seen to differ)
 //   build/bin/bench_motion maze2d random3d_4     # only problems whose name contains these
 //   build/bin/bench_motion --pairings ours       # only these pairings (for a profile)
 //   build/bin/bench_motion --min-runs 20000      # more runs per problem (default 1000)
